@@ -1,0 +1,76 @@
+// Coded failures and the result type every solver entry point returns.
+//
+// Errors are values the caller cannot ignore ([[nodiscard]]). Messages live in a fixed buffer so that
+// producing an error never allocates.
+#pragma once
+
+#include <array>
+#include <cstdarg>
+#include <string_view>
+#include <utility>
+#include <variant>
+
+namespace poinsot::solver {
+
+enum class ErrorCode {
+  // Bad input (answer "rejected").
+  non_finite,          ///< a NaN or infinite number in the boundary conditions or T
+  non_unit_quaternion, ///< |‖q‖ − 1| > 1e-6
+  bad_duration,        ///< T ≤ 0 or above the documented maximum
+  rate_out_of_bounds,  ///< |ω| or |ω|·T above the documented sanity bound
+  unknown_method,      ///< method name not recognised
+  bad_sample_time,     ///< a requested sample time outside [0, T]
+  bad_request,         ///< malformed request (unparseable, missing field, wrong shape)
+  // Valid input the method cannot solve (answer "failed").
+  not_applicable,      ///< an exact special case whose conditions the boundary values do not meet
+  no_root,             ///< the closed-form equations have no root for these boundary conditions
+  no_convergence,      ///< the iteration did not converge
+  iteration_limit,     ///< the iteration cap was reached
+  time_budget,         ///< the caller's time budget was exhausted
+  verification_failed, ///< a profile was found but failed the independent boundary check
+  unsupported,         ///< the method is not available in this build
+};
+
+/// Stable machine-readable name ("non_finite", "no_root", ...), used on every interface.
+[[nodiscard]] std::string_view to_string(ErrorCode code) noexcept;
+
+/// True for the codes that mean the input itself is bad ("rejected"), false for "failed".
+[[nodiscard]] bool is_rejection(ErrorCode code) noexcept;
+
+class Error {
+ public:
+  static constexpr std::size_t kMaxMessage = 192;
+
+  Error() = default;
+  /// printf-style message, truncated to kMaxMessage − 1 characters.
+  [[gnu::format(printf, 3, 4)]] Error(ErrorCode code, const char* fmt, ...) noexcept;
+
+  [[nodiscard]] ErrorCode code() const noexcept { return code_; }
+  [[nodiscard]] std::string_view message() const noexcept { return {message_.data()}; }
+
+ private:
+  ErrorCode code_ = ErrorCode::bad_request;
+  std::array<char, kMaxMessage> message_{};
+};
+
+/// A value or a coded error (std::expected-like; C++20 has none). Allocation-free when T is.
+template <class T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : v_(std::move(value)) {}          // NOLINT(google-explicit-constructor)
+  Result(Error error) : v_(std::move(error)) {}      // NOLINT(google-explicit-constructor)
+
+  [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(v_); }
+  explicit operator bool() const noexcept { return ok(); }
+  [[nodiscard]] const T& value() const& { return std::get<T>(v_); }
+  [[nodiscard]] T& value() & { return std::get<T>(v_); }
+  [[nodiscard]] T&& value() && { return std::get<T>(std::move(v_)); }
+  [[nodiscard]] const T& operator*() const& { return value(); }
+  [[nodiscard]] const T* operator->() const { return &value(); }
+  [[nodiscard]] const Error& error() const& { return std::get<Error>(v_); }
+
+ private:
+  std::variant<T, Error> v_;
+};
+
+}  // namespace poinsot::solver

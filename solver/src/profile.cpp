@@ -1,0 +1,115 @@
+#include "poinsot/solver/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace poinsot::solver {
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+void put_quat(LawParameters& p, const Quat& q) {
+  for (double v : to_wxyz(q)) p.values[p.count++] = v;
+}
+void put_vec(LawParameters& p, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) p.values[p.count++] = v[i];
+}
+Quat get_quat(const LawParameters& p, std::size_t at) {
+  return {p.values[at], p.values[at + 1], p.values[at + 2], p.values[at + 3]};
+}
+Vec3 get_vec(const LawParameters& p, std::size_t at) { return {p.values[at], p.values[at + 1], p.values[at + 2]}; }
+
+}  // namespace
+
+Profile::Profile(Method method, double T_s, const ConicalLaw& law) noexcept
+    : method_(method), T_s_(T_s), law_(law), J_nd_(law.cost()) {
+  compute_peaks();
+}
+
+Profile::Profile(Method method, double T_s, const ExtremalLaw& law) noexcept
+    : method_(method), T_s_(T_s), law_(law), J_nd_(law.cost()) {
+  compute_peaks();
+}
+
+void Profile::compute_peaks() noexcept {
+  peak_eps_nd_ = 0.0;
+  peak_w_nd_ = 0.0;
+  eps_sq_bound_nd_ = 0.0;
+  for (int i = 0; i < kPeakSamples; ++i) {
+    const double tau = static_cast<double>(i) / (kPeakSamples - 1);
+    const KinematicState s = at_nd(tau);
+    peak_eps_nd_ = std::max(peak_eps_nd_, s.eps.norm());
+    peak_w_nd_ = std::max(peak_w_nd_, s.w.norm());
+    const double bound = std::visit([tau](const auto& law) { return law.eps_sq_bound(tau); }, law_);
+    eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, bound);
+  }
+}
+
+KinematicState Profile::at_nd(double tau) const noexcept {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return std::visit([tau](const auto& law) { return law.at(tau); }, law_);
+}
+
+KinematicState Profile::at(double t_s) const noexcept {
+  KinematicState s = at_nd(t_s / T_s_);
+  s.w /= T_s_;
+  s.eps /= T_s_ * T_s_;
+  return s;
+}
+
+LawParameters Profile::parameters() const noexcept {
+  LawParameters p;
+  std::visit(Overloaded{[&p](const ConicalLaw& law) {
+                          p.kind = LawKind::conical;
+                          put_quat(p, law.q0);
+                          p.values[p.count++] = law.alpha1;
+                          p.values[p.count++] = law.alpha2;
+                          for (double v : law.c) p.values[p.count++] = v;
+                        },
+                        [&p](const ExtremalLaw& law) {
+                          p.kind = LawKind::extremal;
+                          put_quat(p, law.q0);
+                          put_vec(p, law.w0);
+                          put_vec(p, law.eps0);
+                          put_vec(p, law.c);
+                        }},
+             law_);
+  return p;
+}
+
+Result<Profile> Profile::from_parameters(Method method, double T_s, const LawParameters& p) noexcept {
+  if (!(std::isfinite(T_s) && T_s > 0.0)) return Error(ErrorCode::bad_duration, "T_s must be finite and > 0");
+  if (p.count > LawParameters::kMax) return Error(ErrorCode::bad_request, "too many law parameters (%zu)", p.count);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    if (!std::isfinite(p.values[i])) return Error(ErrorCode::non_finite, "law parameter %zu is not finite", i);
+  }
+  switch (p.kind) {
+    case LawKind::conical: {
+      if (p.count != 14) return Error(ErrorCode::bad_request, "a conical law has 14 parameters, got %zu", p.count);
+      ConicalLaw law;
+      law.q0 = get_quat(p, 0).normalized();
+      law.alpha1 = p.values[4];
+      law.alpha2 = p.values[5];
+      std::copy_n(p.values.begin() + 6, 8, law.c.begin());
+      return Profile(method, T_s, law);
+    }
+    case LawKind::extremal: {
+      if (p.count != 13) return Error(ErrorCode::bad_request, "an extremal law has 13 parameters, got %zu", p.count);
+      ExtremalLaw law;
+      law.q0 = get_quat(p, 0).normalized();
+      law.w0 = get_vec(p, 4);
+      law.eps0 = get_vec(p, 7);
+      law.c = get_vec(p, 10);
+      law.build();
+      return Profile(method, T_s, law);
+    }
+  }
+  return Error(ErrorCode::bad_request, "unknown law kind %d", static_cast<int>(p.kind));
+}
+
+}  // namespace poinsot::solver

@@ -1,0 +1,62 @@
+#include "poinsot/solver/verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poinsot::solver {
+namespace {
+
+// RK4 on the kinematics alone, with the rate supplied by the law: the attitude is never taken from the law's own
+// closed form. Global error ≈ (h·|ω|)^4; 300 steps per radian of peak rate keeps it near 1e-11.
+constexpr double kStepsPerRadian = 300.0;
+constexpr int kMinSteps = 256;
+constexpr int kMaxSteps = 40000;
+
+Quat advance(const Quat& q, const Vec3& w1, const Vec3& wm, const Vec3& w2, double h) noexcept {
+  const Eigen::Vector4d k1 = kinematics_rate(q, w1);
+  auto shifted = [&q](const Eigen::Vector4d& k, double s) {
+    return Quat{q.w() + s * k[0], q.x() + s * k[1], q.y() + s * k[2], q.z() + s * k[3]};
+  };
+  const Eigen::Vector4d k2 = kinematics_rate(shifted(k1, 0.5 * h), wm);
+  const Eigen::Vector4d k3 = kinematics_rate(shifted(k2, 0.5 * h), wm);
+  const Eigen::Vector4d k4 = kinematics_rate(shifted(k3, h), w2);
+  return shifted((k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0, h);
+}
+
+}  // namespace
+
+double BoundaryCheck::max() const noexcept { return std::max({attitude, w0, wT, norm, law_vs_integrated}); }
+
+BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& bc) noexcept {
+  BoundaryCheck r;
+  const double peak_w_nd = profile.peak_w_rad_s() * profile.T_s();
+  const double wanted = std::ceil(kStepsPerRadian * std::max(1.0, peak_w_nd));
+  const int n = static_cast<int>(std::clamp(wanted, static_cast<double>(kMinSteps), static_cast<double>(kMaxSteps)));
+  const double h = 1.0 / n;
+
+  const KinematicState start = profile.at_nd(0.0);
+  Quat q = bc.q0;
+  Vec3 w_prev = start.w;
+  for (int i = 0; i < n; ++i) {
+    const double t = i * h;
+    const Vec3 wm = profile.at_nd(t + 0.5 * h).w;
+    const Vec3 w_next = profile.at_nd(t + h).w;
+    q = advance(q, w_prev, wm, w_next, h);
+    w_prev = w_next;
+  }
+  const KinematicState end = profile.at_nd(1.0);
+
+  r.steps = n;
+  r.attitude = attitude_residual(q.normalized(), bc.qT);
+  r.w0 = (start.w - bc.w0).norm();
+  r.wT = (end.w - bc.wT).norm();
+  r.norm = std::abs(end.q.norm() - 1.0);
+  r.law_vs_integrated = attitude_residual(end.q, q.normalized());
+  if (!std::isfinite(r.attitude) || !std::isfinite(r.w0) || !std::isfinite(r.wT) || !std::isfinite(r.norm)) {
+    r.attitude = r.w0 = r.wT = r.norm = std::numeric_limits<double>::infinity();
+  }
+  return r;
+}
+
+}  // namespace poinsot::solver
