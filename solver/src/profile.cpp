@@ -40,14 +40,25 @@ void Profile::compute_peaks() noexcept {
   peak_eps_nd_ = 0.0;
   peak_w_nd_ = 0.0;
   eps_sq_bound_nd_ = 0.0;
-  for (int i = 0; i < kPeakSamples; ++i) {
-    const double tau = static_cast<double>(i) / (kPeakSamples - 1);
-    const KinematicState s = at_nd(tau);
-    peak_eps_nd_ = std::max(peak_eps_nd_, s.eps.norm());
-    peak_w_nd_ = std::max(peak_w_nd_, s.w.norm());
-    const double bound = std::visit([tau](const auto& law) { return law.eps_sq_bound(tau); }, law_);
-    eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, bound);
-  }
+  std::visit(Overloaded{[this](const ConicalLaw& law) {
+                          // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
+                          for (int i = 0; i < kPeakSamples; ++i) {
+                            const double tau = static_cast<double>(i) / (kPeakSamples - 1);
+                            const ConicalAngles a = conical_angles(law.c, tau);
+                            peak_w_nd_ = std::max(peak_w_nd_, std::hypot(a.B1, a.G1));
+                            peak_eps_nd_ = std::max(peak_eps_nd_, std::sqrt(law.eps_sq(tau)));
+                            eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
+                          }
+                        },
+                        [this](const ExtremalLaw& law) {
+                          for (std::size_t k = 0; k < law.knots.size(); ++k) {
+                            const double tau = static_cast<double>(k) / (ExtremalLaw::kKnots - 1);
+                            peak_w_nd_ = std::max(peak_w_nd_, law.knots[k].w.norm());
+                            peak_eps_nd_ = std::max(peak_eps_nd_, law.knots[k].eps.norm());
+                            eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
+                          }
+                        }},
+             law_);
 }
 
 KinematicState Profile::at_nd(double tau) const noexcept {

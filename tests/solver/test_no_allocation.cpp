@@ -1,0 +1,78 @@
+// Flight habit: no heap allocation inside solve() and Profile evaluation. The global allocator of this test
+// binary counts calls; the count must not move across the solver calls.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "paper_cases.hpp"
+#include "poinsot/solver/solver.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace poinsot::solver {
+namespace {
+
+long allocations_during(auto&& fn) {
+  const long before = g_allocations.load();
+  fn();
+  return g_allocations.load() - before;
+}
+
+TEST(NoAllocation, CounterSeesAllocations) {
+  // Guards the guard: the counter must notice a real allocation.
+  EXPECT_GE(allocations_during([] {
+              void* volatile p = ::operator new(16);  // a direct call: not elidable like a new-expression
+              ::operator delete(p);
+            }),
+            1);
+}
+
+TEST(NoAllocation, EveryMethodSolveAndEvaluate) {
+  const ManeuverSpec paper = test::to_spec(test::paper_case(), 60.0);
+  const ManeuverSpec precession = test::to_spec(
+      regular_precession_case(test::paper_q0(), Quat{0.3, 0.2, 0.9, 0.1}.normalized(), 1.0, 2.0), 60.0);
+  const ManeuverSpec plane = test::to_spec({test::paper_q0(), Vec3{0, 0, 0.2}, test::paper_q0() * exp_axis(2, 1.0),
+                                            Vec3{0, 0, -0.1}},
+                                           60.0);
+  const ManeuverSpec bad = [&] {
+    ManeuverSpec s = paper;
+    s.T_s = -1.0;
+    return s;
+  }();
+  for (const ManeuverSpec* spec : {&paper, &precession, &plane, &bad}) {
+    for (Method m : {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal,
+                     Method::optimal}) {
+      double sink = 0.0;
+      const long n = allocations_during([&] {
+        const Result<Profile> r = solve(*spec, SolveOptions{.method = m});
+        if (r.ok()) {
+          for (int i = 0; i <= 10; ++i) sink += r->at(6.0 * i).eps.norm();
+          const auto back = Profile::from_parameters(r->method(), r->T_s(), r->parameters());
+          sink += back.ok() ? back->J() : 0.0;
+        } else {
+          sink += static_cast<double>(r.error().message().size());
+        }
+      });
+      EXPECT_EQ(n, 0) << "method " << to_string(m);
+      EXPECT_TRUE(std::isfinite(sink));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace poinsot::solver

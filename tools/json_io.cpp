@@ -1,0 +1,132 @@
+#include "json_io.hpp"
+
+#include <cmath>
+
+namespace poinsot::tools {
+namespace {
+
+using solver::Error;
+using solver::ErrorCode;
+using nlohmann::json;
+
+template <std::size_t N>
+bool read_array(const json& j, const char* key, std::array<double, N>& out, Error& err) {
+  const auto it = j.find(key);
+  if (it == j.end()) {
+    err = Error(ErrorCode::bad_request, "missing field \"%s\"", key);
+    return false;
+  }
+  if (!it->is_array() || it->size() != N) {
+    err = Error(ErrorCode::bad_request, "field \"%s\" must be an array of %zu numbers", key, N);
+    return false;
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!(*it)[i].is_number()) {
+      err = Error(ErrorCode::bad_request, "field \"%s\"[%zu] is not a number", key, i);
+      return false;
+    }
+    out[i] = (*it)[i].get<double>();
+  }
+  return true;
+}
+
+json vec_json(const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+json quat_json(const solver::Quat& q) { return json::array({q.w(), q.x(), q.y(), q.z()}); }
+
+}  // namespace
+
+solver::Result<SolveRequest> parse_request(std::string_view line) {
+  json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return Error(ErrorCode::bad_request, "the line is not valid JSON");
+  return request_from_json(j);
+}
+
+solver::Result<SolveRequest> request_from_json(const json& j) {
+  if (!j.is_object()) return Error(ErrorCode::bad_request, "a request must be a JSON object");
+  SolveRequest r;
+  if (const auto it = j.find("id"); it != j.end()) r.id = *it;
+  Error err;
+  std::array<double, 4> q0{}, qT{};
+  std::array<double, 3> w0{}, wT{};
+  if (!read_array(j, "q0", q0, err) || !read_array(j, "w0_rad_s", w0, err) || !read_array(j, "qT", qT, err) ||
+      !read_array(j, "wT_rad_s", wT, err)) {
+    return err;
+  }
+  const auto T = j.find("T_s");
+  if (T == j.end()) return Error(ErrorCode::bad_request, "missing field \"T_s\"");
+  if (!T->is_number()) return Error(ErrorCode::bad_request, "field \"T_s\" is not a number");
+  r.spec.q0 = solver::from_wxyz(q0);
+  r.spec.qT = solver::from_wxyz(qT);
+  r.spec.w0_rad_s = {w0[0], w0[1], w0[2]};
+  r.spec.wT_rad_s = {wT[0], wT[1], wT[2]};
+  r.spec.T_s = T->get<double>();
+
+  if (const auto m = j.find("method"); m != j.end()) {
+    if (!m->is_string()) return Error(ErrorCode::unknown_method, "field \"method\" must be a string");
+    const auto method = solver::method_from_string(m->get<std::string>());
+    if (!method) {
+      return Error(ErrorCode::unknown_method,
+                   "unknown method \"%.40s\" (auto, eigenaxis, regular_precession, quasi_optimal, optimal)",
+                   m->get<std::string>().c_str());
+    }
+    r.method = *method;
+  }
+  if (const auto s = j.find("sample_times_s"); s != j.end()) {
+    if (!s->is_array()) return Error(ErrorCode::bad_request, "field \"sample_times_s\" must be an array");
+    for (const auto& t : *s) {
+      if (!t.is_number()) return Error(ErrorCode::bad_request, "sample_times_s holds a non-number");
+      const double ts = t.get<double>();
+      if (!std::isfinite(ts) || ts < 0.0 || (std::isfinite(r.spec.T_s) && ts > r.spec.T_s)) {
+        return Error(ErrorCode::bad_sample_time, "sample time %g s is outside [0, T_s = %g s]", ts, r.spec.T_s);
+      }
+      r.sample_times_s.push_back(ts);
+    }
+  }
+  return r;
+}
+
+json request_to_json(const SolveRequest& r) {
+  json j{{"q0", quat_json(r.spec.q0)},       {"w0_rad_s", vec_json(r.spec.w0_rad_s)},
+         {"qT", quat_json(r.spec.qT)},       {"wT_rad_s", vec_json(r.spec.wT_rad_s)},
+         {"T_s", r.spec.T_s},                {"method", std::string(solver::to_string(r.method))}};
+  if (!r.sample_times_s.empty()) j["sample_times_s"] = r.sample_times_s;
+  if (r.id) j["id"] = *r.id;
+  return j;
+}
+
+json error_to_json(const Error& e) {
+  return {{"status", solver::is_rejection(e.code()) ? "rejected" : "failed"},
+          {"error", {{"code", std::string(solver::to_string(e.code()))}, {"message", std::string(e.message())}}}};
+}
+
+json parameters_to_json(const solver::Profile& p) {
+  if (const auto* law = std::get_if<solver::ConicalLaw>(&p.law())) {
+    return {{"alpha1", law->alpha1}, {"alpha2", law->alpha2}, {"c", law->c}};
+  }
+  const auto& law = std::get<solver::ExtremalLaw>(p.law());
+  return {{"eps0_nd", vec_json(law.eps0)}, {"c_nd", vec_json(law.c)}};
+}
+
+json profile_to_json(const solver::Profile& p, const std::vector<double>& sample_times_s) {
+  json j{{"status", "ok"},
+         {"method", std::string(solver::to_string(p.method()))},
+         {"T_s", p.T_s()},
+         {"J", p.J()},
+         {"J_nd", p.J_nd()},
+         {"parameters", parameters_to_json(p)},
+         {"bc_residual", p.bc_residual()},
+         {"peak_eps_rad_s2", p.peak_eps_rad_s2()},
+         {"peak_w_rad_s", p.peak_w_rad_s()},
+         {"eps_sq_bound_rad2_s4", p.eps_sq_bound_rad2_s4()}};
+  if (!sample_times_s.empty()) {
+    json samples = json::array();
+    for (double t : sample_times_s) {
+      const solver::KinematicState s = p.at(t);
+      samples.push_back({{"t_s", t}, {"q", quat_json(s.q)}, {"w_rad_s", vec_json(s.w)}, {"eps_rad_s2", vec_json(s.eps)}});
+    }
+    j["samples"] = std::move(samples);
+  }
+  return j;
+}
+
+}  // namespace poinsot::tools
