@@ -16,12 +16,15 @@ namespace poinsot::solver {
 
 struct QuasiOptimalOptions {
   int max_newton_iterations = 30;  ///< per seed
-  double residual_tolerance = 1e-12;
+  double residual_tolerance = 1e-12;  ///< on the consistency residuals, relative to 1 + |ω0| + |ωT|
+  int family_starts = 3;              ///< degenerate case: roots from which J is minimised along the family
 };
 
 struct QuasiOptimalReport {
   int roots_found = 0;       ///< distinct (α1, α2) roots
   int residual_evaluations = 0;
+  int newton_iterations = 0;  ///< summed over seeds (each costs a Jacobian and a line search)
+  int seeds_tried = 0;
   bool family = false;       ///< degenerate case: J minimised over a family of roots
 };
 
