@@ -1,1 +1,2 @@
 
+add_subdirectory(ipopt_peer)
