@@ -25,6 +25,8 @@ target_compile_options(poinsot_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 add_library(poinsot::warnings ALIAS poinsot_warnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
 

@@ -1,1 +1,5 @@
 add_subdirectory(solver)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt AND TARGET poinsot::transport)
+  add_subdirectory(transport)
+endif()
+add_subdirectory(tools)

@@ -1,6 +1,4 @@
 # The `poinsot` command line. Each subcommand is one file; those that need the DDS transport build only with it.
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 
 add_library(poinsot_tools_json STATIC json_io.cpp)
 target_include_directories(poinsot_tools_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,9 @@
 #include "json_io.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 namespace poinsot::tools {
 namespace {
@@ -8,6 +11,75 @@ namespace {
 using solver::Error;
 using solver::ErrorCode;
 using nlohmann::json;
+
+// JSON has no NaN or infinity, but harnesses send them anyway: Python's json module writes bare NaN and Infinity,
+// and a literal like 1e999 overflows. Such lines are rewritten with the non-finite values as marker strings, which
+// the field readers accept as numbers, so that validation answers non_finite instead of bad_request.
+std::string mark_non_finite(std::string_view line) {
+  std::string out;
+  out.reserve(line.size() + 16);
+  bool in_string = false;
+  for (std::size_t i = 0; i < line.size();) {
+    const char ch = line[i];
+    if (in_string) {
+      out += ch;
+      if (ch == '\\' && i + 1 < line.size()) {
+        out += line[i + 1];
+        i += 2;
+        continue;
+      }
+      in_string = ch != '"';
+      ++i;
+      continue;
+    }
+    if (ch == '"') {
+      in_string = true;
+      out += ch;
+      ++i;
+      continue;
+    }
+    const bool starts_token = ch == '-' || ch == 'N' || ch == 'I' || (ch >= '0' && ch <= '9');
+    if (!starts_token) {
+      out += ch;
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < line.size() && (std::isalnum(static_cast<unsigned char>(line[j])) || line[j] == '.' ||
+                               line[j] == '+' || line[j] == '-')) {
+      ++j;
+    }
+    const std::string token(line.substr(i, j - i));
+    if (token == "NaN" || token == "-NaN") {
+      out += "\"NaN\"";
+    } else if (token == "Infinity" || token == "-Infinity") {
+      out += "\"" + token + "\"";
+    } else {
+      const double v = std::strtod(token.c_str(), nullptr);
+      out += std::isinf(v) ? (v > 0 ? std::string("\"Infinity\"") : std::string("\"-Infinity\"")) : token;
+    }
+    i = j;
+  }
+  return out;
+}
+
+bool non_finite_marker(const json& v, double& out) {
+  if (!v.is_string()) return false;
+  const auto& s = v.get_ref<const std::string&>();
+  if (s == "NaN") out = std::numeric_limits<double>::quiet_NaN();
+  else if (s == "Infinity") out = std::numeric_limits<double>::infinity();
+  else if (s == "-Infinity") out = -std::numeric_limits<double>::infinity();
+  else return false;
+  return true;
+}
+
+bool read_number(const json& v, double& out) {
+  if (v.is_number()) {
+    out = v.get<double>();
+    return true;
+  }
+  return non_finite_marker(v, out);
+}
 
 template <std::size_t N>
 bool read_array(const json& j, const char* key, std::array<double, N>& out, Error& err) {
@@ -21,11 +93,10 @@ bool read_array(const json& j, const char* key, std::array<double, N>& out, Erro
     return false;
   }
   for (std::size_t i = 0; i < N; ++i) {
-    if (!(*it)[i].is_number()) {
+    if (!read_number((*it)[i], out[i])) {
       err = Error(ErrorCode::bad_request, "field \"%s\"[%zu] is not a number", key, i);
       return false;
     }
-    out[i] = (*it)[i].get<double>();
   }
   return true;
 }
@@ -37,6 +108,7 @@ json quat_json(const solver::Quat& q) { return json::array({q.w(), q.x(), q.y(),
 
 solver::Result<SolveRequest> parse_request(std::string_view line) {
   json j = json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) j = json::parse(mark_non_finite(line), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Error(ErrorCode::bad_request, "the line is not valid JSON");
   return request_from_json(j);
 }
@@ -54,12 +126,13 @@ solver::Result<SolveRequest> request_from_json(const json& j) {
   }
   const auto T = j.find("T_s");
   if (T == j.end()) return Error(ErrorCode::bad_request, "missing field \"T_s\"");
-  if (!T->is_number()) return Error(ErrorCode::bad_request, "field \"T_s\" is not a number");
+  double T_s = 0.0;
+  if (!read_number(*T, T_s)) return Error(ErrorCode::bad_request, "field \"T_s\" is not a number");
   r.spec.q0 = solver::from_wxyz(q0);
   r.spec.qT = solver::from_wxyz(qT);
   r.spec.w0_rad_s = {w0[0], w0[1], w0[2]};
   r.spec.wT_rad_s = {wT[0], wT[1], wT[2]};
-  r.spec.T_s = T->get<double>();
+  r.spec.T_s = T_s;
 
   if (const auto m = j.find("method"); m != j.end()) {
     if (!m->is_string()) return Error(ErrorCode::unknown_method, "field \"method\" must be a string");
@@ -74,8 +147,8 @@ solver::Result<SolveRequest> request_from_json(const json& j) {
   if (const auto s = j.find("sample_times_s"); s != j.end()) {
     if (!s->is_array()) return Error(ErrorCode::bad_request, "field \"sample_times_s\" must be an array");
     for (const auto& t : *s) {
-      if (!t.is_number()) return Error(ErrorCode::bad_request, "sample_times_s holds a non-number");
-      const double ts = t.get<double>();
+      double ts = 0.0;
+      if (!read_number(t, ts)) return Error(ErrorCode::bad_request, "sample_times_s holds a non-number");
       if (!std::isfinite(ts) || ts < 0.0 || (std::isfinite(r.spec.T_s) && ts > r.spec.T_s)) {
         return Error(ErrorCode::bad_sample_time, "sample time %g s is outside [0, T_s = %g s]", ts, r.spec.T_s);
       }

@@ -286,6 +286,17 @@ TEST(Verification, DetectsAWrongLaw) {
   EXPECT_GT(bad.attitude, 4e-7);  // sin(1e-6/2)
 }
 
+TEST(Verification, AnUnverifiedProfileIsNeverReturned) {
+  // With a tolerance below what any integration can reach, solve() must answer verification_failed, not ok.
+  const auto bc = eigenaxis_case(test::paper_q0(), Vec3::UnitX(), 1.0, 0.1, 0.1);
+  SolveOptions o{.method = Method::eigenaxis};
+  o.verify_tolerance = 1e-30;
+  const auto r = solve(to_spec(bc, 1.0), o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::verification_failed);
+  EXPECT_FALSE(is_rejection(r.error().code()));
+}
+
 TEST(Verification, RandomPrecessionsVerifyAndConserveUnitNorm) {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(-2.0, 2.0);
