@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Sanitizer builds for CI (issue 6):
+#   asan  ASan + UBSan (preset asan, build-asan/): the unit tests, then the integration tests where there are any.
+#   tsan  TSan (preset tsan, build-tsan/): the components' tests (labels in TSAN_LABELS, a ctest -L regex).
+# usage: scripts/sanitize.sh [asan|tsan|all]   (default all). 2 cores: -j 2 throughout.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-all}
+TSAN_LABELS=${TSAN_LABELS:-components|transport}
+
+run_asan() {
+  cmake --preset asan >/dev/null
+  cmake --build build-asan -j 2
+  # Leaks count: the solver promises no allocation, and the components must not leak per request.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  ctest --test-dir build-asan -L unit -j 2 --output-on-failure --timeout 900
+  ctest --test-dir build-asan -L integration -j 1 --output-on-failure --timeout 900 --no-tests=ignore
+}
+
+run_tsan() {
+  cmake --preset tsan >/dev/null
+  cmake --build build-tsan -j 2
+  # The DDS libraries are not built with TSan; their internal threads are out of scope (scripts/tsan.supp).
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp}
+  ctest --test-dir build-tsan -L "$TSAN_LABELS" -j 1 --output-on-failure --timeout 900 --no-tests=error
+}
+
+case "$mode" in
+  asan) run_asan ;;
+  tsan) run_tsan ;;
+  all) run_asan && run_tsan ;;
+  *) echo "usage: $0 [asan|tsan|all]" >&2; exit 2 ;;
+esac
