@@ -1,0 +1,74 @@
+# Transport tests. Unit tests (mappings, bounds, inproc) run in one process; the wire tests start two real
+# poinsot-transport-probe processes on localhost, over real Fast DDS / Cyclone DDS with the project's loopback-only
+# configuration. Each DDS test has its own domain id (60..99 are reserved for these tests), so ctest -j works.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(CycloneDDS REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(poinsot_transport_test_support STATIC support/samples.cpp)
+target_include_directories(poinsot_transport_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(poinsot_transport_test_support PUBLIC poinsot::transport nlohmann_json::nlohmann_json
+                      PRIVATE poinsot::warnings)
+
+add_executable(poinsot-transport-probe probe.cpp)
+target_link_libraries(poinsot-transport-probe PRIVATE poinsot_transport_test_support poinsot::warnings)
+
+add_executable(poinsot_transport_wire_check wire_check.cpp)
+target_link_libraries(poinsot_transport_wire_check PRIVATE poinsot_transport_test_support poinsot::warnings)
+
+# Mapping tests need the generated types of both vendors, which the backends keep private.
+add_executable(poinsot_transport_unit_tests test_mapping.cpp test_messages.cpp test_inproc.cpp)
+# Mapping tests include the backends' private headers and generated types; the code itself is in poinsot::transport.
+set(_backend_includes $<TARGET_PROPERTY:poinsot_transport_fastdds,INTERFACE_INCLUDE_DIRECTORIES>
+    $<TARGET_PROPERTY:poinsot_transport_cyclonedds,INTERFACE_INCLUDE_DIRECTORIES>)
+target_include_directories(poinsot_transport_unit_tests SYSTEM PRIVATE ${POINSOT_ROOT}/transport ${_backend_includes})
+target_link_libraries(poinsot_transport_unit_tests PRIVATE poinsot_transport_test_support fastrtps fastcdr
+                      CycloneDDS::ddsc GTest::gtest_main poinsot::warnings)
+gtest_discover_tests(poinsot_transport_unit_tests PROPERTIES LABELS "unit;transport" DISCOVERY_TIMEOUT 30)
+
+add_executable(poinsot_transport_fastdds_profile_test test_fastdds_profiles.cpp)
+target_include_directories(poinsot_transport_fastdds_profile_test SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:poinsot_transport_fastdds,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(poinsot_transport_fastdds_profile_test PRIVATE
+                           POINSOT_FASTDDS_PROFILES="${POINSOT_ROOT}/config/fastdds_profiles.xml")
+target_link_libraries(poinsot_transport_fastdds_profile_test PRIVATE poinsot::transport fastrtps fastcdr
+                      GTest::gtest_main poinsot::warnings)
+add_test(NAME transport.fastdds_profiles_match_table COMMAND poinsot_transport_fastdds_profile_test)
+set_tests_properties(transport.fastdds_profiles_match_table PROPERTIES LABELS "transport" TIMEOUT 60
+                     ENVIRONMENT "POINSOT_TEST_DOMAIN=99")
+
+add_dependencies(poinsot_transport_unit_tests poinsot_fastdds_types poinsot_cyclone_idl_generate)
+add_dependencies(poinsot_transport_fastdds_profile_test poinsot_fastdds_types)
+
+set(_pairs fastdds:fastdds cyclonedds:cyclonedds fastdds:cyclonedds cyclonedds:fastdds)
+set(_domain 60)
+function(poinsot_wire_test scenario pair topic count)
+  string(REPLACE ":" ";" _wr ${pair})
+  list(GET _wr 0 _w)
+  list(GET _wr 1 _r)
+  set(_name transport.${scenario}.${_w}_to_${_r}.${topic})
+  add_test(NAME ${_name}
+           COMMAND poinsot_transport_wire_check --probe $<TARGET_FILE:poinsot-transport-probe> --scenario ${scenario}
+                   --writer ${_w} --reader ${_r} --topic ${topic} --domain ${_domain} --count ${count})
+  if(_w STREQUAL _r)
+    set(_labels "transport")
+  else()
+    set(_labels "transport;interop")
+  endif()
+  set_tests_properties(${_name} PROPERTIES LABELS "${_labels}" TIMEOUT 90)
+  math(EXPR _next "${_domain} + 1")
+  set(_domain ${_next} PARENT_SCOPE)
+endfunction()
+
+foreach(pair IN LISTS _pairs)
+  foreach(topic maneuver_request maneuver_status reference_profile attitude_telemetry heartbeat)
+    poinsot_wire_test(cross ${pair} ${topic} 3)
+  endforeach()
+  poinsot_wire_test(late_joiner ${pair} reference_profile 3)
+  poinsot_wire_test(late_joiner ${pair} maneuver_status 3)
+  poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
+endforeach()
+if(_domain GREATER 99)
+  message(FATAL_ERROR "transport tests ran out of their domain ids (60..99)")
+endif()

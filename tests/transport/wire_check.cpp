@@ -1,0 +1,268 @@
+// Multi-process transport test driver: starts two real poinsot-transport-probe processes on localhost (any backend
+// on either side), then checks what crossed the wire against the expected messages, field by field, and that the
+// processes left nothing behind in /dev/shm.
+//
+//   wire_check --probe PATH --scenario cross|late_joiner|incompatible_qos --writer B --reader B --topic T
+//              --domain D [--count N]
+//
+// cross:            reader first; writer waits for the match, writes N; the reader must get all N, equal and in order.
+// late_joiner:      writer writes N (transient-local) before any reader exists; a reader started afterwards must
+//                   get all N.
+// incompatible_qos: best-effort writer, reader requesting reliable; both sides must report the incompatibility
+//                   through the events callback (and count it), naming the reliability policy.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "poinsot/transport/topics.hpp"
+#include "support/samples.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using nlohmann::json;
+
+namespace {
+
+int g_failures = 0;
+void check(bool ok, const std::string& what) {
+  if (!ok) {
+    ++g_failures;
+    std::cerr << "FAIL: " << what << '\n';
+  }
+}
+
+struct Child {
+  pid_t pid = -1;
+  fs::path out;
+  int status = -1;
+  bool done = false;
+};
+
+Child spawn(const std::vector<std::string>& args, const fs::path& out) {
+  Child c;
+  c.out = out;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::cerr << "spawn:";
+  for (const auto& a : args) std::cerr << ' ' << a;
+  std::cerr << '\n';
+  if (posix_spawn(&c.pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) c.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return c;
+}
+
+std::vector<json> lines(const Child& c) {
+  std::vector<json> v;
+  std::ifstream in(c.out);
+  std::string line;
+  while (std::getline(in, line)) {
+    auto j = json::parse(line, nullptr, false);
+    if (!j.is_discarded()) v.push_back(std::move(j));
+  }
+  return v;
+}
+
+bool has_line(const Child& c, const std::string& kind) {
+  for (const auto& j : lines(c)) {
+    if (j.value("kind", "") == kind) return true;
+  }
+  return false;
+}
+
+bool wait_line(const Child& c, const std::string& kind, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (has_line(c, kind)) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+// Waits for exit; after the timeout, SIGTERM (the probe shuts down cleanly), then SIGKILL.
+void reap(Child& c, std::chrono::milliseconds timeout) {
+  if (c.pid <= 0 || c.done) return;
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  bool termed = false;
+  for (;;) {
+    if (waitpid(c.pid, &c.status, WNOHANG) == c.pid) {
+      c.done = true;
+      return;
+    }
+    if (std::chrono::steady_clock::now() > end) {
+      if (!termed) {
+        kill(c.pid, SIGTERM);
+        termed = true;
+      } else if (std::chrono::steady_clock::now() > end + 5s) {
+        kill(c.pid, SIGKILL);
+      }
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+int exit_code(const Child& c) { return WIFEXITED(c.status) ? WEXITSTATUS(c.status) : 128 + WTERMSIG(c.status); }
+
+std::set<std::string> shm_files() {
+  std::set<std::string> s;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/dev/shm", ec)) s.insert(e.path().filename().string());
+  return s;
+}
+
+// A /dev/shm file some live process still maps or holds open (another test running in parallel).
+bool in_use(const std::string& name) {
+  const std::string path = "/dev/shm/" + name;
+  std::error_code ec;
+  for (const auto& p : fs::directory_iterator("/proc", ec)) {
+    std::ifstream maps(p.path() / "maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      if (line.find(path) != std::string::npos) return true;
+    }
+    std::error_code ec2;
+    for (const auto& fd : fs::directory_iterator(p.path() / "fd", ec2)) {
+      std::error_code ec3;
+      if (fs::read_symlink(fd.path(), ec3).string() == path) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<json> samples_of(const Child& c) {
+  std::vector<json> v;
+  for (const auto& j : lines(c)) {
+    if (j.value("kind", "") == "sample") v.push_back(j["data"]);
+  }
+  return v;
+}
+
+void check_samples(const Child& reader, poinsot::transport::TopicId topic, int count) {
+  const auto got = samples_of(reader);
+  check(static_cast<int>(got.size()) == count,
+        "received " + std::to_string(got.size()) + " samples, expected " + std::to_string(count));
+  for (int i = 0; i < count && i < static_cast<int>(got.size()); ++i) {
+    const json expected = poinsot::transport::testing::sample_json(topic, i);
+    if (got[static_cast<std::size_t>(i)] != expected) {
+      const json diff = json::diff(expected, got[static_cast<std::size_t>(i)]);
+      check(false, "sample " + std::to_string(i) + " differs: " + diff.dump().substr(0, 2000));
+    }
+  }
+}
+
+json summary_of(const Child& c) {
+  for (const auto& j : lines(c)) {
+    if (j.value("kind", "") == "summary") return j;
+  }
+  return {};
+}
+
+bool saw_event(const Child& c, const std::string& kind, const std::string& detail) {
+  for (const auto& j : lines(c)) {
+    if (j.value("kind", "") == "event" && j.value("event", "") == kind && j.value("detail", "") == detail) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string probe, scenario, writer, reader, topic_name, domain;
+  int count = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--probe") probe = v;
+    else if (k == "--scenario") scenario = v;
+    else if (k == "--writer") writer = v;
+    else if (k == "--reader") reader = v;
+    else if (k == "--topic") topic_name = v;
+    else if (k == "--domain") domain = v;
+    else if (k == "--count") count = std::stoi(v);
+  }
+  const auto topic = poinsot::transport::topic_from_string(topic_name);
+  if (probe.empty() || !topic || domain.empty()) {
+    std::cerr << "usage: wire_check --probe P --scenario S --writer B --reader B --topic T --domain D [--count N]\n";
+    return 64;
+  }
+
+  const auto shm_before = shm_files();
+  const fs::path dir = fs::temp_directory_path() / ("poinsot-wire-" + domain + "-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::string> common{"--domain", domain, "--topic", topic_name, "--timeout-ms", "20000"};
+  auto args = [&](const std::string& backend, std::vector<std::string> extra) {
+    std::vector<std::string> a{probe, "--backend", backend};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  Child w, r;
+  if (scenario == "cross") {
+    r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
+    check(wait_line(r, "ready", 10s), "reader ready");
+    w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "1",
+                            "--linger-until-unmatched"}),
+              dir / "writer.jsonl");
+  } else if (scenario == "late_joiner") {
+    w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "0",
+                            "--linger-until-unmatched"}),
+              dir / "writer.jsonl");
+    check(wait_line(w, "written", 10s), "writer wrote before any reader existed");
+    std::this_thread::sleep_for(200ms);
+    r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
+  } else if (scenario == "incompatible_qos") {
+    w = spawn(args(writer, {"--mode", "publish", "--count", "0", "--until-event", "offered_incompatible_qos"}),
+              dir / "writer.jsonl");
+    r = spawn(args(reader, {"--mode", "receive", "--count", "0", "--reliability", "reliable", "--until-event",
+                            "requested_incompatible_qos"}),
+              dir / "reader.jsonl");
+  } else {
+    std::cerr << "unknown scenario " << scenario << '\n';
+    return 64;
+  }
+  check(w.pid > 0 && r.pid > 0, "spawned both probes");
+  reap(r, 25s);
+  reap(w, 25s);
+  const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  check(exit_code(r) == 0, "reader exit code " + std::to_string(exit_code(r)));
+  check(exit_code(w) == 0, "writer exit code " + std::to_string(exit_code(w)));
+
+  if (scenario == "incompatible_qos") {
+    check(saw_event(r, "requested_incompatible_qos", "reliability"), "reader reported requested_incompatible_qos");
+    check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
+    check(summary_of(r)["events"].value("requested_incompatible_qos", 0) >= 1, "reader counted the event");
+    check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
+    check(samples_of(r).empty(), "no sample crossed an incompatible match");
+  } else {
+    check_samples(r, *topic, count);
+  }
+
+  // Files our probes created must be gone; new files a live process still uses belong to a parallel test.
+  for (const auto& f : shm_files()) {
+    if (shm_before.count(f) == 0 && !in_use(f)) check(false, "left in /dev/shm: " + f);
+  }
+  std::cerr << "scenario " << scenario << " " << writer << " -> " << reader << " " << topic_name << ": "
+            << (g_failures == 0 ? "PASS" : "FAIL") << " in " << elapsed_s << " s (outputs in " << dir << ")\n";
+  if (g_failures == 0) fs::remove_all(dir);
+  return g_failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,211 @@
+#include "mapping.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+namespace poinsot::transport::cyclonedds {
+namespace {
+
+template <std::size_t N>
+void put(const std::string& s, char (&out)[N]) {
+  const std::size_t n = std::min(s.size(), N - 1);  // validate() guarantees s.size() <= N - 1
+  std::memcpy(out, s.data(), n);
+  out[n] = '\0';
+}
+
+template <std::size_t N>
+std::string get(const char (&in)[N]) {
+  return {in, strnlen(in, N)};
+}
+
+template <std::size_t N>
+void put(const std::array<double, N>& a, double (&out)[N]) {
+  std::copy(a.begin(), a.end(), out);
+}
+
+template <std::size_t N>
+std::array<double, N> get(const double (&in)[N]) {
+  std::array<double, N> a{};
+  std::copy(in, in + N, a.begin());
+  return a;
+}
+
+}  // namespace
+
+void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out) {
+  out.schema_version = in.schema_version;
+  put(in.spacecraft_id, out.spacecraft_id);
+  put(in.request_id, out.request_id);
+  put(in.requester, out.requester);
+  put(in.q0, out.q0);
+  put(in.w0_rad_s, out.w0_rad_s);
+  put(in.qT, out.qT);
+  put(in.wT_rad_s, out.wT_rad_s);
+  out.T_s = in.T_s;
+  put(in.method, out.method);
+  out.epoch_s = in.epoch_s;
+  out.sample_period_s = in.sample_period_s;
+}
+
+Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out) {
+  out.schema_version = in.schema_version;
+  out.spacecraft_id = get(in.spacecraft_id);
+  out.request_id = get(in.request_id);
+  out.requester = get(in.requester);
+  out.q0 = get(in.q0);
+  out.w0_rad_s = get(in.w0_rad_s);
+  out.qT = get(in.qT);
+  out.wT_rad_s = get(in.wT_rad_s);
+  out.T_s = in.T_s;
+  out.method = get(in.method);
+  out.epoch_s = in.epoch_s;
+  out.sample_period_s = in.sample_period_s;
+  return validate(out);
+}
+
+void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out) {
+  out.schema_version = in.schema_version;
+  put(in.spacecraft_id, out.spacecraft_id);
+  put(in.request_id, out.request_id);
+  switch (in.code) {
+    case StatusCode::ok: out.code = poinsot_STATUS_OK; break;
+    case StatusCode::rejected: out.code = poinsot_STATUS_REJECTED; break;
+    case StatusCode::failed: out.code = poinsot_STATUS_FAILED; break;
+  }
+  put(in.error_code, out.error_code);
+  put(in.error_message, out.error_message);
+  out.solve_time_us = in.solve_time_us;
+}
+
+Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out) {
+  out.schema_version = in.schema_version;
+  out.spacecraft_id = get(in.spacecraft_id);
+  out.request_id = get(in.request_id);
+  switch (in.code) {
+    case poinsot_STATUS_OK: out.code = StatusCode::ok; break;
+    case poinsot_STATUS_REJECTED: out.code = StatusCode::rejected; break;
+    case poinsot_STATUS_FAILED: out.code = StatusCode::failed; break;
+    default:
+      return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(static_cast<unsigned>(in.code)));
+  }
+  out.error_code = get(in.error_code);
+  out.error_message = get(in.error_message);
+  out.solve_time_us = in.solve_time_us;
+  return validate(out);
+}
+
+void to_wire(const ReferenceProfile& in, poinsot_ReferenceProfile& out, std::vector<poinsot_ProfileSample>& storage) {
+  out.schema_version = in.schema_version;
+  put(in.spacecraft_id, out.spacecraft_id);
+  put(in.request_id, out.request_id);
+  put(in.method, out.method);
+  out.epoch_s = in.epoch_s;
+  out.T_s = in.T_s;
+  out.J_rad2_s3 = in.J_rad2_s3;
+  out.J_nd = in.J_nd;
+  out.peak_eps_rad_s2 = in.peak_eps_rad_s2;
+  out.peak_w_rad_s = in.peak_w_rad_s;
+  out.bc_residual = in.bc_residual;
+  out.law_kind = in.law_kind;
+  put(in.law_parameters, out.law_parameters);
+  out.law_parameter_count = in.law_parameter_count;
+  storage.resize(in.samples.size());
+  for (std::size_t i = 0; i < in.samples.size(); ++i) {
+    storage[i].t_s = in.samples[i].t_s;
+    put(in.samples[i].q, storage[i].q);
+    put(in.samples[i].w_rad_s, storage[i].w_rad_s);
+    put(in.samples[i].eps_rad_s2, storage[i].eps_rad_s2);
+  }
+  out.samples._length = static_cast<std::uint32_t>(storage.size());
+  out.samples._maximum = static_cast<std::uint32_t>(storage.size());
+  out.samples._buffer = storage.empty() ? nullptr : storage.data();
+  out.samples._release = false;
+}
+
+Status from_wire(const poinsot_ReferenceProfile& in, ReferenceProfile& out) {
+  out.schema_version = in.schema_version;
+  out.spacecraft_id = get(in.spacecraft_id);
+  out.request_id = get(in.request_id);
+  out.method = get(in.method);
+  out.epoch_s = in.epoch_s;
+  out.T_s = in.T_s;
+  out.J_rad2_s3 = in.J_rad2_s3;
+  out.J_nd = in.J_nd;
+  out.peak_eps_rad_s2 = in.peak_eps_rad_s2;
+  out.peak_w_rad_s = in.peak_w_rad_s;
+  out.bc_residual = in.bc_residual;
+  out.law_kind = in.law_kind;
+  out.law_parameters = get(in.law_parameters);
+  out.law_parameter_count = in.law_parameter_count;
+  out.samples.resize(in.samples._length);
+  for (std::size_t i = 0; i < in.samples._length; ++i) {
+    const poinsot_ProfileSample& s = in.samples._buffer[i];
+    out.samples[i] = {s.t_s, get(s.q), get(s.w_rad_s), get(s.eps_rad_s2)};
+  }
+  return validate(out);
+}
+
+void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out) {
+  out.schema_version = in.schema_version;
+  put(in.spacecraft_id, out.spacecraft_id);
+  put(in.request_id, out.request_id);
+  out.t_s = in.t_s;
+  put(in.q, out.q);
+  put(in.w_rad_s, out.w_rad_s);
+  put(in.eps_cmd_rad_s2, out.eps_cmd_rad_s2);
+  put(in.q_ref, out.q_ref);
+  put(in.w_ref_rad_s, out.w_ref_rad_s);
+  out.attitude_error_rad = in.attitude_error_rad;
+}
+
+Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out) {
+  out.schema_version = in.schema_version;
+  out.spacecraft_id = get(in.spacecraft_id);
+  out.request_id = get(in.request_id);
+  out.t_s = in.t_s;
+  out.q = get(in.q);
+  out.w_rad_s = get(in.w_rad_s);
+  out.eps_cmd_rad_s2 = get(in.eps_cmd_rad_s2);
+  out.q_ref = get(in.q_ref);
+  out.w_ref_rad_s = get(in.w_ref_rad_s);
+  out.attitude_error_rad = in.attitude_error_rad;
+  return validate(out);
+}
+
+void to_wire(const Heartbeat& in, poinsot_Heartbeat& out) {
+  out.schema_version = in.schema_version;
+  put(in.component_name, out.component_name);
+  put(in.instance_name, out.instance_name);
+  put(in.lifecycle_state, out.lifecycle_state);
+  out.uptime_s = in.uptime_s;
+  out.received = in.received;
+  out.answered = in.answered;
+  out.rejected = in.rejected;
+  out.failed = in.failed;
+  out.incompatible_qos = in.incompatible_qos;
+  out.deadline_missed = in.deadline_missed;
+  out.liveliness_changed = in.liveliness_changed;
+  put(in.transport, out.transport);
+  out.security_enabled = in.security_enabled;
+}
+
+Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out) {
+  out.schema_version = in.schema_version;
+  out.component_name = get(in.component_name);
+  out.instance_name = get(in.instance_name);
+  out.lifecycle_state = get(in.lifecycle_state);
+  out.uptime_s = in.uptime_s;
+  out.received = in.received;
+  out.answered = in.answered;
+  out.rejected = in.rejected;
+  out.failed = in.failed;
+  out.incompatible_qos = in.incompatible_qos;
+  out.deadline_missed = in.deadline_missed;
+  out.liveliness_changed = in.liveliness_changed;
+  out.transport = get(in.transport);
+  out.security_enabled = in.security_enabled;
+  return validate(out);
+}
+
+}  // namespace poinsot::transport::cyclonedds

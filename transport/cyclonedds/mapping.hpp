@@ -1,0 +1,29 @@
+// Domain message <-> Cyclone DDS C type (idlc from idl/poinsot.idl), written once, used by the backend and
+// unit-tested in both directions.
+//
+// Bounded strings are fixed char arrays in Cyclone's C mapping: to_wire() requires a validated message (it copies
+// at most the bound and always terminates). from_wire() rejects unknown enum values and schema versions with
+// invalid_value. Both allocate (strings, vectors); thread-safe on distinct objects.
+#pragma once
+
+#include <vector>
+
+#include "cyclonedds_types/poinsot.h"  // generated into the build tree by idlc
+#include "poinsot/transport/messages.hpp"
+
+namespace poinsot::transport::cyclonedds {
+
+void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out);
+void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out);
+/// out.samples points into `storage` (not owned: _release = false); keep storage alive while `out` is used.
+void to_wire(const ReferenceProfile& in, poinsot_ReferenceProfile& out, std::vector<poinsot_ProfileSample>& storage);
+void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out);
+void to_wire(const Heartbeat& in, poinsot_Heartbeat& out);
+
+[[nodiscard]] Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out);
+[[nodiscard]] Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out);
+[[nodiscard]] Status from_wire(const poinsot_ReferenceProfile& in, ReferenceProfile& out);
+[[nodiscard]] Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out);
+[[nodiscard]] Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out);
+
+}  // namespace poinsot::transport::cyclonedds

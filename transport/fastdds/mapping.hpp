@@ -1,0 +1,26 @@
+// Domain message <-> Fast DDS generated type (fastddsgen from idl/poinsot.idl), written once, used by the backend
+// and unit-tested in both directions.
+//
+// to_wire() assumes the message passed validate(): fixed_string would silently truncate an over-long string.
+// from_wire() checks what the wire can carry but the domain cannot (unknown enum values, schema_version) and
+// returns invalid_value for such a sample. Both allocate (strings, sample vector); thread-safe on distinct objects.
+#pragma once
+
+#include "poinsot/transport/messages.hpp"
+#include "fastdds_types/poinsot.h"  // generated into the build tree
+
+namespace poinsot::transport::fastdds {
+
+void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out);
+void to_wire(const ManeuverStatus& in, ::poinsot::ManeuverStatus& out);
+void to_wire(const ReferenceProfile& in, ::poinsot::ReferenceProfile& out);
+void to_wire(const AttitudeTelemetry& in, ::poinsot::AttitudeTelemetry& out);
+void to_wire(const Heartbeat& in, ::poinsot::Heartbeat& out);
+
+[[nodiscard]] Status from_wire(const ::poinsot::ManeuverRequest& in, ManeuverRequest& out);
+[[nodiscard]] Status from_wire(const ::poinsot::ManeuverStatus& in, ManeuverStatus& out);
+[[nodiscard]] Status from_wire(const ::poinsot::ReferenceProfile& in, ReferenceProfile& out);
+[[nodiscard]] Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out);
+[[nodiscard]] Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out);
+
+}  // namespace poinsot::transport::fastdds

@@ -1,0 +1,140 @@
+// The domain messages components publish and receive: plain C++ mirrors of idl/poinsot.idl.
+//
+// No vendor type appears here. Every backend maps these to and from its generated types in one place
+// (transport/<backend>/mapping.*). The bounds are the IDL's; validate() enforces them before every write because
+// Fast DDS does not, and Cyclone silently drops an over-long sample on the reader side.
+//
+// Conventions: quaternions are scalar-first {q0, q1, q2, q3}, body relative to inertial, unit norm; units are in
+// the field names; times are seconds on the agreed mission clock.
+//
+// Contract: value types; validate() does not allocate unless it fails (the Error message allocates) and is
+// thread-safe on distinct or const objects.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "poinsot/transport/error.hpp"
+
+namespace poinsot::transport {
+
+/// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
+inline constexpr std::uint16_t kSchemaVersion = 1;
+
+// Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
+inline constexpr std::size_t kMaxIdLength = 64;              ///< spacecraft_id, request_id, requester, component, instance
+inline constexpr std::size_t kMaxMethodLength = 32;          ///< method names
+inline constexpr std::size_t kMaxErrorCodeLength = 32;       ///< ManeuverStatus::error_code
+inline constexpr std::size_t kMaxErrorMessageLength = 192;   ///< ManeuverStatus::error_message
+inline constexpr std::size_t kMaxShortNameLength = 16;       ///< Heartbeat::lifecycle_state, Heartbeat::transport
+inline constexpr std::size_t kMaxLawParameters = 16;         ///< ReferenceProfile::law_parameters
+inline constexpr std::size_t kMaxProfileSamples = 1024;      ///< ReferenceProfile::samples
+
+using Quaternion = std::array<double, 4>;  ///< scalar-first
+using Vector3 = std::array<double, 3>;
+
+enum class StatusCode : std::uint8_t { ok = 0, rejected = 1, failed = 2 };
+
+/// ReferenceProfile::law_kind values (poinsot::solver::LawKind).
+inline constexpr std::uint8_t kLawConical = 0;
+inline constexpr std::uint8_t kLawExtremal = 1;
+
+struct ManeuverRequest {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string spacecraft_id;  ///< key
+  std::string request_id;     ///< key
+  std::string requester;
+  Quaternion q0{1.0, 0.0, 0.0, 0.0};
+  Vector3 w0_rad_s{};
+  Quaternion qT{1.0, 0.0, 0.0, 0.0};
+  Vector3 wT_rad_s{};
+  double T_s = 0.0;
+  std::string method = "auto";
+  double epoch_s = 0.0;          ///< start time of the manoeuvre on the mission clock
+  double sample_period_s = 0.0;  ///< 0 = no sampled copy in the profile
+  bool operator==(const ManeuverRequest&) const = default;
+};
+
+struct ManeuverStatus {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string spacecraft_id;  ///< key
+  std::string request_id;     ///< key
+  StatusCode code = StatusCode::ok;
+  std::string error_code;     ///< solver error name; empty when ok
+  std::string error_message;  ///< empty when ok
+  double solve_time_us = 0.0;
+  bool operator==(const ManeuverStatus&) const = default;
+};
+
+struct ProfileSample {
+  double t_s = 0.0;  ///< since the profile's epoch_s
+  Quaternion q{1.0, 0.0, 0.0, 0.0};
+  Vector3 w_rad_s{};
+  Vector3 eps_rad_s2{};
+  bool operator==(const ProfileSample&) const = default;
+};
+
+struct ReferenceProfile {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string spacecraft_id;  ///< key: one current profile per spacecraft
+  std::string request_id;
+  std::string method;
+  double epoch_s = 0.0;
+  double T_s = 0.0;
+  double J_rad2_s3 = 0.0;
+  double J_nd = 0.0;  ///< J·T³
+  double peak_eps_rad_s2 = 0.0;
+  double peak_w_rad_s = 0.0;
+  double bc_residual = 0.0;
+  std::uint8_t law_kind = kLawConical;
+  std::array<double, kMaxLawParameters> law_parameters{};
+  std::uint8_t law_parameter_count = 0;  ///< <= kMaxLawParameters
+  std::vector<ProfileSample> samples;    ///< <= kMaxProfileSamples; convenience copy, not a source of truth
+  bool operator==(const ReferenceProfile&) const = default;
+};
+
+struct AttitudeTelemetry {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string spacecraft_id;  ///< key
+  std::string request_id;     ///< the profile being flown; empty when idle
+  double t_s = 0.0;
+  Quaternion q{1.0, 0.0, 0.0, 0.0};
+  Vector3 w_rad_s{};
+  Vector3 eps_cmd_rad_s2{};
+  Quaternion q_ref{1.0, 0.0, 0.0, 0.0};
+  Vector3 w_ref_rad_s{};
+  double attitude_error_rad = 0.0;
+  bool operator==(const AttitudeTelemetry&) const = default;
+};
+
+struct Heartbeat {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string component_name;  ///< key
+  std::string instance_name;   ///< key
+  std::string lifecycle_state;
+  double uptime_s = 0.0;
+  std::uint64_t received = 0;
+  std::uint64_t answered = 0;
+  std::uint64_t rejected = 0;
+  std::uint64_t failed = 0;
+  std::uint64_t incompatible_qos = 0;
+  std::uint64_t deadline_missed = 0;
+  std::uint64_t liveliness_changed = 0;
+  std::string transport;
+  bool security_enabled = false;
+  bool operator==(const Heartbeat&) const = default;
+};
+
+/// Checks every bound and enumerated value; an over-long field is an error (bound_exceeded), never truncated.
+[[nodiscard]] Status validate(const ManeuverRequest& m);
+[[nodiscard]] Status validate(const ManeuverStatus& m);
+[[nodiscard]] Status validate(const ReferenceProfile& m);
+[[nodiscard]] Status validate(const AttitudeTelemetry& m);
+[[nodiscard]] Status validate(const Heartbeat& m);
+
+[[nodiscard]] std::string_view to_string(StatusCode code) noexcept;
+
+}  // namespace poinsot::transport

@@ -1,0 +1,229 @@
+// The transport interface components use, in the spirit of ROS 2's rmw: a Participant from a factory, typed
+// writers and readers of the plain messages in messages.hpp, topics and QoS from the table in topics.hpp, and a
+// hook for the middleware's status events. Backends: Fast DDS 2.9, Cyclone DDS 0.10 (both built into every binary,
+// chosen at run time) and inproc (one process, unit tests only).
+//
+// Configuration: unless ParticipantOptions::config_file is set, a DDS backend uses the user's own vendor variable
+// (FASTRTPS_DEFAULT_PROFILES_FILE / CYCLONEDDS_URI) when set, else the project's loopback-only files in config/
+// (found through POINSOT_CONFIG_DIR, else the source tree's config/). The configuration is applied before the
+// participant is created.
+//
+// Threading: reader callbacks and event callbacks run on a middleware thread (inproc: on the writer's thread, inside
+// write()). They must be quick and must not destroy the Reader/Participant that called them. A Writer, Reader or
+// Participant is not thread-safe for concurrent non-const calls unless stated; write() is thread-safe.
+//
+// Lifetime: writers and readers keep their participant's middleware state alive, so destruction order is free;
+// everything is deleted in destructors. After a Reader is destroyed its callback is never called again.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <thread>
+
+#include "poinsot/transport/error.hpp"
+#include "poinsot/transport/messages.hpp"
+#include "poinsot/transport/topics.hpp"
+
+namespace poinsot::transport {
+
+enum class Backend : std::uint8_t { fastdds, cyclonedds, inproc };
+
+[[nodiscard]] std::string_view to_string(Backend b) noexcept;  ///< "fastdds", "cyclonedds", "inproc"
+/// Accepts "fastdds", "cyclonedds" and "inproc" (also "fast", "cyclone"); invalid_argument otherwise.
+[[nodiscard]] Result<Backend> backend_from_string(std::string_view name);
+/// The backend named by the environment variable POINSOT_TRANSPORT, or `fallback` when it is unset.
+/// A set but unrecognised value is an error, not a silent fallback. Reads the environment: not thread-safe with setenv.
+[[nodiscard]] Result<Backend> backend_from_env(Backend fallback = Backend::fastdds);
+
+// ---- Events --------------------------------------------------------------------------------------------------------
+
+enum class EventKind : std::uint8_t {
+  publication_matched,         ///< a writer's matched reader count changed
+  subscription_matched,        ///< a reader's matched writer count changed
+  offered_incompatible_qos,    ///< a writer found a reader whose requested QoS it cannot offer
+  requested_incompatible_qos,  ///< a reader found a writer that cannot offer its requested QoS
+  offered_deadline_missed,     ///< a writer did not write an instance within its deadline
+  requested_deadline_missed,   ///< a reader did not receive an instance within its deadline
+  liveliness_lost,             ///< a writer failed to assert its liveliness
+  liveliness_changed,          ///< a reader saw a writer become alive or not alive
+  sample_lost,                 ///< the middleware reports a lost sample
+  sample_rejected,             ///< the middleware rejected a sample (resource limits)
+  invalid_sample,              ///< a received sample failed the mapping checks (schema_version, enum, bounds)
+  callback_failed,             ///< a user callback threw; the exception was caught at the middleware boundary
+};
+inline constexpr std::size_t kEventKindCount = 12;
+[[nodiscard]] std::string_view to_string(EventKind k) noexcept;
+
+struct Event {
+  EventKind kind;
+  TopicId topic;
+  std::int32_t total_count = 0;   ///< the middleware's cumulative count for this status, when it has one
+  std::int32_t count_change = 0;  ///< change since the previous event of this kind on this endpoint
+  std::string detail;             ///< e.g. the QoS policy at fault ("reliability", "deadline", ...)
+};
+using EventCallback = std::function<void(const Event&)>;
+
+/// Cumulative event counts of one participant (all its endpoints), readable from any thread (for heartbeats).
+class EventCounters {
+ public:
+  [[nodiscard]] std::uint64_t count(EventKind k) const noexcept {
+    return counts_[static_cast<std::size_t>(k)].load(std::memory_order_relaxed);
+  }
+  [[nodiscard]] std::uint64_t incompatible_qos() const noexcept {
+    return count(EventKind::offered_incompatible_qos) + count(EventKind::requested_incompatible_qos);
+  }
+  [[nodiscard]] std::uint64_t deadline_missed() const noexcept {
+    return count(EventKind::offered_deadline_missed) + count(EventKind::requested_deadline_missed);
+  }
+  void add(EventKind k, std::uint64_t n = 1) noexcept {
+    counts_[static_cast<std::size_t>(k)].fetch_add(n, std::memory_order_relaxed);
+  }
+
+ private:
+  std::array<std::atomic<std::uint64_t>, kEventKindCount> counts_{};
+};
+
+// ---- Backend interface (implemented in transport/<backend>/; components never see these) ----------------------
+
+namespace detail {
+class EndpointImpl {
+ public:
+  virtual ~EndpointImpl() = default;
+  [[nodiscard]] virtual int matched_count() const = 0;
+};
+class WriterImpl : public EndpointImpl {
+ public:
+  /// `msg` points to the domain message type of the writer's topic, already validated.
+  [[nodiscard]] virtual Status write(const void* msg) = 0;
+};
+class ReaderImpl : public EndpointImpl {};
+/// Receives a pointer to the domain message type of the reader's topic.
+using ErasedCallback = std::function<void(const void*)>;
+
+struct EndpointOptions {
+  std::optional<QosSpec> qos;  ///< overrides the table (and the XML profile); for tests and special deployments
+};
+
+class ParticipantImpl {
+ public:
+  virtual ~ParticipantImpl() = default;
+  [[nodiscard]] virtual Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic,
+                                                                          const EndpointOptions& options) = 0;
+  [[nodiscard]] virtual Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic,
+                                                                          const EndpointOptions& options,
+                                                                          ErasedCallback on_data) = 0;
+};
+
+/// Polls `matched` every 5 ms until it reaches n or the timeout expires.
+[[nodiscard]] bool wait_until_matched(const EndpointImpl& e, int n, std::chrono::milliseconds timeout);
+}  // namespace detail
+
+using EndpointOptions = detail::EndpointOptions;
+
+// ---- Writer / Reader ---------------------------------------------------------------------------------------------
+
+template <class T>
+class Writer {
+ public:
+  explicit Writer(std::unique_ptr<detail::WriterImpl> impl) : impl_(std::move(impl)) {}
+
+  /// Validates the bounds (bound_exceeded / invalid_value: nothing is sent), then writes.
+  /// Allocates (mapping); blocks at most the reliable writer's max blocking time; thread-safe.
+  [[nodiscard]] Status write(const T& msg) {
+    if (Status s = validate(msg); !s) return s;
+    return impl_->write(&msg);
+  }
+  /// Readers currently matched. Non-blocking, thread-safe.
+  [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
+  /// Blocks (polling) until at least n readers matched; false on timeout.
+  [[nodiscard]] bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
+    return detail::wait_until_matched(*impl_, n, timeout);
+  }
+
+ private:
+  std::unique_ptr<detail::WriterImpl> impl_;
+};
+
+template <class T>
+class Reader {
+ public:
+  explicit Reader(std::unique_ptr<detail::ReaderImpl> impl) : impl_(std::move(impl)) {}
+  /// Writers currently matched. Non-blocking, thread-safe.
+  [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
+  /// Blocks (polling) until at least n writers matched; false on timeout.
+  [[nodiscard]] bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
+    return detail::wait_until_matched(*impl_, n, timeout);
+  }
+
+ private:
+  std::unique_ptr<detail::ReaderImpl> impl_;
+};
+
+// ---- Participant -------------------------------------------------------------------------------------------------
+
+struct ParticipantOptions {
+  int domain_id = 0;                 ///< 0..232 (RTPS port mapping); each test uses its own
+  std::string name = "poinsot";      ///< participant name seen by DDS tools
+  std::string config_file;           ///< vendor XML; empty = user's vendor env variable, else the project's config/
+  EventCallback on_event;            ///< optional; events are counted whether or not it is set
+};
+
+class Participant {
+ public:
+  Participant(Backend backend, std::shared_ptr<EventCounters> counters, std::unique_ptr<detail::ParticipantImpl> impl);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  [[nodiscard]] Backend backend() const noexcept { return backend_; }
+  [[nodiscard]] const EventCounters& events() const noexcept { return *counters_; }
+
+  /// Creates a writer on `topic` (QoS from the table / XML profile, or options.qos). wrong_topic if T does not
+  /// travel on `topic`. Allocates; blocks briefly on middleware locks; not thread-safe.
+  template <class T>
+  [[nodiscard]] Result<Writer<T>> create_writer(TopicId topic = topic_of_v<T>, const EndpointOptions& options = {}) {
+    if (topic != topic_of_v<T>) return wrong_topic(topic);
+    auto impl = impl_->create_writer(topic_spec(topic), options);
+    if (!impl) return impl.error();
+    return Writer<T>(std::move(impl).value());
+  }
+
+  /// Creates a reader on `topic`; on_data is called once per valid received sample (see Threading above).
+  template <class T>
+  [[nodiscard]] Result<Reader<T>> create_reader(TopicId topic, std::function<void(const T&)> on_data,
+                                                const EndpointOptions& options = {}) {
+    if (topic != topic_of_v<T>) return wrong_topic(topic);
+    auto erased = [cb = std::move(on_data)](const void* p) { cb(*static_cast<const T*>(p)); };
+    auto impl = impl_->create_reader(topic_spec(topic), options, std::move(erased));
+    if (!impl) return impl.error();
+    return Reader<T>(std::move(impl).value());
+  }
+  template <class T>
+  [[nodiscard]] Result<Reader<T>> create_reader(std::function<void(const T&)> on_data) {
+    return create_reader<T>(topic_of_v<T>, std::move(on_data));
+  }
+
+ private:
+  [[nodiscard]] static Error wrong_topic(TopicId topic);
+
+  Backend backend_;
+  std::shared_ptr<EventCounters> counters_;
+  std::unique_ptr<detail::ParticipantImpl> impl_;
+};
+
+/// Creates a participant on the chosen backend with the configuration applied first (see the top of this file).
+/// Errors: backend_unavailable, invalid_argument (domain id), config_error, entity_creation_failed.
+/// Allocates; blocks during middleware start-up (tens of ms); thread-safe.
+[[nodiscard]] Result<std::unique_ptr<Participant>> make_participant(Backend backend, const ParticipantOptions& options);
+
+/// The project's default configuration file for a DDS backend (config/fastdds_profiles.xml or config/cyclonedds.xml).
+[[nodiscard]] std::string default_config_file(Backend backend);
+
+}  // namespace poinsot::transport

@@ -1,0 +1,225 @@
+// In-process backend, for unit tests only: one process-wide bus per (domain, topic). Delivery is synchronous, on the
+// writer's thread inside write(). It implements reliability/durability matching, transient-local keep-last per
+// instance, and the incompatible-QoS events, but no deadline or liveliness timers.
+#include <deque>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../src/backend.hpp"
+
+namespace poinsot::transport::detail {
+namespace {
+
+// What the bus needs to know about a message type it only sees as void*.
+struct TypeOps {
+  std::string (*key)(const void*);
+  std::shared_ptr<const void> (*clone)(const void*);
+};
+
+template <class T>
+std::shared_ptr<const void> clone_as(const void* p) {
+  return std::make_shared<const T>(*static_cast<const T*>(p));
+}
+
+TypeOps ops_for(TopicId id) {
+  switch (id) {
+    case TopicId::maneuver_request:
+      return {[](const void* p) {
+                const auto& m = *static_cast<const ManeuverRequest*>(p);
+                return m.spacecraft_id + '\n' + m.request_id;
+              },
+              &clone_as<ManeuverRequest>};
+    case TopicId::maneuver_status:
+      return {[](const void* p) {
+                const auto& m = *static_cast<const ManeuverStatus*>(p);
+                return m.spacecraft_id + '\n' + m.request_id;
+              },
+              &clone_as<ManeuverStatus>};
+    case TopicId::reference_profile:
+      return {[](const void* p) { return static_cast<const ReferenceProfile*>(p)->spacecraft_id; },
+              &clone_as<ReferenceProfile>};
+    case TopicId::attitude_telemetry:
+      return {[](const void* p) { return static_cast<const AttitudeTelemetry*>(p)->spacecraft_id; },
+              &clone_as<AttitudeTelemetry>};
+    case TopicId::heartbeat:
+      return {[](const void* p) {
+                const auto& m = *static_cast<const Heartbeat*>(p);
+                return m.component_name + '\n' + m.instance_name;
+              },
+              &clone_as<Heartbeat>};
+  }
+  return {nullptr, nullptr};
+}
+
+// Returns the first policy that makes `offered` unable to serve `requested`, or "" when compatible (DDS RxO rules).
+std::string incompatible_policy(const QosSpec& offered, const QosSpec& requested) {
+  if (offered.reliability < requested.reliability) return "reliability";
+  if (offered.durability < requested.durability) return "durability";
+  const auto inf = std::chrono::milliseconds::max();
+  if (offered.deadline.value_or(inf) > requested.deadline.value_or(inf)) return "deadline";
+  if (offered.liveliness_lease.value_or(inf) > requested.liveliness_lease.value_or(inf)) return "liveliness";
+  return {};
+}
+
+struct ReaderState {
+  TopicId topic;
+  QosSpec qos;
+  ErasedCallback callback;
+  std::shared_ptr<EventSink> sink;
+  std::mutex mutex;  // held while the callback runs, so destruction waits for it
+  bool alive = true;
+
+  void deliver(const void* msg) {
+    std::lock_guard lock(mutex);
+    if (alive) invoke_user_callback(callback, msg, *sink, topic);
+  }
+};
+
+struct WriterState {
+  QosSpec qos;
+  std::shared_ptr<EventSink> sink;
+  std::map<std::string, std::deque<std::shared_ptr<const void>>> history;  // transient-local only
+};
+
+struct TopicBus {
+  std::mutex mutex;
+  std::vector<std::shared_ptr<ReaderState>> readers;
+  std::vector<std::shared_ptr<WriterState>> writers;
+};
+
+class Bus {
+ public:
+  static std::shared_ptr<TopicBus> topic(int domain, std::string_view name) {
+    static std::mutex m;
+    static std::map<std::pair<int, std::string>, std::shared_ptr<TopicBus>> buses;
+    std::lock_guard lock(m);
+    auto& b = buses[{domain, std::string(name)}];
+    if (!b) b = std::make_shared<TopicBus>();
+    return b;
+  }
+};
+
+void report_incompatible(const WriterState& w, const ReaderState& r, TopicId topic, const std::string& policy) {
+  w.sink->emit({EventKind::offered_incompatible_qos, topic, 0, 1, policy});
+  r.sink->emit({EventKind::requested_incompatible_qos, topic, 0, 1, policy});
+}
+
+class InprocWriter final : public WriterImpl {
+ public:
+  InprocWriter(const TopicSpec& spec, std::shared_ptr<TopicBus> bus, std::shared_ptr<WriterState> state)
+      : spec_(spec), ops_(ops_for(spec.id)), bus_(std::move(bus)), state_(std::move(state)) {}
+  ~InprocWriter() override {
+    std::lock_guard lock(bus_->mutex);
+    std::erase(bus_->writers, state_);
+  }
+  Status write(const void* msg) override {
+    std::vector<std::shared_ptr<ReaderState>> targets;
+    {
+      std::lock_guard lock(bus_->mutex);
+      if (state_->qos.durability == Durability::transient_local) {
+        auto& h = state_->history[ops_.key(msg)];
+        h.push_back(ops_.clone(msg));
+        while (static_cast<std::int32_t>(h.size()) > state_->qos.history_depth) h.pop_front();
+      }
+      for (const auto& r : bus_->readers) {
+        if (incompatible_policy(state_->qos, r->qos).empty()) targets.push_back(r);
+      }
+    }
+    for (const auto& r : targets) r->deliver(msg);
+    return {};
+  }
+  int matched_count() const override {
+    std::lock_guard lock(bus_->mutex);
+    int n = 0;
+    for (const auto& r : bus_->readers) n += incompatible_policy(state_->qos, r->qos).empty() ? 1 : 0;
+    return n;
+  }
+
+ private:
+  const TopicSpec& spec_;
+  TypeOps ops_;
+  std::shared_ptr<TopicBus> bus_;
+  std::shared_ptr<WriterState> state_;
+};
+
+class InprocReader final : public ReaderImpl {
+ public:
+  InprocReader(std::shared_ptr<TopicBus> bus, std::shared_ptr<ReaderState> state)
+      : bus_(std::move(bus)), state_(std::move(state)) {}
+  ~InprocReader() override {
+    {
+      std::lock_guard lock(bus_->mutex);
+      std::erase(bus_->readers, state_);
+    }
+    std::lock_guard lock(state_->mutex);
+    state_->alive = false;
+  }
+  int matched_count() const override {
+    std::lock_guard lock(bus_->mutex);
+    int n = 0;
+    for (const auto& w : bus_->writers) n += incompatible_policy(w->qos, state_->qos).empty() ? 1 : 0;
+    return n;
+  }
+
+ private:
+  std::shared_ptr<TopicBus> bus_;
+  std::shared_ptr<ReaderState> state_;
+};
+
+class InprocParticipant final : public ParticipantImpl {
+ public:
+  InprocParticipant(int domain, std::shared_ptr<EventSink> sink) : domain_(domain), sink_(std::move(sink)) {}
+
+  Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
+    auto bus = Bus::topic(domain_, topic.topic_name);
+    auto state = std::make_shared<WriterState>();
+    state->qos = options.qos.value_or(topic.qos);
+    state->sink = sink_;
+    std::lock_guard lock(bus->mutex);
+    for (const auto& r : bus->readers) {
+      if (auto p = incompatible_policy(state->qos, r->qos); !p.empty()) report_incompatible(*state, *r, topic.id, p);
+    }
+    bus->writers.push_back(state);
+    return std::unique_ptr<WriterImpl>(std::make_unique<InprocWriter>(topic, bus, state));
+  }
+
+  Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
+                                                    ErasedCallback on_data) override {
+    auto bus = Bus::topic(domain_, topic.topic_name);
+    auto state = std::make_shared<ReaderState>();
+    state->topic = topic.id;
+    state->qos = options.qos.value_or(topic.qos);
+    state->callback = std::move(on_data);
+    state->sink = sink_;
+    std::vector<std::shared_ptr<const void>> backlog;
+    {
+      std::lock_guard lock(bus->mutex);
+      for (const auto& w : bus->writers) {
+        if (auto p = incompatible_policy(w->qos, state->qos); !p.empty()) {
+          report_incompatible(*w, *state, topic.id, p);
+          continue;
+        }
+        if (state->qos.durability != Durability::transient_local) continue;
+        for (const auto& [key, samples] : w->history) backlog.insert(backlog.end(), samples.begin(), samples.end());
+      }
+      bus->readers.push_back(state);
+    }
+    for (const auto& s : backlog) state->deliver(s.get());
+    return std::unique_ptr<ReaderImpl>(std::make_unique<InprocReader>(bus, state));
+  }
+
+ private:
+  int domain_;
+  std::shared_ptr<EventSink> sink_;
+};
+
+}  // namespace
+
+ImplResult make_inproc_participant(const ParticipantOptions& options, std::shared_ptr<EventSink> sink) {
+  return std::unique_ptr<ParticipantImpl>(std::make_unique<InprocParticipant>(options.domain_id, std::move(sink)));
+}
+
+}  // namespace poinsot::transport::detail
