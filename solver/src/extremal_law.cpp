@@ -2,9 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "extremal_taylor.hpp"
 
 namespace poinsot::solver {
 namespace {
+
+// Rounding level: the series is cut where its last terms fall below this, relative to the state.
+constexpr double kTolerance = 1e-16;
+// Steps per knot interval before build() gives up; at dimensionless rates near the validation bound (50) a knot
+// interval needs about ten.
+constexpr int kMaxStepsPerKnot = 256;
+constexpr double kKnotSpacing = 1.0 / (ExtremalLaw::kKnots - 1);
+
+Vec3 body_costate(const Quat& q, const Vec3& c) noexcept { return (q.conjugate() * pure(c) * q).vec(); }
+
+taylor::State<double> pack(const Quat& q, const Vec3& w, const Vec3& eps, const Vec3& c) noexcept {
+  const Vec3 p = body_costate(q, c);
+  return {q.w(), q.x(), q.y(), q.z(), w.x(), w.y(), w.z(), eps.x(), eps.y(), eps.z(), p.x(), p.y(), p.z(), 0.0};
+}
+
+ExtremalState unpack(const taylor::State<double>& x) noexcept {
+  using namespace taylor;
+  return {Quat{x[kQ], x[kQ + 1], x[kQ + 2], x[kQ + 3]}, Vec3{x[kW], x[kW + 1], x[kW + 2]},
+          Vec3{x[kE], x[kE + 1], x[kE + 2]}};
+}
 
 struct Deriv {
   Eigen::Vector4d q;
@@ -13,8 +36,7 @@ struct Deriv {
 };
 
 Deriv derivative(const ExtremalState& s, const Vec3& c) noexcept {
-  const Vec3 p = (s.q.conjugate() * pure(c) * s.q).vec();
-  return {kinematics_rate(s.q, s.w), s.eps, -0.25 * p};
+  return {kinematics_rate(s.q, s.w), s.eps, -0.25 * body_costate(s.q, c)};
 }
 
 ExtremalState add(const ExtremalState& s, const Deriv& d, double h) noexcept {
@@ -24,8 +46,6 @@ ExtremalState add(const ExtremalState& s, const Deriv& d, double h) noexcept {
   r.eps = s.eps + h * d.eps;
   return r;
 }
-
-constexpr double kStep = 1.0 / (ExtremalLaw::kStepsPerKnot * (ExtremalLaw::kKnots - 1));
 
 }  // namespace
 
@@ -41,37 +61,45 @@ ExtremalState extremal_rk4_step(const ExtremalState& s, const Vec3& c, double h)
   return add(s, sum, h);
 }
 
-void ExtremalLaw::build() noexcept {
-  ExtremalState s{q0, w0, eps0};
-  knots[0] = s;
-  // Composite Simpson over the RK4 grid for J = ∫|ε|² dt.
-  const int n = kStepsPerKnot * (kKnots - 1);
-  double simpson = s.eps.squaredNorm();
-  for (int i = 1; i <= n; ++i) {
-    s = extremal_rk4_step(s, c, kStep);
-    simpson += (i == n ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * s.eps.squaredNorm();
-    if (i % kStepsPerKnot == 0) knots[static_cast<std::size_t>(i / kStepsPerKnot)] = s;
+bool ExtremalLaw::build() noexcept {
+  taylor::State<double> x = pack(q0, w0, eps0, c);
+  taylor::Series<double> series;
+  knots[0] = unpack(x);
+  J = 0.0;
+  for (std::size_t k = 1; k < knots.size(); ++k) {
+    // The cost component restarts at zero on each interval so that J accumulates without growing the state scale.
+    x[taylor::kJ] = 0.0;
+    const bool ok = taylor::integrate<double, true>(x, kKnotSpacing, kTolerance, kMaxStepsPerKnot, series);
+    knots[k] = unpack(x);
+    J += x[taylor::kJ];
+    if (!ok) {
+      J = std::numeric_limits<double>::quiet_NaN();
+      return false;
+    }
+    // Restart from the knot with p re-derived from Λ, exactly as at() does, so both integrate the same state.
+    x = pack(knots[k].q, knots[k].w, knots[k].eps, c);
   }
-  J = simpson * kStep / 3.0;
+  return std::isfinite(J);
 }
 
 KinematicState ExtremalLaw::at(double t) const noexcept {
   t = std::clamp(t, 0.0, 1.0);
-  const double knot_pos = t * (kKnots - 1);
-  const int k = std::min(static_cast<int>(knot_pos), kKnots - 2);
-  ExtremalState s = knots[static_cast<std::size_t>(k)];
-  double remaining = t - static_cast<double>(k) / (kKnots - 1);
-  while (remaining > 1e-15) {
-    const double h = std::min(kStep, remaining);
-    s = extremal_rk4_step(s, c, h);
-    remaining -= h;
+  const auto k = static_cast<std::size_t>(std::lround(t * (kKnots - 1)));
+  const ExtremalState& s = knots[k];
+  const double h = t - static_cast<double>(k) * kKnotSpacing;
+  if (h == 0.0) return {s.q, s.w, s.eps};
+  taylor::State<double> x = pack(s.q, s.w, s.eps, c);
+  taylor::Series<double> series;
+  if (!taylor::integrate<double, false>(x, h, kTolerance, kMaxStepsPerKnot, series)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {Quat{nan, nan, nan, nan}, Vec3::Constant(nan), Vec3::Constant(nan)};
   }
-  return {s.q, s.w, s.eps};
+  const ExtremalState r = unpack(x);
+  return {r.q, r.w, r.eps};
 }
 
 Vec3 ExtremalLaw::first_integral(const KinematicState& s) const noexcept {
-  const Vec3 p = (s.q.conjugate() * pure(c) * s.q).vec();
-  return 0.25 * p + s.eps.cross(s.w);
+  return 0.25 * body_costate(s.q, c) + s.eps.cross(s.w);
 }
 
 double ExtremalLaw::eps_sq_bound(double t) const noexcept {

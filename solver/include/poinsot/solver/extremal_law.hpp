@@ -4,7 +4,9 @@
 //   2 Λ' = Λ ∘ ω,   ω' = ε,   ε' = −p/4,   p = vect(Λ̃ ∘ c ∘ Λ)
 //
 // First integral: p/4 + ε × ω = const (NOTES.md §2, corrected). The 13 numbers (Λ0, ω0, ε0, c) define the whole
-// trajectory; build() integrates it once into a table of knots so that at(t) only integrates from the nearest knot.
+// trajectory; build() integrates it once (order-20 Taylor series at rounding-level tolerance, solver/src/
+// extremal_taylor.hpp) into a table of knots and J, so that at(t) is one short Taylor step from the nearest knot:
+// accurate to about 1e-14 and a fraction of a microsecond at ordinary rates.
 //
 // Contract: build() and at() are allocation-free; at() is const and thread-safe after build().
 #pragma once
@@ -22,8 +24,7 @@ struct ExtremalState {
 };
 
 struct ExtremalLaw {
-  static constexpr int kKnots = 65;             ///< knots at t_k = k/64
-  static constexpr int kStepsPerKnot = 64;      ///< fixed RK4 steps between knots (h = 1/4096)
+  static constexpr int kKnots = 65;  ///< knots at t_k = k/64
 
   Quat q0{1.0, 0.0, 0.0, 0.0};
   Vec3 w0{0.0, 0.0, 0.0};
@@ -33,8 +34,9 @@ struct ExtremalLaw {
   std::array<ExtremalState, kKnots> knots{};  ///< filled by build()
   double J = 0.0;                              ///< ∫0^1 |ε|² dt, filled by build()
 
-  /// Integrates from t = 0 to 1, fills the knots and J.
-  void build() noexcept;
+  /// Integrates from t = 0 to 1, fills the knots and J (J exactly from the series of |ε|², not by quadrature).
+  /// False if the trajectory could not be integrated (non-finite, or rates beyond any sane bound).
+  bool build() noexcept;
   [[nodiscard]] KinematicState at(double t) const noexcept;
   [[nodiscard]] double cost() const noexcept { return J; }
   /// p/4 + ε × ω at a state (conserved along an extremal).
@@ -43,7 +45,7 @@ struct ExtremalLaw {
   [[nodiscard]] double eps_sq_bound(double t) const noexcept;
 };
 
-/// One RK4 step of the extremal's equations; exposed for the shooting method and tests.
+/// One classical RK4 step of the extremal's equations: an independent integrator for tests.
 [[nodiscard]] ExtremalState extremal_rk4_step(const ExtremalState& s, const Vec3& c, double h) noexcept;
 
 }  // namespace poinsot::solver

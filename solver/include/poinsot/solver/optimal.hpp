@@ -1,8 +1,11 @@
 // The true optimum of the classical problem (§4, §6): the Pontryagin boundary-value problem solved by shooting.
 //
-// Unknowns ε(0) and c (6); conditions vect(Λ(1) ∘ Λ̃T) = 0 (either sign of ΛT) and ω(1) = ωT. Newton with the
-// Jacobian from the variational equations; seeds from the quasi-optimal law, the eigen-axis cubic, and
-// continuation in the boundary conditions; several extremals are tried and the lowest J returned.
+// Unknowns ε(0) and c (6; internally ε(0) and p(0) = vect(Λ̃0 ∘ c ∘ Λ0), both in body axes); conditions
+// vect(Λ(1) ∘ Λ̃T) = 0 (either sign of ΛT) and ω(1) = ωT. Newton with line search; the Jacobian comes from the
+// variational equations, integrated with the trajectory on the same Taylor steps (dual numbers). Seeds, in order:
+// the rotation-vector cubic about the eigen-axis both ways round (Φ and Φ − 2π), the quasi-optimal law's ε(0) and
+// implied c, and continuation in the boundary conditions from rest-to-rest at the same attitude. Every extremal found
+// is verified (terminal residuals, first integral p/4 + ε × ω along the path) and the lowest J is returned.
 #pragma once
 
 #include "poinsot/solver/error.hpp"
@@ -12,19 +15,37 @@
 namespace poinsot::solver {
 
 struct OptimalOptions {
-  int max_newton_iterations = 40;   ///< per seed
+  int max_newton_iterations = 40;   ///< per seed (and per continuation step)
+  int max_continuation_steps = 64;  ///< per continuation path
   double time_budget_s = 0.5;       ///< wall-clock budget for the whole call; exceeded → time_budget
-  double residual_tolerance = 1e-11;
+  double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
+  double verify_tolerance = 1e-9;     ///< terminal residuals and first-integral drift accepted on the built law
+  /// The long way round (Φ − 2π) is tried when its cubic-seed cost is within this factor of the short way's,
+  /// and always when the short way fails. Several extremals can exist; the lowest J is returned.
+  double other_way_cost_ratio = 4.0;
+  bool quasi_optimal_seed = true;  ///< use the quasi-optimal law as a seed when the cubic seeds fail
 };
 
 struct OptimalReport {
   int newton_iterations = 0;
   int seeds_tried = 0;
   int extremals_found = 0;
+  int continuation_steps = 0;
+  double residual = 0.0;             ///< terminal residual of the returned extremal (max-norm)
+  double first_integral_drift = 0.0; ///< max |I(t) − I(0)| over the knots, relative to max(1, |I(0)|)
 };
 
 /// The lowest-J extremal found, or a coded failure. Allocation-free.
 [[nodiscard]] Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOptions& opt = {},
                                                 OptimalReport* report = nullptr) noexcept;
+
+/// Terminal residuals (vect(Λ(1) ∘ Λ̃T), ω(1) − ωT) of the extremal with unknowns ε(0) = eps0 and costate c, by
+/// the shooting integrator. Exposed for tests (e.g. to check the Jacobian by differences).
+struct ShootingResidual {
+  bool ok = false;
+  Eigen::Matrix<double, 6, 1> F = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 6> dF = Eigen::Matrix<double, 6, 6>::Zero();  ///< ∂F/∂(ε(0), c)
+};
+[[nodiscard]] ShootingResidual shooting_residual(const BoundaryConditions& bc, const Vec3& eps0, const Vec3& c) noexcept;
 
 }  // namespace poinsot::solver
