@@ -1,0 +1,289 @@
+// Method `optimal`: the Pontryagin boundary-value problem (§4, §6) by shooting.
+//
+// Reference values are the paper's classical columns. Where our verified extremal (terminal residuals ~1e-15, first
+// integral constant to ~1e-15) differs from a printed digit, the tolerance says by how much and the comment why.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include "paper_cases.hpp"
+#include "poinsot/solver/solver.hpp"
+
+namespace poinsot::solver {
+namespace {
+
+using test::deg;
+
+ExtremalLaw solved(const BoundaryConditions& bc, OptimalReport* rep = nullptr) {
+  const Result<ExtremalLaw> r = solve_optimal(bc, {}, rep);
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
+  return r.ok() ? r.value() : ExtremalLaw{};
+}
+
+Quat random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Quat{n(rng), n(rng), n(rng), n(rng)}.normalized();
+}
+
+Vec3 random_vector(std::mt19937_64& rng, double max_norm) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return Vec3{n(rng), n(rng), n(rng)}.normalized() * (max_norm * u(rng));
+}
+
+/// Angles to 180°, rates to 1.5 rad per manoeuvre time: the sweep of the solver-core issue.
+BoundaryConditions random_case(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(0.0, std::numbers::pi);
+  const Quat q0 = random_unit(rng);
+  const Vec3 axis = random_vector(rng, 1.0).normalized();
+  return {q0, random_vector(rng, 1.5), q0 * exp_unit(axis, angle(rng)), random_vector(rng, 1.5)};
+}
+
+void expect_near_vec(const Vec3& v, const Vec3& want, double tol, const char* what) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(v[i], want[i], tol) << what << "[" << i << "]";
+}
+
+// ---- The paper's case (6.6)–(6.7) ------------------------------------------------------------------------------
+
+TEST(Optimal, PaperCaseCost) {
+  OptimalReport rep;
+  const ExtremalLaw law = solved(test::paper_case(), &rep);
+  EXPECT_NEAR(law.J, 0.4782, 1e-4);   // §9, printed 0.4782 (NOTES.md: matches the reconstructed ΛT, 0.47813)
+  EXPECT_NEAR(law.J, 0.47813, 5e-6);  // NOTES.md §2, ΛT reconstructed from the axis (9.1)
+  EXPECT_LE(rep.newton_iterations, 4);  // NOTES.md: 3 Newton steps from the eigen-axis guess
+  EXPECT_LE(rep.residual, 1e-12);
+  EXPECT_LE(rep.first_integral_drift, 1e-12);
+  EXPECT_NEAR(solved(test::paper_case_printed()).J, 0.47787, 5e-6);
+}
+
+TEST(Optimal, PaperTable1BoundaryValueRow) {
+  const KinematicState m = solved(test::paper_case()).at(0.5);
+  // λ and ω1, ω2 to the printed digits (ω1 with the sign typo corrected, NOTES.md §5).
+  EXPECT_NEAR(m.q.w(), 0.8096, 6e-5);
+  EXPECT_NEAR(m.q.x(), 0.3625, 6e-5);
+  EXPECT_NEAR(m.q.y(), -0.3768, 6e-5);
+  EXPECT_NEAR(m.q.z(), 0.2668, 6e-5);
+  EXPECT_NEAR(m.w.x(), -0.0502, 6e-5);
+  EXPECT_NEAR(m.w.y(), -0.0114, 6e-5);
+  // Printed −0.4937; the verified extremal gives −0.49351 (−0.49350 with the printed ΛT): 2e-4 off, like the
+  // paper's end-point accelerations below, a limit of the paper's integrator rather than of the boundary data.
+  EXPECT_NEAR(m.w.z(), -0.4937, 2.5e-4);
+}
+
+TEST(Optimal, PaperTable2BoundaryValueRow) {
+  const ExtremalLaw law = solved(test::paper_case());
+  // Mid-manoeuvre values agree to the printed digits; at the end points the printed ε3 are 8e-4 off (−0.4892 vs
+  // −0.48835 at t = 0, −0.0985 vs −0.09932 at t = 1) and ε2(0) 9e-5, with either ΛT, while J and every mid value
+  // match: the same end-point pattern as Table 4 for (6.8).
+  const Vec3 e0 = law.at(0.0).eps, e5 = law.at(0.5).eps, e1 = law.at(1.0).eps;
+  EXPECT_NEAR(e0.x(), -0.9854, 6e-5);
+  EXPECT_NEAR(e0.y(), 0.7259, 1e-4);  // 0.72581
+  EXPECT_NEAR(e0.z(), -0.4892, 1e-3);
+  EXPECT_NEAR(e5.x(), -0.2917, 6e-5);
+  EXPECT_NEAR(e5.y(), 0.2087, 6e-5);
+  EXPECT_NEAR(e5.z(), -0.2878, 6e-5);
+  EXPECT_NEAR(e1.x(), 0.5077, 6e-5);
+  EXPECT_NEAR(e1.y(), -0.1272, 6e-5);
+  EXPECT_NEAR(e1.z(), -0.0985, 1e-3);
+}
+
+// ---- (6.8): no quasi-optimal root, the optimum still exists ----------------------------------------------------
+
+TEST(Optimal, Case68Tables3And4) {
+  const ExtremalLaw law = solved(test::case_6_8());
+  const KinematicState m = law.at(0.5);
+  // Table 3 is printed to 5 digits; the boundary data (6.8) only to 5, so agreement is to ~2e-4.
+  expect_near_vec(m.q.vec(), Vec3{0.41434, -0.35808, 0.2758}, 2e-4, "lambda(0.5)");  // λ3 typo 0.28583
+  EXPECT_NEAR(m.q.w(), 0.78995, 2e-4);
+  expect_near_vec(m.w, Vec3{0.32168, -0.01522, -0.52451}, 2.5e-4, "w(0.5)");
+  expect_near_vec(m.eps, Vec3{-0.06733, 0.52385, 0.10458}, 3e-5, "eps(0.5)");
+  expect_near_vec(law.at(0.0).eps, Vec3{0.26547, 0.38677, -1.00250}, 1e-3, "eps(0)");
+  expect_near_vec(law.at(1.0).eps, Vec3{-0.43888, 0.74958, 1.18404}, 1e-3, "eps(1)");
+}
+
+// ---- Tables 6 and 7: J_classical ------------------------------------------------------------------------------
+// The end attitudes are rotations about the printed 5-digit axis (9.1); that rounding alone moves J by about
+// 1e-5 relative (dJ/dφ ≈ 55 at 180°), so "printed digits" is asserted as 3e-5 relative.
+
+struct TableCase {
+  double phi_deg;
+  double J;
+};
+
+TEST(Optimal, Table6ClassicalColumn) {
+  for (const TableCase& c : {TableCase{30, 0.52385}, {60, 4.63277}, {90, 15.31437}, {150, 56.39081}, {180, 86.78094}}) {
+    const double J = solved(test::table6_case(c.phi_deg)).J;
+    EXPECT_NEAR(J, c.J, 3e-5 * c.J) << c.phi_deg << "°";
+    std::printf("Table 6 %5.1f°: J = %.5f (printed %.5f, %+.1e relative)\n", c.phi_deg, J, c.J, J / c.J - 1.0);
+  }
+}
+
+TEST(Optimal, Table7ClassicalColumn) {
+  for (const TableCase& c : {TableCase{90, 24.25074}, {120, 45.17597}, {150, 72.66431}, {180, 106.71186}}) {
+    const double J = solved(test::table7_case(c.phi_deg)).J;
+    EXPECT_NEAR(J, c.J, 3e-5 * c.J) << c.phi_deg << "°";
+    std::printf("Table 7 %5.1f°: J = %.5f (printed %.5f, %+.1e relative)\n", c.phi_deg, J, c.J, J / c.J - 1.0);
+  }
+}
+
+// ---- Exact cases ----------------------------------------------------------------------------------------------
+
+TEST(Optimal, ReproducesEigenaxisRotation) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), angle(0.05, 3.1);
+  for (int i = 0; i < 40; ++i) {
+    const Quat q0 = random_unit(rng);
+    const Vec3 e = random_vector(rng, 1.0).normalized();
+    const double phi = angle(rng), a = u(rng), b = u(rng);
+    const BoundaryConditions bc{q0, a * e, q0 * exp_unit(e, phi), b * e};
+    const double want = std::min(eigenaxis_cost(a, b, phi), eigenaxis_cost(a, b, phi - 2.0 * std::numbers::pi));
+    const ExtremalLaw law = solved(bc);
+    EXPECT_NEAR(law.J, want, 1e-9 * std::max(1.0, want)) << "case " << i;
+    // The motion stays on the axis: ω ∥ e throughout.
+    for (double t : {0.25, 0.5, 0.75}) EXPECT_LE(law.at(t).w.cross(e).norm(), 1e-9) << "case " << i;
+  }
+}
+
+TEST(Optimal, ReproducesRegularPrecession) {
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> u(0.2, 1.5);
+  for (int i = 0; i < 30; ++i) {
+    const double beta = u(rng), gamma = u(rng);
+    const BoundaryConditions bc = regular_precession_case(random_unit(rng), random_unit(rng), beta, gamma);
+    const ExtremalLaw law = solved(bc);
+    EXPECT_NEAR(law.J, beta * beta * gamma * gamma, 1e-9) << "case " << i;
+    // |ε| is constant on a regular precession (5.19).
+    for (double t : {0.0, 0.3, 0.7, 1.0}) EXPECT_NEAR(law.at(t).eps.norm(), beta * gamma, 1e-9);
+  }
+}
+
+// ---- Properties -----------------------------------------------------------------------------------------------
+
+TEST(Optimal, JacobianMatchesDifferences) {
+  const BoundaryConditions bc = test::paper_case();
+  const ExtremalLaw law = solved(bc);
+  const ShootingResidual r = shooting_residual(bc, law.eps0, law.c);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LE(r.F.lpNorm<Eigen::Infinity>(), 1e-12);
+  for (int j = 0; j < 6; ++j) {
+    const double h = 1e-5;
+    Vec3 e = law.eps0, c = law.c;
+    (j < 3 ? e[j] : c[j - 3]) += h;
+    const auto plus = shooting_residual(bc, e, c);
+    (j < 3 ? e[j] : c[j - 3]) -= 2.0 * h;
+    const auto minus = shooting_residual(bc, e, c);
+    const Eigen::Matrix<double, 6, 1> fd = (plus.F - minus.F) / (2.0 * h);
+    EXPECT_LE((fd - r.dF.col(j)).lpNorm<Eigen::Infinity>(), 1e-8) << "column " << j;
+  }
+}
+
+TEST(Optimal, FirstIntegralAndIndependentIntegration) {
+  std::mt19937_64 rng(41);
+  for (int i = 0; i < 30; ++i) {
+    const BoundaryConditions bc = random_case(rng);
+    OptimalReport rep;
+    const ExtremalLaw law = solved(bc, &rep);
+    EXPECT_LE(rep.first_integral_drift, 1e-9);
+    // at(t) against a classical RK4 run of the same extremal from t = 0 (h = 1/8192, error ~1e-12).
+    const Vec3 i0 = law.first_integral(law.at(0.0));
+    ExtremalState s{law.q0, law.w0, law.eps0};
+    constexpr int n = 8192;
+    for (int k = 1; k <= n; ++k) {
+      s = extremal_rk4_step(s, law.c, 1.0 / n);
+      if (k % 1024 == 0) {
+        const KinematicState a = law.at(static_cast<double>(k) / n);
+        EXPECT_LE(attitude_residual(a.q, s.q), 1e-9);
+        EXPECT_LE((a.w - s.w).norm(), 1e-9);
+        EXPECT_LE((a.eps - s.eps).norm(), 1e-9 * std::max(1.0, s.eps.norm()));
+        EXPECT_LE((law.first_integral(a) - i0).norm(), 1e-9 * std::max(1.0, i0.norm()));
+      }
+    }
+    // J by the series against Simpson on the same grid.
+    double simpson = 0.0;
+    constexpr int m = 512;
+    for (int k = 0; k <= m; ++k) {
+      const double w = (k == 0 || k == m) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      simpson += w * law.at(static_cast<double>(k) / m).eps.squaredNorm();
+    }
+    EXPECT_NEAR(law.J, simpson / (3.0 * m), 1e-8 * std::max(1.0, law.J));
+  }
+}
+
+TEST(Optimal, ProfileRoundTripAndSolveVerifies) {
+  const ManeuverSpec spec = test::to_spec(test::paper_case(), 60.0);
+  const Result<Profile> p = solve(spec, SolveOptions{.method = Method::optimal});
+  ASSERT_TRUE(p.ok()) << p.error().message();
+  EXPECT_EQ(p->method(), Method::optimal);
+  EXPECT_NEAR(p->J_nd(), 0.47813, 5e-6);
+  EXPECT_LE(p->bc_residual(), 1e-9);
+  const Result<Profile> back = Profile::from_parameters(p->method(), p->T_s(), p->parameters());
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->parameters().count, 13u);
+  for (double t : {0.0, 7.0, 30.0, 59.0, 60.0}) {
+    EXPECT_LE(attitude_residual(back->at(t).q, p->at(t).q), 1e-14);
+    EXPECT_LE((back->at(t).eps - p->at(t).eps).norm(), 1e-15);
+  }
+}
+
+TEST(Optimal, BoundedWorkIsACodedFailure) {
+  OptimalOptions o;
+  o.time_budget_s = 0.0;
+  const Result<ExtremalLaw> late = solve_optimal(test::table6_case(150), o);
+  ASSERT_FALSE(late.ok());
+  EXPECT_EQ(late.error().code(), ErrorCode::time_budget);
+
+  OptimalOptions capped;
+  capped.max_newton_iterations = 1;
+  capped.max_continuation_steps = 2;
+  capped.quasi_optimal_seed = false;
+  const Result<ExtremalLaw> r = solve_optimal(test::table6_case(150), capped);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::iteration_limit);
+}
+
+TEST(Optimal, BothWaysRoundNear180) {
+  // At 180° with rates along the axis the two ways round cost the same when the rates vanish, and the cheaper wins
+  // otherwise: a rate along +e makes the +180° way cheaper than the −180° one, whatever the sign of ΛT.
+  const Quat q0 = test::paper_q0();
+  const Vec3 e = Vec3{0.3, -0.5, 0.8}.normalized();
+  for (double sign : {1.0, -1.0}) {
+    const BoundaryConditions bc{q0, 0.4 * sign * e, q0 * exp_unit(e, std::numbers::pi - 1e-3), 0.3 * sign * e};
+    const double want = std::min(eigenaxis_cost(0.4 * sign, 0.3 * sign, std::numbers::pi - 1e-3),
+                                 eigenaxis_cost(0.4 * sign, 0.3 * sign, -std::numbers::pi - 1e-3));
+    OptimalReport rep;
+    EXPECT_NEAR(solved(bc, &rep).J, want, 1e-9 * want) << "sign " << sign;
+    EXPECT_GE(rep.extremals_found, 2);
+  }
+}
+
+TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
+  std::mt19937_64 rng(2026);
+  int converged = 0, compared = 0, worse = 0;
+  constexpr int n = 300;
+  for (int i = 0; i < n; ++i) {
+    const BoundaryConditions bc = random_case(rng);
+    const ManeuverSpec spec = test::to_spec(bc, 1.0);
+    const Result<Profile> opt = solve(spec, SolveOptions{.method = Method::optimal});
+    if (!opt.ok()) {
+      ADD_FAILURE() << "case " << i << ": " << opt.error().message();
+      continue;
+    }
+    ++converged;
+    const Result<Profile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    if (!quasi.ok()) continue;  // no root, or not available in this build
+    ++compared;
+    if (opt->J_nd() > quasi->J_nd() * (1.0 + 1e-9) + 1e-12) {
+      ++worse;
+      ADD_FAILURE() << "case " << i << ": optimal J " << opt->J_nd() << " above quasi_optimal " << quasi->J_nd();
+    }
+  }
+  std::printf("optimal converged in %d/%d random cases; compared with quasi_optimal on %d, worse on %d\n", converged,
+              n, compared, worse);
+  EXPECT_EQ(converged, n);
+}
+
+}  // namespace
+}  // namespace poinsot::solver
