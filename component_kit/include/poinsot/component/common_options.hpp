@@ -1,0 +1,62 @@
+// Options every component shares, and the order in which they are decided:
+//   built-in default < config/<component>.yaml (or --config FILE) < POINSOT_TRANSPORT (transport only) < flags.
+// The environment variable sits below the flags so that test harnesses can switch a whole process tree's vendor
+// while an explicit --transport still wins.
+//
+// Contract: set-up code only (allocates, reads files and the environment; not thread-safe).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "poinsot/transport/transport.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace poinsot::component {
+
+struct CommonOptions {
+  std::string config_file;        ///< the component's YAML file (resolved by load_component_config)
+  int domain_id = 0;
+  std::string transport = "fastdds";
+  std::string dds_config_file;    ///< vendor XML; empty = the project's loopback-only config/*.xml
+  std::string instance = "default";
+  std::string log_level = "info";
+  double heartbeat_period_s = 1.0;
+};
+
+/// Where the project's default configuration files live: $POINSOT_CONFIG_DIR, else the source tree's config/,
+/// else the installed share/poinsot/config. Also exports POINSOT_CONFIG_DIR when it was unset and only the installed
+/// copy exists, so that the transport finds its loopback-only XML in an installed tree too.
+[[nodiscard]] std::string config_dir();
+
+/// Loads the YAML file named by `--config FILE` in argv (pre-scanned, so flags can override it), else
+/// config_dir()/<default_name>. A missing default file gives an empty node; a missing explicit file or a parse
+/// error throws std::runtime_error with the reason.
+[[nodiscard]] YAML::Node load_component_config(int argc, char** argv, const std::string& default_name,
+                                               CommonOptions& common);
+
+/// Reads the `common` keys (domain_id, transport, dds_config_file, instance, log_level, heartbeat_period_s) from the
+/// file, then POINSOT_TRANSPORT.
+void apply_common_config(const YAML::Node& root, CommonOptions& common);
+
+/// Registers --config, --domain, --transport, --dds-config, --instance, --log-level, --heartbeat-period.
+void add_common_flags(CLI::App& app, CommonOptions& common);
+
+/// Sets up spdlog (stderr, "[time] [component] [level] message").
+void setup_logging(const std::string& component, const std::string& level);
+
+/// `out = root[key]` when the key is present (conversion errors throw YAML::Exception with the key's position).
+template <class T>
+void read(const YAML::Node& root, const char* key, T& out) {
+  if (root && root[key]) out = root[key].as<T>();
+}
+
+/// Participant on the chosen transport, with the project's configuration.
+[[nodiscard]] transport::Result<std::unique_ptr<transport::Participant>> make_participant(
+    const CommonOptions& common, const std::string& component, transport::EventCallback on_event);
+
+}  // namespace poinsot::component

@@ -1,0 +1,103 @@
+#include "poinsot/component/common_options.hpp"
+
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string_view>
+
+#ifndef POINSOT_SOURCE_CONFIG_DIR
+#error "POINSOT_SOURCE_CONFIG_DIR must be defined"
+#endif
+#ifndef POINSOT_INSTALL_CONFIG_DIR
+#error "POINSOT_INSTALL_CONFIG_DIR must be defined"
+#endif
+
+namespace poinsot::component {
+
+namespace fs = std::filesystem;
+
+std::string config_dir() {
+  const char* env = std::getenv("POINSOT_CONFIG_DIR");  // NOLINT(concurrency-mt-unsafe): set-up code
+  if (env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  if (fs::is_directory(POINSOT_SOURCE_CONFIG_DIR, ec)) return POINSOT_SOURCE_CONFIG_DIR;
+  if (fs::is_directory(POINSOT_INSTALL_CONFIG_DIR, ec)) {
+    setenv("POINSOT_CONFIG_DIR", POINSOT_INSTALL_CONFIG_DIR, 0);  // NOLINT(concurrency-mt-unsafe)
+    return POINSOT_INSTALL_CONFIG_DIR;
+  }
+  return POINSOT_SOURCE_CONFIG_DIR;
+}
+
+YAML::Node load_component_config(int argc, char** argv, const std::string& default_name, CommonOptions& common) {
+  std::string explicit_file;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--config" && i + 1 < argc) explicit_file = argv[i + 1];
+    if (a.starts_with("--config=")) explicit_file = std::string(a.substr(9));
+  }
+  const std::string file = explicit_file.empty() ? (fs::path(config_dir()) / default_name).string() : explicit_file;
+  common.config_file = file;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    if (!explicit_file.empty()) throw std::runtime_error("configuration file not found: " + file);
+    common.config_file.clear();
+    return YAML::Node(YAML::NodeType::Map);
+  }
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("cannot parse " + file + ": " + e.what());
+  }
+}
+
+void apply_common_config(const YAML::Node& root, CommonOptions& common) {
+  const YAML::Node c = root["common"];
+  read(c, "domain_id", common.domain_id);
+  read(c, "transport", common.transport);
+  read(c, "dds_config_file", common.dds_config_file);
+  read(c, "instance", common.instance);
+  read(c, "log_level", common.log_level);
+  read(c, "heartbeat_period_s", common.heartbeat_period_s);
+  const char* env = std::getenv("POINSOT_TRANSPORT");  // NOLINT(concurrency-mt-unsafe): set-up code
+  if (env != nullptr && *env != '\0') common.transport = env;
+}
+
+void add_common_flags(CLI::App& app, CommonOptions& common) {
+  // Already consumed by load_component_config; registered so that --help lists it and the parser accepts it.
+  app.add_option("--config", common.config_file, "YAML configuration file (default: config/<component>.yaml)");
+  app.add_option("--domain", common.domain_id, "DDS domain id (0..232)")->check(CLI::Range(0, 232));
+  app.add_option("--transport", common.transport, "fastdds | cyclonedds (default from file, then $POINSOT_TRANSPORT)");
+  app.add_option("--dds-config", common.dds_config_file, "vendor XML (default: the project's loopback-only config)");
+  app.add_option("--instance", common.instance, "instance name carried in heartbeats");
+  app.add_option("--log-level", common.log_level, "trace | debug | info | warn | error");
+  app.add_option("--heartbeat-period", common.heartbeat_period_s, "heartbeat period [s]")
+      ->check(CLI::Range(0.05, 60.0));
+}
+
+void setup_logging(const std::string& component, const std::string& level) {
+  auto logger = spdlog::stderr_logger_mt(component);
+  logger->set_pattern("[%H:%M:%S.%e] [%n] [%l] %v");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(level));
+  spdlog::flush_on(spdlog::level::info);
+}
+
+transport::Result<std::unique_ptr<transport::Participant>> make_participant(const CommonOptions& common,
+                                                                            const std::string& component,
+                                                                            transport::EventCallback on_event) {
+  auto backend = transport::backend_from_string(common.transport);
+  if (!backend) return backend.error();
+  (void)config_dir();  // exports POINSOT_CONFIG_DIR for an installed tree before the transport looks for its XML
+  transport::ParticipantOptions po;
+  po.domain_id = common.domain_id;
+  po.name = "poinsot-" + component + "/" + common.instance;
+  po.config_file = common.dds_config_file;
+  po.on_event = std::move(on_event);
+  return transport::make_participant(*backend, po);
+}
+
+}  // namespace poinsot::component

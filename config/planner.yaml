@@ -1,0 +1,13 @@
+# poinsot-planner defaults (docs/planner.md). Every key can be overridden by the flag of the same name.
+common:
+  domain_id: 0
+  transport: fastdds          # fastdds | cyclonedds; $POINSOT_TRANSPORT overrides, --transport overrides both
+  dds_config_file: ""         # empty: the project's loopback-only config/fastdds_profiles.xml or config/cyclonedds.xml
+  instance: planner-1
+  log_level: info
+  heartbeat_period_s: 1.0
+planner:
+  spacecraft: []              # served spacecraft ids; empty = every spacecraft
+  queue_capacity: 10000       # pending requests; beyond it a request is dropped unanswered (the requester re-sends)
+  dedup_capacity: 100000      # request ids remembered; a duplicate id is never answered twice
+  default_method: auto
