@@ -17,6 +17,7 @@ option(POINSOT_WERROR "Treat compiler warnings as errors" OFF)
 option(POINSOT_BUILD_TESTS "Build the tests" ON)
 option(POINSOT_BUILD_BENCH "Build the benchmarks" ON)
 option(POINSOT_BUILD_TRANSPORT "Build the DDS transports and the components" ON)
+option(POINSOT_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; see fuzz/run.sh)" OFF)
 
 # Warnings for the project's own code only (generated DDS code gets its own, laxer flags).
 add_library(poinsot_warnings INTERFACE)
@@ -50,6 +51,9 @@ endif()
 
 if(POINSOT_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(POINSOT_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(POINSOT_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -2,7 +2,7 @@
 # clang-tidy (config: .clang-tidy) on the project's own C++ sources, using BUILD_DIR/compile_commands.json
 # (default build/), then clang-format --dry-run -Werror (config: .clang-format) on the same files plus headers.
 # Tracked files only unless --all (then untracked, not ignored files too). Exit status 1 on any finding.
-#   scripts/lint.sh [--all] [--tidy-only|--format-only] [paths...]
+#   scripts/lint.sh [--all] [--tidy-only|--format-only] [paths...]     (LINT_JOBS: parallel clang-tidy, default 2)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
@@ -36,7 +36,7 @@ for f in sys.argv[2:]:
 PY
 )
   echo "lint: clang-tidy on ${#tus[@]} translation units (of ${#files[@]} files)"
-  out=$(printf '%s\n' "${tus[@]}" | xargs -r -P 2 -n 1 clang-tidy -p "$BUILD_DIR" --quiet 2>/dev/null)
+  out=$(printf '%s\n' "${tus[@]}" | xargs -r -P "${LINT_JOBS:-2}" -n 1 clang-tidy -p "$BUILD_DIR" --quiet 2>/dev/null)
   if [ -n "$out" ]; then
     echo "$out"
     status=1

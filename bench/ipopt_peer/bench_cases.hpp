@@ -42,7 +42,9 @@ class SplitMix64 {
 };
 
 /// (6.6)–(6.7) with ΛT = Λ0 ∘ exp{e·27.5°/2} (NOTES.md §2: classical J = 0.47813).
-inline BenchCase paper_bench_case() { return {"paper_6.6", test::paper_case(), false}; }
+inline BenchCase paper_bench_case() {
+  return {"paper_6.6", test::paper_case(), false};
+}
 
 /// `generic` random manoeuvres (angle to 180°, |ω0|, |ωT| to 1.5 rad per manoeuvre time, as in issue 2's sweep)
 /// followed by `plane` eigen-axis ones (rates along the axis), dimensionless.

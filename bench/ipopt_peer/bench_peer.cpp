@@ -5,8 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <ctime>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -51,7 +52,9 @@ double median_us(F&& f, int min_reps, double min_total_s) {
   return t[t.size() / 2];
 }
 
-solver::SolveOptions options_for(Method m) { return solver::SolveOptions{.method = m}; }
+solver::SolveOptions options_for(Method m) {
+  return solver::SolveOptions{.method = m};
+}
 
 MethodOutcome run_method(const BenchCase& c, Method m) {
   const solver::ManeuverSpec spec = test::to_spec(c.bc, kT_s);
@@ -71,9 +74,10 @@ std::vector<BenchCase> all_cases() {
   return cases;
 }
 
-std::string pct(double a, double b) {  // (a − b)/b in %
+std::string pct(double a, double b) {  // (a − b)/b in %; tiny gaps in scientific notation, not as "-0.00%"
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%+.2f%%", 100.0 * (a - b) / b);
+  const double p = 100.0 * (a - b) / b;
+  std::snprintf(buf, sizeof buf, std::abs(p) < 0.005 ? "%+.1e%%" : "%+.2f%%", p);
   return buf;
 }
 
@@ -92,8 +96,9 @@ double median(std::vector<double> v) {
 
 void print_table(const std::vector<BenchCase>& cases) {
   IpoptPeer peer;
-  std::printf("| case | IPOPT J | IPOPT ms | iters | quasi_optimal J | µs | vs IPOPT | eigenaxis J | optimal J | µs "
-              "| vs IPOPT |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| case | IPOPT J | IPOPT ms | iters | quasi_optimal J | µs | vs IPOPT | eigenaxis J | optimal J | µs "
+      "| vs IPOPT |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> peer_us, quasi_us, opt_us, quasi_gap, opt_gap, quasi_vs_opt;
   int peer_ok = 0, quasi_ok = 0, opt_ok = 0, eig_ok = 0;
   for (const BenchCase& c : cases) {
@@ -118,9 +123,10 @@ void print_table(const std::vector<BenchCase>& cases) {
                 (p.ok && o.ok) ? pct(o.J_nd, p.J_nd).c_str() : "–");
   }
   const auto n = static_cast<int>(cases.size());
-  std::printf("\nSolved: IPOPT %d/%d, quasi_optimal %d/%d, eigenaxis %d/%d (applies to the plane_* cases only), "
-              "optimal %d/%d.\n",
-              peer_ok, n, quasi_ok, n, eig_ok, n, opt_ok, n);
+  std::printf(
+      "\nSolved: IPOPT %d/%d, quasi_optimal %d/%d, eigenaxis %d/%d (applies to the plane_* cases only), "
+      "optimal %d/%d.\n",
+      peer_ok, n, quasi_ok, n, eig_ok, n, opt_ok, n);
   std::printf("Median time per solve: IPOPT %.1f ms; quasi_optimal %.1f µs (solved cases); optimal %.1f µs.\n",
               median(peer_us) / 1e3, median(quasi_us), median(opt_us));
   if (!quasi_us.empty()) std::printf("IPOPT / quasi_optimal median time: %.0f×.\n", median(peer_us) / median(quasi_us));
@@ -130,7 +136,7 @@ void print_table(const std::vector<BenchCase>& cases) {
                 *std::max_element(quasi_gap.begin(), quasi_gap.end()), quasi_gap.size());
   }
   if (!opt_gap.empty()) {
-    std::printf("optimal J vs IPOPT: median %+.4f%%, range [%+.4f%%, %+.4f%%] (%zu cases).\n", median(opt_gap),
+    std::printf("optimal J vs IPOPT: median %+.2e%%, range [%+.2e%%, %+.2e%%] (%zu cases).\n", median(opt_gap),
                 *std::min_element(opt_gap.begin(), opt_gap.end()), *std::max_element(opt_gap.begin(), opt_gap.end()),
                 opt_gap.size());
   }
@@ -172,15 +178,14 @@ void register_benchmarks(const std::vector<BenchCase>& cases) {
   std::vector<solver::ManeuverSpec> plane_specs;
   for (const BenchCase& c : plane) plane_specs.push_back(test::to_spec(c.bc, kT_s));
   for (Method m : {Method::eigenaxis, Method::quasi_optimal, Method::optimal}) {
-    benchmark::RegisterBenchmark((std::string(solver::to_string(m)) + "/plane_set").c_str(),
-                                 [plane_specs, m](benchmark::State& st) {
-                                   const solver::SolveOptions opt = options_for(m);
-                                   std::size_t i = 0;
-                                   for (auto _ : st) {
-                                     benchmark::DoNotOptimize(solver::solve(plane_specs[i++ % plane_specs.size()], opt));
-                                   }
-                                 })
-        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark((std::string(solver::to_string(m)) + "/plane_set").c_str(), [plane_specs,
+                                                                                              m](benchmark::State& st) {
+      const solver::SolveOptions opt = options_for(m);
+      std::size_t i = 0;
+      for (auto _ : st) {
+        benchmark::DoNotOptimize(solver::solve(plane_specs[i++ % plane_specs.size()], opt));
+      }
+    })->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("ipopt_peer/plane_set", [plane](benchmark::State& st) {
     IpoptPeer peer;

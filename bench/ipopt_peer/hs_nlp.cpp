@@ -44,7 +44,7 @@ struct DefectWeights {
 };
 std::array<DefectWeights, 2> defect_weights(double h) {
   return {{{{-1.0, 0.0, 1.0}, {-h / 6.0, -4.0 * h / 6.0, -h / 6.0}},  // Simpson
-           {{-0.5, 1.0, -0.5}, {-h / 8.0, 0.0, h / 8.0}}}};          // Hermite midpoint
+           {{-0.5, 1.0, -0.5}, {-h / 8.0, 0.0, h / 8.0}}}};           // Hermite midpoint
 }
 
 constexpr int kRowsPerSegment = 14;
@@ -173,8 +173,8 @@ bool HermiteSimpsonNlp::eval_jac_g(Index, const Number* x, bool, Index, Index ne
           for (int b = 0; b < 3; ++b) {
             double v = 0.0;
             if (xn != nullptr) {
-              v = 0.5 * w.beta[ku] * (basis[static_cast<std::size_t>(b)].row(j) *
-                                      Eigen::Map<const Eigen::Vector4d>(xn))(0);
+              v = 0.5 * w.beta[ku] *
+                  (basis[static_cast<std::size_t>(b)].row(j) * Eigen::Map<const Eigen::Vector4d>(xn))(0);
             }
             put(row0 + j, col0 + 4 + b, v);
           }

@@ -19,14 +19,22 @@ using solver::Vec3;
 
 const char* status_name(Ipopt::SolverReturn s) {
   switch (s) {
-    case Ipopt::SUCCESS: return "success";
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
-    case Ipopt::MAXITER_EXCEEDED: return "max_iterations";
-    case Ipopt::LOCAL_INFEASIBILITY: return "local_infeasibility";
-    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
-    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "step_error";
-    case Ipopt::DIVERGING_ITERATES: return "diverging";
-    default: return "ipopt_error";
+    case Ipopt::SUCCESS:
+      return "success";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return "acceptable";
+    case Ipopt::MAXITER_EXCEEDED:
+      return "max_iterations";
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return "local_infeasibility";
+    case Ipopt::RESTORATION_FAILURE:
+      return "restoration_failure";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION:
+      return "step_error";
+    case Ipopt::DIVERGING_ITERATES:
+      return "diverging";
+    default:
+      return "ipopt_error";
   }
 }
 

@@ -19,12 +19,12 @@ struct PeerOptions {
 };
 
 struct PeerResult {
-  bool ok = false;            ///< IPOPT reported a (locally) optimal, feasible point
-  std::string status;         ///< IPOPT's return status
+  bool ok = false;     ///< IPOPT reported a (locally) optimal, feasible point
+  std::string status;  ///< IPOPT's return status
   int iterations = 0;
-  double J_nd = 0.0;          ///< Simpson quadrature of |ε|² (dimensionless)
-  double max_defect = 0.0;    ///< largest constraint violation at the solution
-  double max_norm_error = 0.0;  ///< max over nodes of | ‖Λ‖ − 1 |
+  double J_nd = 0.0;               ///< Simpson quadrature of |ε|² (dimensionless)
+  double max_defect = 0.0;         ///< largest constraint violation at the solution
+  double max_norm_error = 0.0;     ///< max over nodes of | ‖Λ‖ − 1 |
   double attitude_residual = 0.0;  ///< |vect(Λ(1)/‖Λ(1)‖ ∘ Λ̃T)|
 };
 

@@ -38,8 +38,8 @@ TEST(IpoptPeer, PlaneRotationMatchesEigenaxisClosedForm) {
     const double phi = 2.0 * std::atan2(rel.vec().norm(), rel.w());
     const double a = c.bc.w0.dot(e);
     const double b = c.bc.wT.dot(e);
-    const double exact = std::min(solver::eigenaxis_cost(a, b, phi),
-                                  solver::eigenaxis_cost(a, b, phi - 2.0 * std::numbers::pi));
+    const double exact =
+        std::min(solver::eigenaxis_cost(a, b, phi), solver::eigenaxis_cost(a, b, phi - 2.0 * std::numbers::pi));
     const PeerResult r = peer.solve(c.bc);
     ASSERT_TRUE(r.ok) << c.name << ": " << r.status;
     // The cubic θ(t) is integrated exactly by Simpson; only the attitude discretisation remains.
