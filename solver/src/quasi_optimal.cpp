@@ -31,6 +31,7 @@ struct Problem {
   Vec3 rel_vec;        ///< vect(Λ̃0 ∘ ΛT) in body axes
   Mode mode = Mode::both;
   double residual_scale = 1.0;
+  double inv_scale = 1.0;
 };
 
 /// Cone frame: rows (u, v, k) of the rotation matrix of Q, so that cone-axis coordinates are R·(body vector).
@@ -43,6 +44,7 @@ struct ConeState {
   Vec3 a, b;       ///< vect(Q∘ω0∘Q̃), vect(Q∘ωT∘Q̃)
   Eigen::Vector4d n;  ///< N = Q∘Λ̃0∘ΛT∘Q̃, scalar first
   Vec2 r{0.0, 0.0};
+  Mat2 J = Mat2::Zero();  ///< ∂r/∂x in the chart at this axis
 };
 
 struct Branch {
@@ -52,10 +54,10 @@ struct Branch {
 
 Axis make_axis(const Vec3& k_raw, const Vec3& u_hint) noexcept {
   Axis ax;
-  ax.k = k_raw.normalized();
-  Vec3 u = u_hint - u_hint.dot(ax.k) * ax.k;
-  const double un = u.norm();
-  ax.u = un > 1e-6 ? Vec3(u / un) : Vec3(ax.k.unitOrthogonal());
+  ax.k = k_raw / std::sqrt(k_raw.squaredNorm());
+  const Vec3 u = u_hint - u_hint.dot(ax.k) * ax.k;
+  const double un2 = u.squaredNorm();
+  ax.u = un2 > 1e-12 ? Vec3(u / std::sqrt(un2)) : Vec3(ax.k.unitOrthogonal());
   ax.v = ax.k.cross(ax.u);
   return ax;
 }
@@ -74,31 +76,64 @@ struct EndPhases {
 };
 
 EndPhases end_phases(const Eigen::Vector4d& n) noexcept {
-  const double cb = std::hypot(n[0], n[3]);
-  const double sb = std::hypot(n[1], n[2]);
+  const double cb2 = n[0] * n[0] + n[3] * n[3];
+  const double sb2 = n[1] * n[1] + n[2] * n[2];
+  const double prod = cb2 * sb2;
+  if (prod > 0.0) {
+    const double inv = 1.0 / std::sqrt(prod);
+    return {(n[2] * n[0] + n[1] * n[3]) * inv, (n[1] * n[0] - n[2] * n[3]) * inv, (n[2] * n[0] - n[1] * n[3]) * inv,
+            (n[1] * n[0] + n[2] * n[3]) * inv};
+  }
   // Where B(1) = 0 or π the split of Γ into Γ(0) and Γ(1) is arbitrary; atan2(0, 0) = 0 picks one.
+  const double sb = std::sqrt(sb2), cb = std::sqrt(cb2);
   const double cs = sb > 0.0 ? n[2] / sb : 1.0, ss = sb > 0.0 ? n[1] / sb : 0.0;
   const double cd = cb > 0.0 ? n[0] / cb : 1.0, sd = cb > 0.0 ? n[3] / cb : 0.0;
   return {cs * cd + ss * sd, ss * cd - cs * sd, cs * cd - ss * sd, ss * cd + cs * sd};
 }
 
+// The chart's tangent directions turn the frame rigidly: at x = 0, moving along u gives dk = u, du = −k, dv = 0,
+// and along v gives dk = v, du = 0, dv = −k. So each projected vector c = (c1, c2, c3) = (u·w, v·w, k·w) has
+// dc/dx0 = (−c3, 0, c1) and dc/dx1 = (0, −c3, c2), and the Jacobian costs no extra square root or division.
 ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
   ConeState s;
-  Eigen::Matrix3d R;
-  R.row(0) = ax.u;
-  R.row(1) = ax.v;
-  R.row(2) = ax.k;
-  s.a = R * p.w0;
-  s.b = R * p.wT;
-  const Vec3 nv = R * p.rel_vec;
-  s.n = {p.rel_w, nv.x(), nv.y(), nv.z()};
-  const EndPhases e = end_phases(s.n);
+  s.a = {ax.u.dot(p.w0), ax.v.dot(p.w0), ax.k.dot(p.w0)};
+  s.b = {ax.u.dot(p.wT), ax.v.dot(p.wT), ax.k.dot(p.wT)};
+  s.n = {p.rel_w, ax.u.dot(p.rel_vec), ax.v.dot(p.rel_vec), ax.k.dot(p.rel_vec)};
+  const double n0 = s.n[0], n1 = s.n[1], n2 = s.n[2], n3 = s.n[3];
+  const double cb2 = n0 * n0 + n3 * n3;
+  const double sb2 = n1 * n1 + n2 * n2;
+  const double prod = cb2 * sb2;
+  const bool use0 = p.mode == Mode::both || p.mode == Mode::start_only;
+  const bool use1 = p.mode == Mode::both || p.mode == Mode::end_only;
+  if (!(prod > 0.0)) {
+    const EndPhases e = end_phases(s.n);
+    s.r = {use0 ? (s.a.x() * e.cos_g0 - s.a.y() * e.sin_g0) * p.inv_scale : 0.0,
+           use1 ? (s.b.x() * e.cos_g1 - s.b.y() * e.sin_g1) * p.inv_scale : 0.0};
+    s.J.setZero();
+    return s;
+  }
+  // cos Γ0, sin Γ0, cos Γ1, sin Γ1 are P0/D, S0/D, P1/D, S1/D (see end_phases).
+  const double inv_D = 1.0 / std::sqrt(prod);
+  const double P0 = n2 * n0 + n1 * n3, S0 = n1 * n0 - n2 * n3;
+  const double P1 = n2 * n0 - n1 * n3, S1 = n1 * n0 + n2 * n3;
   // (sin Γ, cos Γ) must be parallel to (a1, a2): the component of (a1, a2) across that direction.
-  const double r1 = s.a.x() * e.cos_g0 - s.a.y() * e.sin_g0;
-  const double r2 = s.b.x() * e.cos_g1 - s.b.y() * e.sin_g1;
-  const double inv = 1.0 / p.residual_scale;
-  s.r = {p.mode == Mode::end_only || p.mode == Mode::none ? 0.0 : r1 * inv,
-         p.mode == Mode::start_only || p.mode == Mode::none ? 0.0 : r2 * inv};
+  const double r1 = (s.a.x() * P0 - s.a.y() * S0) * inv_D;
+  const double r2 = (s.b.x() * P1 - s.b.y() * S1) * inv_D;
+  s.r = {use0 ? r1 * p.inv_scale : 0.0, use1 ? r2 * p.inv_scale : 0.0};
+  for (int i = 0; i < 2; ++i) {
+    const Vec3& a = s.a;
+    const Vec3& b = s.b;
+    const double da1 = i == 0 ? -a.z() : 0.0, da2 = i == 0 ? 0.0 : -a.z();
+    const double db1 = i == 0 ? -b.z() : 0.0, db2 = i == 0 ? 0.0 : -b.z();
+    const double dn1 = i == 0 ? -n3 : 0.0, dn2 = i == 0 ? 0.0 : -n3, dn3 = i == 0 ? n1 : n2;
+    const double dlogD = n3 * dn3 / cb2 + (n1 * dn1 + n2 * dn2) / sb2;
+    const double dP0 = n0 * dn2 + n3 * dn1 + n1 * dn3, dS0 = n0 * dn1 - n3 * dn2 - n2 * dn3;
+    const double dP1 = n0 * dn2 - n3 * dn1 - n1 * dn3, dS1 = n0 * dn1 + n3 * dn2 + n2 * dn3;
+    const double dr1 = (da1 * P0 + a.x() * dP0 - da2 * S0 - a.y() * dS0) * inv_D - r1 * dlogD;
+    const double dr2 = (db1 * P1 + b.x() * dP1 - db2 * S1 - b.y() * dS1) * inv_D - r2 * dlogD;
+    s.J(0, i) = use0 ? dr1 * p.inv_scale : 0.0;
+    s.J(1, i) = use1 ? dr2 * p.inv_scale : 0.0;
+  }
   return s;
 }
 
@@ -169,19 +204,6 @@ struct Counters {
   int iterations = 0;
 };
 
-/// Forward-difference Jacobian of the residual in the chart at base.
-Mat2 jacobian(const Problem& p, const Axis& base, const Vec2& r0, Counters& n) noexcept {
-  constexpr double kStep = 1e-7;
-  Mat2 J;
-  for (int i = 0; i < 2; ++i) {
-    Vec2 x = Vec2::Zero();
-    x[i] = kStep;
-    J.col(i) = (evaluate(p, chart(base, x)).r - r0) / kStep;
-  }
-  n.evaluations += 2;
-  return J;
-}
-
 /// Damped Gauss–Newton (Levenberg–Marquardt) on the sphere of axes. With one residual identically zero the same
 /// step is the minimum-norm projection onto the root curve, which is what the family search needs.
 struct Root {
@@ -197,14 +219,22 @@ Root newton(const Problem& p, const Axis& seed, int max_iterations, double toler
   ConeState s = evaluate(p, root.axis);
   ++n.evaluations;
   double rn = s.r.norm();
+  // Newton near a root gains digits every step; a run that has not gained one in a while is in a valley with no
+  // root and is abandoned (most seeds of a no-root case end here, and they dominate its cost).
+  constexpr int kStallWindow = 6;
+  double rn_window = rn;
   for (int it = 0; it < max_iterations; ++it) {
     root.residual = rn;
     if (rn <= tolerance) {
       root.converged = true;
       return root;
     }
+    if (it > 0 && it % kStallWindow == 0) {
+      if (rn > 0.1 * rn_window) break;
+      rn_window = rn;
+    }
     ++n.iterations;
-    const Mat2 J = jacobian(p, root.axis, s.r, n);
+    const Mat2& J = s.J;
     const Mat2 JtJ = J.transpose() * J;
     const double mu = 1e-12 * (JtJ.trace() + 1e-30);
     Vec2 step = -(JtJ + mu * Mat2::Identity()).ldlt().solve(J.transpose() * s.r);
@@ -261,19 +291,19 @@ const std::array<Vec3, kGridSeeds>& hemisphere_grid() noexcept {
   return grid;
 }
 
-Seeds make_seeds(const Problem& p) noexcept {
-  Seeds s;
+/// Seeds in order of use: those the caller puts first (near a half turn), then the directions the data single
+/// out, then the grid.
+void add_standard_seeds(const Problem& p, Seeds& s) noexcept {
   const Vec3 e = p.rel_vec.norm() > 1e-12 ? Vec3(p.rel_vec.normalized()) : Vec3::UnitZ();
   s.add(e.unitOrthogonal());  // plane rotations are exact with an axis perpendicular to e
+  s.add(e.cross(p.w0));
   s.add(p.w0.cross(p.wT));
+  s.add(e.cross(p.wT));
   s.add(p.wT - p.w0);
   s.add(p.w0);
   s.add(p.wT);
-  s.add(e.cross(p.w0));
-  s.add(e.cross(p.wT));
   s.add(e + 0.05 * e.unitOrthogonal());  // e itself is a degenerate point of the decomposition
   for (const Vec3& g : hemisphere_grid()) s.add(g);
-  return s;
 }
 
 constexpr int kMaxRoots = kMaxSeeds + 4;
@@ -312,7 +342,7 @@ Candidate minimise_on_curve(const Problem& p, const Candidate& start, double tol
     const ConeState s = evaluate(p, best.axis);
     ++n.evaluations;
     // One residual row is identically zero; the other's gradient is normal to the curve.
-    const Mat2 J = jacobian(p, best.axis, s.r, n);
+    const Mat2& J = s.J;
     const Vec2 g = J.row(0).transpose() + J.row(1).transpose();
     if (!(g.norm() > 0.0)) break;
     const Vec2 tangent = Vec2{-g[1], g[0]} / g.norm();
@@ -403,6 +433,7 @@ Problem make_problem(const BoundaryConditions& bc) noexcept {
   p.rel_w = rel.w();
   p.rel_vec = rel.vec();
   p.residual_scale = 1.0 + bc.w0.norm() + bc.wT.norm();
+  p.inv_scale = 1.0 / p.residual_scale;
   // Below this a rate is zero to the verification's resolution (1e-9), and its equation is treated as empty.
   constexpr double kZeroRate = 1e-12;
   const bool z0 = bc.w0.norm() <= kZeroRate;
@@ -412,17 +443,26 @@ Problem make_problem(const BoundaryConditions& bc) noexcept {
 }
 
 /// The law of one root: Q from the frame, then α1, α2 and the frame's turn δ about i3 folded into Γ.
+/// The axis is taken with k3 ≥ 0, so |α1| ≤ π/2 as in the paper's example: k → −k is the frame turned by π about
+/// its first axis, which maps Γ to π − Γ and leaves B alone.
 ConicalLaw to_law(const BoundaryConditions& bc, const Candidate& cand) noexcept {
+  const bool flip = cand.axis.k.z() < 0.0;
+  const double s = flip ? -1.0 : 1.0;
   Eigen::Matrix3d R;
   R.row(0) = cand.axis.u;
-  R.row(1) = cand.axis.v;
-  R.row(2) = cand.axis.k;
+  R.row(1) = s * cand.axis.v;
+  R.row(2) = s * cand.axis.k;
+  std::array<double, 8> c = cand.branch.c;
+  if (flip) {
+    for (int i : {1, 3, 6}) c[i] = -c[i];
+    c[7] = kPi - c[7];
+  }
   const ConeFrameAngles f = decompose_cone_frame(Quat(R));
   ConicalLaw law;
   law.q0 = bc.q0;
   law.alpha1 = f.alpha1;
   law.alpha2 = f.alpha2;
-  law.c = cand.branch.c;
+  law.c = c;
   law.c[7] += f.delta;
   return law;
 }
@@ -460,7 +500,7 @@ Result<ConicalLaw> solve_quasi_optimal(const BoundaryConditions& bc, const Quasi
     rep.family = true;
     rep.roots_found = 1;
   } else {
-    Seeds seeds = make_seeds(p);
+    Seeds seeds;
     std::array<HalfTurnRoot, kMaxHalfTurnRoots> half_turn;
     const int n_half_turn = std::abs(p.rel_w) < kHalfTurnRegion ? half_turn_roots(p, 1e-9, half_turn, n) : 0;
     for (int i = 0; i < n_half_turn; ++i) {
@@ -473,14 +513,22 @@ Result<ConicalLaw> solve_quasi_optimal(const BoundaryConditions& bc, const Quasi
       const Vec3 e = p.rel_vec.normalized();
       for (const double side : {1.0, -1.0}) seeds.add(half_turn[i].axis.k + side * 2.0 * std::abs(p.rel_w) * e);
     }
+    add_standard_seeds(p, seeds);
+
+    // Isolated roots come in pairs (they are born and die in folds), so once roots_wanted are in hand further
+    // seeds rarely add one; on a family every seed lands on a new point, and family_starts of them are enough.
+    const int wanted = p.mode == Mode::both ? opt.roots_wanted : opt.family_starts;
+    const int max_seeds = std::min(seeds.count, opt.max_seeds + 2 * n_half_turn);
     RootSet roots;
-    for (int i = 0; i < seeds.count; ++i) {
-      const Root r = newton(p, make_axis(seeds.k[i], seeds.k[i].unitOrthogonal()), opt.max_newton_iterations,
+    int tried = 0;
+    auto enough = [&] { return wanted > 0 && roots.count >= wanted && tried >= opt.min_seeds; };
+    for (; tried < max_seeds && !enough(); ++tried) {
+      const Root r = newton(p, make_axis(seeds.k[tried], seeds.k[tried].unitOrthogonal()), opt.max_newton_iterations,
                             opt.residual_tolerance, n);
       if (r.converged) roots.add(r.axis);
     }
-    rep.seeds_tried = seeds.count;
-    rep.roots_found = roots.count;
+    rep.seeds_tried = tried;
+    rep.roots_found = roots.count + count;
     for (int i = 0; i < roots.count && count < kMaxRoots; ++i) {
       ++n.evaluations;
       cands[count++] = {roots.axis[i], best_branch(evaluate(p, roots.axis[i]))};
