@@ -339,7 +339,7 @@ TEST(QuasiOptimalAllocation, SolveDoesNotAllocate) {
   // The counter itself works.
   g_allocations = 0;
   g_count_allocations = true;
-  delete new int(1);
+  ::operator delete(::operator new(16));  // a new-expression could be elided; a direct call cannot
   g_count_allocations = false;
   ASSERT_EQ(g_allocations.load(), 1);
 
