@@ -1,0 +1,12 @@
+# poinsot-sim: the kinematic simulator. Profile in, 2Λ' = Λ∘ω, ω' = ε by fixed-step RK4, telemetry out.
+if(NOT TARGET poinsot::component_kit)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/component_kit ${CMAKE_BINARY_DIR}/component_kit)
+endif()
+
+add_library(poinsot_sim_core STATIC src/kinematics.cpp)
+target_include_directories(poinsot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(poinsot_sim_core PUBLIC poinsot::solver PRIVATE poinsot::warnings)
+
+add_executable(poinsot-sim src/main.cpp src/sim.cpp)
+target_link_libraries(poinsot-sim PRIVATE poinsot_sim_core poinsot::component_kit poinsot::warnings)
+install(TARGETS poinsot-sim RUNTIME DESTINATION bin)
