@@ -66,10 +66,15 @@ std::string mark_non_finite(std::string_view line) {
 bool non_finite_marker(const json& v, double& out) {
   if (!v.is_string()) return false;
   const auto& s = v.get_ref<const std::string&>();
-  if (s == "NaN") out = std::numeric_limits<double>::quiet_NaN();
-  else if (s == "Infinity") out = std::numeric_limits<double>::infinity();
-  else if (s == "-Infinity") out = -std::numeric_limits<double>::infinity();
-  else return false;
+  if (s == "NaN") {
+    out = std::numeric_limits<double>::quiet_NaN();
+  } else if (s == "Infinity") {
+    out = std::numeric_limits<double>::infinity();
+  } else if (s == "-Infinity") {
+    out = -std::numeric_limits<double>::infinity();
+  } else {
+    return false;
+  }
   return true;
 }
 

@@ -1,5 +1,6 @@
 // The `poinsot` command: solve, compare, plot, request.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <iostream>
 
 #include "commands.hpp"
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return 2;
+  } catch (const std::exception& e) {
+    // Nothing a subcommand throws may end the process without a word: say what it was, exit 2.
+    std::cerr << "poinsot: " << e.what() << "\n";
     return 2;
   }
   return 0;

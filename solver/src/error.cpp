@@ -40,7 +40,8 @@ bool is_rejection(ErrorCode code) noexcept {
 Error::Error(ErrorCode code, const char* fmt, ...) noexcept : code_(code) {
   va_list args;
   va_start(args, fmt);
-  std::vsnprintf(message_.data(), message_.size(), fmt, args);
+  // The analyzer does not see va_start through the format attribute.
+  std::vsnprintf(message_.data(), message_.size(), fmt, args);  // NOLINT(clang-analyzer-valist.Uninitialized)
   va_end(args);
 }
 

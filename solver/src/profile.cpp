@@ -22,7 +22,9 @@ void put_vec(LawParameters& p, const Vec3& v) {
 Quat get_quat(const LawParameters& p, std::size_t at) {
   return {p.values[at], p.values[at + 1], p.values[at + 2], p.values[at + 3]};
 }
-Vec3 get_vec(const LawParameters& p, std::size_t at) { return {p.values[at], p.values[at + 1], p.values[at + 2]}; }
+Vec3 get_vec(const LawParameters& p, std::size_t at) {
+  return {p.values[at], p.values[at + 1], p.values[at + 2]};
+}
 
 }  // namespace
 
@@ -40,30 +42,29 @@ void Profile::compute_peaks() noexcept {
   peak_eps_nd_ = 0.0;
   peak_w_nd_ = 0.0;
   eps_sq_bound_nd_ = 0.0;
-  std::visit(Overloaded{[this](const ConicalLaw& law) {
-                          // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
-                          for (int i = 0; i < kPeakSamples; ++i) {
-                            const double tau = static_cast<double>(i) / (kPeakSamples - 1);
-                            const ConicalAngles a = conical_angles(law.c, tau);
-                            peak_w_nd_ = std::max(peak_w_nd_, std::hypot(a.B1, a.G1));
-                            peak_eps_nd_ = std::max(peak_eps_nd_, std::sqrt(law.eps_sq(tau)));
-                            eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
-                          }
-                        },
-                        [this](const ExtremalLaw& law) {
-                          for (std::size_t k = 0; k < law.knots.size(); ++k) {
-                            const double tau = static_cast<double>(k) / (ExtremalLaw::kKnots - 1);
-                            peak_w_nd_ = std::max(peak_w_nd_, law.knots[k].w.norm());
-                            peak_eps_nd_ = std::max(peak_eps_nd_, law.knots[k].eps.norm());
-                            eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
-                          }
-                        }},
-             law_);
+  visit_law(law_, Overloaded{[this](const ConicalLaw& law) {
+                               // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
+                               for (int i = 0; i < kPeakSamples; ++i) {
+                                 const double tau = static_cast<double>(i) / (kPeakSamples - 1);
+                                 const ConicalAngles a = conical_angles(law.c, tau);
+                                 peak_w_nd_ = std::max(peak_w_nd_, std::hypot(a.B1, a.G1));
+                                 peak_eps_nd_ = std::max(peak_eps_nd_, std::sqrt(law.eps_sq(tau)));
+                                 eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
+                               }
+                             },
+                             [this](const ExtremalLaw& law) {
+                               for (std::size_t k = 0; k < law.knots.size(); ++k) {
+                                 const double tau = static_cast<double>(k) / (ExtremalLaw::kKnots - 1);
+                                 peak_w_nd_ = std::max(peak_w_nd_, law.knots[k].w.norm());
+                                 peak_eps_nd_ = std::max(peak_eps_nd_, law.knots[k].eps.norm());
+                                 eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
+                               }
+                             }});
 }
 
 KinematicState Profile::at_nd(double tau) const noexcept {
   tau = std::clamp(tau, 0.0, 1.0);
-  return std::visit([tau](const auto& law) { return law.at(tau); }, law_);
+  return visit_law(law_, [tau](const auto& law) { return law.at(tau); });
 }
 
 KinematicState Profile::at(double t_s) const noexcept {
@@ -75,21 +76,20 @@ KinematicState Profile::at(double t_s) const noexcept {
 
 LawParameters Profile::parameters() const noexcept {
   LawParameters p;
-  std::visit(Overloaded{[&p](const ConicalLaw& law) {
-                          p.kind = LawKind::conical;
-                          put_quat(p, law.q0);
-                          p.values[p.count++] = law.alpha1;
-                          p.values[p.count++] = law.alpha2;
-                          for (double v : law.c) p.values[p.count++] = v;
-                        },
-                        [&p](const ExtremalLaw& law) {
-                          p.kind = LawKind::extremal;
-                          put_quat(p, law.q0);
-                          put_vec(p, law.w0);
-                          put_vec(p, law.eps0);
-                          put_vec(p, law.c);
-                        }},
-             law_);
+  visit_law(law_, Overloaded{[&p](const ConicalLaw& law) {
+                               p.kind = LawKind::conical;
+                               put_quat(p, law.q0);
+                               p.values[p.count++] = law.alpha1;
+                               p.values[p.count++] = law.alpha2;
+                               for (double v : law.c) p.values[p.count++] = v;
+                             },
+                             [&p](const ExtremalLaw& law) {
+                               p.kind = LawKind::extremal;
+                               put_quat(p, law.q0);
+                               put_vec(p, law.w0);
+                               put_vec(p, law.eps0);
+                               put_vec(p, law.c);
+                             }});
   return p;
 }
 

@@ -50,7 +50,9 @@ struct RateOf<ExtremalLaw> {
 
 }  // namespace
 
-double BoundaryCheck::max() const noexcept { return std::max({attitude, w0, wT, norm, law_vs_integrated}); }
+double BoundaryCheck::max() const noexcept {
+  return std::max({attitude, w0, wT, norm, law_vs_integrated});
+}
 
 BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& bc) noexcept {
   BoundaryCheck r;
@@ -62,19 +64,17 @@ BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& b
   const KinematicState start = profile.at_nd(0.0);
   const KinematicState end = profile.at_nd(1.0);
   Quat q = bc.q0;
-  std::visit(
-      [&](const auto& law) {
-        const RateOf<std::decay_t<decltype(law)>> rate(law);
-        Vec3 w_prev = rate(0.0);
-        for (int i = 0; i < n; ++i) {
-          const double t = i * h;
-          const Vec3 wm = rate(t + 0.5 * h);
-          const Vec3 w_next = rate(t + h);
-          q = advance(q, w_prev, wm, w_next, h);
-          w_prev = w_next;
-        }
-      },
-      profile.law());
+  visit_law(profile.law(), [&](const auto& law) {
+    const RateOf<std::decay_t<decltype(law)>> rate(law);
+    Vec3 w_prev = rate(0.0);
+    for (int i = 0; i < n; ++i) {
+      const double t = i * h;
+      const Vec3 wm = rate(t + 0.5 * h);
+      const Vec3 w_next = rate(t + h);
+      q = advance(q, w_prev, wm, w_next, h);
+      w_prev = w_next;
+    }
+  });
 
   r.steps = n;
   r.attitude = attitude_residual(q.normalized(), bc.qT);

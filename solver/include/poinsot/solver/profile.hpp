@@ -16,6 +16,14 @@ namespace poinsot::solver {
 
 using Law = std::variant<ConicalLaw, ExtremalLaw>;
 
+/// Calls f with the law held. Unlike std::visit it has no throwing path: a Law is never valueless, since neither
+/// alternative can throw while being copied.
+template <class F>
+decltype(auto) visit_law(const Law& law, F&& f) noexcept {
+  if (const auto* conical = std::get_if<ConicalLaw>(&law)) return f(*conical);
+  return f(*std::get_if<ExtremalLaw>(&law));
+}
+
 /// The law in a compact, transport-friendly form (about a hundred bytes):
 ///  conical:  [λ0 (4), α1, α2, c1..c8]            (14 numbers)
 ///  extremal: [λ0 (4), ω0 (3), ε0 (3), c (3)]      (13 numbers, dimensionless)
