@@ -5,7 +5,9 @@
 
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"poinsot: energy-optimal spacecraft attitude manoeuvres (quasi-optimal closed form and true optimum)"};
   app.require_subcommand(1);
   poinsot::tools::add_solve_command(app);
@@ -30,10 +32,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
   } catch (const std::exception& e) {
     // Nothing a subcommand throws may end the process without a word: say what it was, exit 2.
     std::cerr << "poinsot: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    std::cerr << "poinsot: unknown error\n";
   }
-  return 0;
+  return 2;
 }
