@@ -261,6 +261,11 @@ int Sim::run(component::Shutdown& shutdown) {
       return active_->profile.at(t - active_->msg.epoch_s).eps + feedback + disturbance_;
     };
     const Vec3 eps_now = eps(t_s_);
+    // Telemetry shows the state at the start of the step, so a flight's first sample is its initial state.
+    if (t_s_ + kTimeEps_s >= next_telemetry_s) {
+      publish(t_s_, eps_now, 1);
+      while (next_telemetry_s <= t_s_ + kTimeEps_s) next_telemetry_s += telemetry_period_s;
+    }
     if (h_s > 0.0) {
       s_ = rk4_step(s_, t_s_, h_s, eps);
       t_s_ += h_s;
@@ -270,17 +275,13 @@ int Sim::run(component::Shutdown& shutdown) {
       const double err = solver::attitude_error_angle_rad(s_.q, active_->profile.at(t_s_ - active_->msg.epoch_s).q);
       report_.peak_tracking_error_arcsec = std::max(report_.peak_tracking_error_arcsec, err * kArcsecPerRad);
       if (t_s_ + kTimeEps_s >= active_->msg.epoch_s + active_->msg.T_s) {
-        publish(t_s_, eps_now, config_.final_sample_repeats);
+        publish(t_s_, eps(t_s_), config_.final_sample_repeats);
         finish();
         restart_pacing();
         next_telemetry_s = t_s_ + telemetry_period_s;
         if (config_.exit_after > 0 && ++completed >= config_.exit_after) break;
         continue;
       }
-    }
-    if (t_s_ + kTimeEps_s >= next_telemetry_s) {
-      publish(t_s_, eps_now, 1);
-      while (next_telemetry_s <= t_s_ + kTimeEps_s) next_telemetry_s += telemetry_period_s;
     }
     // An idle sim always runs in real time: only flights are accelerated.
     if (!active_ || mode_ != TimeMode::afap) {

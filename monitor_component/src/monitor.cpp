@@ -1,0 +1,386 @@
+#include "monitor.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "poinsot/component/profile_bridge.hpp"
+
+namespace poinsot::monitor {
+
+namespace tp = poinsot::transport;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+namespace {
+constexpr double kArcsecPerRad = 206264.80624709636;
+
+double seconds_since(Clock::time_point t, Clock::time_point now) { return std::chrono::duration<double>(now - t).count(); }
+std::string key_of(const std::string& sc, const std::string& rid) { return sc + '/' + rid; }
+}  // namespace
+
+Monitor::Monitor(component::CommonOptions common, MonitorConfig config)
+    : common_(std::move(common)), config_(std::move(config)), tty_(isatty(STDOUT_FILENO) == 1) {}
+
+Monitor::~Monitor() { shutdown(); }
+
+bool Monitor::configure() {
+  auto p = component::make_participant(common_, "monitor", [this](const tp::Event& e) { on_event(e); });
+  if (!p) {
+    spdlog::error("configure: no participant: {}", p.error().message());
+    return false;
+  }
+  participant_ = std::move(p).value();
+  auto hw = participant_->create_writer<tp::Heartbeat>();
+  if (!hw) return false;
+  heartbeat_ = std::make_unique<component::HeartbeatPublisher>(
+      std::move(hw).value(), [this] { return heartbeat(); },
+      std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
+  auto rr = participant_->create_reader<tp::ManeuverRequest>(tp::TopicId::maneuver_request,
+                                                             [this](const tp::ManeuverRequest& r) { on_request(r); });
+  auto sr = participant_->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status,
+                                                            [this](const tp::ManeuverStatus& s) { on_status(s); });
+  auto pr = participant_->create_reader<tp::ReferenceProfile>(
+      tp::TopicId::reference_profile, [this](const tp::ReferenceProfile& m) { on_profile(m); });
+  auto tr = participant_->create_reader<tp::AttitudeTelemetry>(
+      tp::TopicId::attitude_telemetry, [this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
+  auto br =
+      participant_->create_reader<tp::Heartbeat>(tp::TopicId::heartbeat, [this](const tp::Heartbeat& h) { on_heartbeat(h); });
+  if (!rr || !sr || !pr || !tr || !br) {
+    spdlog::error("configure: reader creation failed");
+    return false;
+  }
+  request_reader_.emplace(std::move(rr).value());
+  status_reader_.emplace(std::move(sr).value());
+  profile_reader_.emplace(std::move(pr).value());
+  telemetry_reader_.emplace(std::move(tr).value());
+  heartbeat_reader_.emplace(std::move(br).value());
+  if (!config_.output_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(config_.output_dir, ec);
+    if (ec) spdlog::warn("cannot create {}: {}", config_.output_dir, ec.message());
+  }
+  state_ = "inactive";
+  spdlog::info("configured: transport {}, domain {}, output {}", common_.transport, common_.domain_id,
+               config_.output_dir.empty() ? "none" : config_.output_dir);
+  return true;
+}
+
+bool Monitor::activate() {
+  if (!participant_) return false;
+  state_ = "active";
+  heartbeat_->start();
+  return true;
+}
+
+void Monitor::shutdown() {
+  if (!participant_) return;
+  heartbeat_reader_.reset();
+  telemetry_reader_.reset();
+  profile_reader_.reset();
+  status_reader_.reset();
+  request_reader_.reset();
+  state_ = "finalized";
+  if (heartbeat_) {
+    heartbeat_->stop();
+    heartbeat_->publish_now();
+  }
+  heartbeat_.reset();
+  participant_.reset();
+  write_summary();
+}
+
+Manoeuvre& Monitor::get(const std::string& sc, const std::string& rid) {
+  const std::string key = key_of(sc, rid);
+  auto [it, inserted] = manoeuvres_.try_emplace(key);
+  if (inserted) {
+    it->second.spacecraft_id = sc;
+    it->second.request_id = rid;
+    it->second.first_seen = Clock::now();
+    order_.push_back(key);
+  }
+  return it->second;
+}
+
+void Monitor::alarm(std::string text) {
+  std::printf("ALARM: %s\n", text.c_str());
+  std::fflush(stdout);
+  alarms_.push_back(std::move(text));
+}
+
+void Monitor::on_request(const tp::ManeuverRequest& r) {
+  std::lock_guard lock(m_);
+  ++n_requests_;
+  Manoeuvre& m = get(r.spacecraft_id, r.request_id);
+  if (!m.request) {
+    m.request = r;
+    m.request_at = Clock::now();
+  }
+}
+
+void Monitor::on_status(const tp::ManeuverStatus& s) {
+  std::lock_guard lock(m_);
+  ++n_statuses_;
+  Manoeuvre& m = get(s.spacecraft_id, s.request_id);
+  if (m.status) return;  // transient-local re-delivery
+  m.status = s;
+  m.status_at = Clock::now();
+  if (m.missing_flagged) std::printf("late status for %s: %s\n", s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str());
+  if (m.request) {
+    std::printf("[%s] %s: %s%s%s%s (solve %.0f us, answered in %.1f ms)\n", s.spacecraft_id.c_str(),
+                s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str(), s.error_code.empty() ? "" : " ",
+                s.error_code.c_str(), s.error_message.empty() ? "" : (": " + s.error_message).c_str(), s.solve_time_us,
+                std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count());
+    std::fflush(stdout);
+  }
+}
+
+void Monitor::on_profile(const tp::ReferenceProfile& p) {
+  std::lock_guard lock(m_);
+  ++n_profiles_;
+  Manoeuvre& m = get(p.spacecraft_id, p.request_id);
+  auto profile = component::to_solver_profile(p);
+  if (!profile) {
+    alarm("profile " + p.request_id + " is not a valid law: " + std::string(profile.error().message()));
+    return;
+  }
+  m.profile_msg = p;
+  m.profile = profile.value();
+}
+
+void Monitor::on_telemetry(const tp::AttitudeTelemetry& t) {
+  std::lock_guard lock(m_);
+  ++n_telemetry_;
+  if (t.request_id.empty()) return;  // idle sim
+  Manoeuvre& m = get(t.spacecraft_id, t.request_id);
+  if (m.complete) return;
+  if (!m.rows.empty() && m.rows.back().t_s == t.t_s) return;  // the repeated terminal sample
+  m.rows.push_back(Row{t.t_s, t, {}, 0.0, 0.0});
+  if (m.profile_msg && t.t_s + 1e-9 >= m.profile_msg->epoch_s + m.profile_msg->T_s) m.complete = true;
+}
+
+void Monitor::on_heartbeat(const tp::Heartbeat& h) {
+  std::lock_guard lock(m_);
+  ++n_heartbeats_;
+  const std::string key = h.component_name + "/" + h.instance_name;
+  auto [it, inserted] = peers_.try_emplace(key);
+  Peer& peer = it->second;
+  if (inserted) spdlog::info("{} seen ({}, {})", key, h.lifecycle_state, h.transport);
+  if (peer.lost) std::printf("%s alive again (%s)\n", key.c_str(), h.lifecycle_state.c_str());
+  if (h.incompatible_qos > peer.last.incompatible_qos) {
+    ++incompatible_qos_;
+    alarm(key + " reports " + std::to_string(h.incompatible_qos) + " incompatible-QoS event(s)");
+  }
+  if (h.lifecycle_state == "finalized" && peer.last.lifecycle_state != "finalized") {
+    std::printf("%s finalized cleanly (received %llu, answered %llu, rejected %llu, failed %llu)\n", key.c_str(),
+                static_cast<unsigned long long>(h.received), static_cast<unsigned long long>(h.answered),
+                static_cast<unsigned long long>(h.rejected), static_cast<unsigned long long>(h.failed));
+    std::fflush(stdout);
+  }
+  peer.last = h;
+  peer.at = Clock::now();
+  peer.lost = false;
+}
+
+void Monitor::on_event(const tp::Event& e) {
+  std::lock_guard lock(m_);
+  switch (e.kind) {
+    case tp::EventKind::offered_incompatible_qos:
+    case tp::EventKind::requested_incompatible_qos:
+      ++incompatible_qos_;
+      alarm(std::string(tp::to_string(e.kind)) + " on " + std::string(tp::to_string(e.topic)) + " (" + e.detail + ")");
+      break;
+    case tp::EventKind::requested_deadline_missed:
+      deadline_missed_ += static_cast<std::uint64_t>(std::max(1, e.count_change));
+      std::printf("deadline missed on %s (total %d)\n", std::string(tp::to_string(e.topic)).c_str(), e.total_count);
+      std::fflush(stdout);
+      break;
+    case tp::EventKind::liveliness_changed:
+      spdlog::info("liveliness changed on {}: {} ({:+d})", tp::to_string(e.topic), e.detail, e.count_change);
+      break;
+    default: break;
+  }
+}
+
+bool Monitor::poll() {
+  std::lock_guard lock(m_);
+  const auto now = Clock::now();
+  for (const std::string& key : order_) {
+    Manoeuvre& m = manoeuvres_[key];
+    if (m.request && !m.status && !m.missing_flagged && seconds_since(m.request_at, now) > config_.status_timeout_s) {
+      m.missing_flagged = true;
+      ++missing_status_;
+      alarm("missing answer: no status for request " + m.request_id + " after " +
+            std::to_string(config_.status_timeout_s) + " s");
+    }
+    if (!m.profile_msg || m.rows.empty() || m.judged) continue;
+    const double end_s = m.profile_msg->epoch_s + m.profile_msg->T_s;
+    if (!m.complete && m.rows.back().t_s + 1e-9 >= end_s) m.complete = true;
+    if (m.complete) {
+      judge(m);
+      continue;
+    }
+    const double frac = (m.rows.back().t_s - m.profile_msg->epoch_s) / m.profile_msg->T_s;
+    const double err_arcsec = m.rows.back().tm.attitude_error_rad * kArcsecPerRad;
+    if (tty_) {
+      std::printf("\r[%s] %s flying: t = %7.2f / %.2f s, tracking error %.3g arcsec   ", m.spacecraft_id.c_str(),
+                  m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s, err_arcsec);
+      std::fflush(stdout);
+    } else {
+      for (int q = 0; q < 4; ++q) {
+        if (!m.progress_printed[q] && frac >= 0.25 * q) {
+          m.progress_printed[q] = true;
+          std::printf("[%s] %s flying: t = %.2f / %.2f s, tracking error %.3g arcsec\n", m.spacecraft_id.c_str(),
+                      m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s,
+                      err_arcsec);
+          std::fflush(stdout);
+        }
+      }
+    }
+  }
+  for (auto& [key, peer] : peers_) {
+    if (!peer.lost && peer.last.lifecycle_state != "finalized" &&
+        seconds_since(peer.at, now) > config_.liveliness_timeout_s) {
+      peer.lost = true;
+      ++liveliness_lost_;
+      alarm("lost liveliness: " + key + " silent for " + std::to_string(seconds_since(peer.at, now)) + " s");
+    }
+  }
+  if (config_.exit_after > 0 && verdicts_ >= config_.exit_after) return false;
+  if (config_.timeout_s > 0.0 && seconds_since(started_, now) > config_.timeout_s) {
+    alarm("monitor timeout after " + std::to_string(config_.timeout_s) + " s with " + std::to_string(verdicts_) +
+          " verdict(s)");
+    ++failed_verdicts_;
+    return false;
+  }
+  return true;
+}
+
+void Monitor::judge(Manoeuvre& m) {
+  m.judged = true;
+  const solver::Profile& profile = *m.profile;
+  const tp::ReferenceProfile& pm = *m.profile_msg;
+  double peak_rad = 0.0, mismatch_rad = 0.0;
+  for (Row& r : m.rows) {
+    r.ref = profile.at(r.t_s - pm.epoch_s);
+    const solver::Quat q = solver::from_wxyz(r.tm.q);
+    r.error_rad = solver::attitude_error_angle_rad(q, r.ref.q);
+    r.ref_mismatch_rad = solver::attitude_error_angle_rad(solver::from_wxyz(r.tm.q_ref), r.ref.q);
+    peak_rad = std::max(peak_rad, r.error_rad);
+    mismatch_rad = std::max(mismatch_rad, r.ref_mismatch_rad);
+  }
+  // The terminal error is against what was asked for: the request's qT and ωT when the monitor saw the request.
+  const Row& last = m.rows.back();
+  const solver::KinematicState end = profile.at(profile.T_s());
+  const solver::Quat qT = m.request ? solver::from_wxyz(m.request->qT).normalized() : end.q;
+  const solver::Vec3 wT = m.request ? solver::Vec3(m.request->wT_rad_s[0], m.request->wT_rad_s[1], m.request->wT_rad_s[2])
+                                    : end.w;
+  const double terminal_arcsec = solver::attitude_error_angle_rad(solver::from_wxyz(last.tm.q), qT) * kArcsecPerRad;
+  const double rate_err = (solver::Vec3(last.tm.w_rad_s[0], last.tm.w_rad_s[1], last.tm.w_rad_s[2]) - wT).norm();
+  std::vector<double> dts;
+  for (std::size_t i = 1; i < m.rows.size(); ++i) dts.push_back(m.rows[i].t_s - m.rows[i - 1].t_s);
+  std::sort(dts.begin(), dts.end());
+  const double dt = dts.empty() ? 0.0 : dts[dts.size() / 2];
+  const long expected = dt > 0.0 ? std::lround((last.t_s - m.rows.front().t_s) / dt) + 1 : 1;
+  const long lost = std::max(0L, expected - static_cast<long>(m.rows.size()));
+  const bool pass = terminal_arcsec <= config_.terminal_error_bound_arcsec && mismatch_rad <= config_.reference_tolerance_rad;
+
+  json v = {{"spacecraft_id", m.spacecraft_id},
+            {"request_id", m.request_id},
+            {"pass", pass},
+            {"method", pm.method},
+            {"J_rad2_s3", pm.J_rad2_s3},
+            {"J_nd", pm.J_nd},
+            {"T_s", pm.T_s},
+            {"peak_eps_rad_s2", pm.peak_eps_rad_s2},
+            {"solve_time_us", m.status ? m.status->solve_time_us : -1.0},
+            {"status_latency_ms", (m.status && m.request)
+                                      ? std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count()
+                                      : -1.0},
+            {"telemetry_samples", m.rows.size()},
+            {"telemetry_lost_estimate", lost},
+            {"peak_tracking_error_arcsec", peak_rad * kArcsecPerRad},
+            {"reference_mismatch_rad", mismatch_rad},
+            {"terminal_attitude_error_arcsec", terminal_arcsec},
+            {"terminal_rate_error_rad_s", rate_err},
+            {"terminal_error_bound_arcsec", config_.terminal_error_bound_arcsec},
+            {"against", m.request ? "request" : "profile end"}};
+  write_outputs(m, v);
+  if (tty_) std::printf("\n");
+  std::printf("=== verdict %s (%s): %s ===\n", m.request_id.c_str(), m.spacecraft_id.c_str(), pass ? "PASS" : "FAIL");
+  std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, request->status %.2f ms\n",
+              pm.method.c_str(), pm.J_rad2_s3, pm.J_nd, pm.T_s, v["solve_time_us"].get<double>(),
+              v["status_latency_ms"].get<double>());
+  std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", m.rows.size(),
+              m.rows.front().t_s, last.t_s, lost);
+  std::printf("  peak tracking error: %.6g arcsec (monitor's own reference); sim vs monitor reference: %.3g rad\n",
+              peak_rad * kArcsecPerRad, mismatch_rad);
+  std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n", terminal_arcsec,
+              config_.terminal_error_bound_arcsec, v["against"].get<std::string>().c_str());
+  std::printf("  terminal rate error: %.3g rad/s\n", rate_err);
+  if (v.contains("csv")) std::printf("  wrote %s and %s\n", v["csv"].get<std::string>().c_str(),
+                                     v.value("plot", std::string("no plot")).c_str());
+  std::fflush(stdout);
+  m.verdict = v;
+  ++verdicts_;
+  if (!pass) ++failed_verdicts_;
+  m.rows.shrink_to_fit();
+}
+
+int Monitor::exit_code() const {
+  std::lock_guard lock(m_);
+  return (failed_verdicts_ == 0 && missing_status_ == 0 && incompatible_qos_ == 0) ? 0 : 1;
+}
+
+tp::Heartbeat Monitor::heartbeat() const {
+  tp::Heartbeat hb;
+  hb.component_name = "monitor";
+  hb.instance_name = common_.instance;
+  hb.lifecycle_state = state_.load();
+  hb.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
+  {
+    std::lock_guard lock(m_);
+    hb.received = n_requests_;
+    hb.answered = static_cast<std::uint64_t>(verdicts_);
+    hb.failed = static_cast<std::uint64_t>(failed_verdicts_);
+    hb.rejected = missing_status_;
+  }
+  if (participant_) {
+    hb.incompatible_qos = participant_->events().incompatible_qos();
+    hb.deadline_missed = participant_->events().deadline_missed();
+    hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
+  }
+  hb.transport = common_.transport;
+  return hb;
+}
+
+void Monitor::write_summary() const {
+  if (config_.summary_file.empty()) return;
+  std::lock_guard lock(m_);
+  json out = {{"counts",
+               {{"requests", n_requests_},
+                {"statuses", n_statuses_},
+                {"profiles", n_profiles_},
+                {"telemetry", n_telemetry_},
+                {"heartbeats", n_heartbeats_},
+                {"manoeuvres_seen", manoeuvres_.size()},
+                {"verdicts", verdicts_},
+                {"failed_verdicts", failed_verdicts_},
+                {"missing_status", missing_status_},
+                {"liveliness_lost", liveliness_lost_},
+                {"deadline_missed", deadline_missed_},
+                {"incompatible_qos", incompatible_qos_}}},
+              {"alarms", alarms_},
+              {"verdicts", json::array()}};
+  for (const std::string& key : order_) {
+    const Manoeuvre& m = manoeuvres_.at(key);
+    if (m.verdict) out["verdicts"].push_back(*m.verdict);
+  }
+  std::ofstream(config_.summary_file) << out.dump(2) << '\n';
+}
+
+}  // namespace poinsot::monitor

@@ -1,0 +1,117 @@
+// The monitor component (docs/monitor.md): watches every topic and follows each manoeuvre through
+// request → status → profile → telemetry → completion. It rebuilds the reference from the profile's law with
+// poinsot::solver and compares it with the flown attitude; it flags missing answers, deadline misses, lost
+// liveliness and incompatible QoS; it prints a live line per manoeuvre and a verdict, and writes CSV + SVG.
+//
+// Threading: DDS callbacks append to the tracker under one mutex (allocation there is acceptable in a ground-side
+// monitor); poll() runs on the main thread, decides, prints and writes files.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "poinsot/component/common_options.hpp"
+#include "poinsot/component/heartbeat.hpp"
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/transport.hpp"
+
+namespace poinsot::monitor {
+
+struct MonitorConfig {
+  double status_timeout_s = 3.0;          ///< a request without a status after this long is a missing answer
+  double liveliness_timeout_s = 3.0;      ///< a component silent this long has lost liveliness
+  double terminal_error_bound_arcsec = 1.0;  ///< verdict PASS bound on the terminal attitude error
+  double reference_tolerance_rad = 1e-6;  ///< sim's reference vs the monitor's own evaluation
+  std::string output_dir = "monitor-out"; ///< CSV and SVG per manoeuvre; empty = none
+  std::string plot = "svg";               ///< svg | png (gnuplot) | none
+  int exit_after = 0;                     ///< exit after this many verdicts (0 = until a signal)
+  double timeout_s = 0.0;                 ///< give up after this long (0 = never)
+  std::string summary_file;               ///< JSON summary written at exit; empty = none
+};
+
+struct Row {
+  double t_s;
+  transport::AttitudeTelemetry tm;
+  solver::KinematicState ref;  ///< the monitor's own evaluation of the law at t_s
+  double error_rad;            ///< angle between the flown q and the monitor's reference
+  double ref_mismatch_rad;     ///< angle between the sim's q_ref and the monitor's
+};
+
+struct Manoeuvre {
+  std::string spacecraft_id, request_id;
+  std::optional<transport::ManeuverRequest> request;
+  std::optional<transport::ManeuverStatus> status;
+  std::optional<transport::ReferenceProfile> profile_msg;
+  std::optional<solver::Profile> profile;
+  std::chrono::steady_clock::time_point first_seen{}, request_at{}, status_at{};
+  std::vector<Row> rows;
+  bool complete = false, judged = false, missing_flagged = false, progress_printed[4] = {false, false, false, false};
+  std::optional<nlohmann::json> verdict;
+};
+
+class Monitor {
+ public:
+  Monitor(component::CommonOptions common, MonitorConfig config);
+  ~Monitor();
+
+  [[nodiscard]] bool configure();
+  [[nodiscard]] bool activate();
+  /// Checks timeouts, prints live lines and verdicts. True while the monitor should keep running.
+  bool poll();
+  void shutdown();
+  /// 0 when every verdict passed and no request went unanswered, no QoS was incompatible; 1 otherwise.
+  [[nodiscard]] int exit_code() const;
+
+ private:
+  Manoeuvre& get(const std::string& sc, const std::string& rid);  // under m_
+  void on_request(const transport::ManeuverRequest& r);
+  void on_status(const transport::ManeuverStatus& s);
+  void on_profile(const transport::ReferenceProfile& p);
+  void on_telemetry(const transport::AttitudeTelemetry& t);
+  void on_heartbeat(const transport::Heartbeat& h);
+  void on_event(const transport::Event& e);
+  void alarm(std::string text);  // under m_
+  void judge(Manoeuvre& m);      // under m_
+  void write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const;
+  [[nodiscard]] transport::Heartbeat heartbeat() const;
+  void write_summary() const;
+
+  component::CommonOptions common_;
+  MonitorConfig config_;
+  std::atomic<const char*> state_{"unconfigured"};
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  bool tty_ = false;
+
+  std::unique_ptr<transport::Participant> participant_;
+  std::optional<transport::Reader<transport::ManeuverRequest>> request_reader_;
+  std::optional<transport::Reader<transport::ManeuverStatus>> status_reader_;
+  std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
+  std::optional<transport::Reader<transport::AttitudeTelemetry>> telemetry_reader_;
+  std::optional<transport::Reader<transport::Heartbeat>> heartbeat_reader_;
+  std::unique_ptr<component::HeartbeatPublisher> heartbeat_;
+
+  mutable std::mutex m_;
+  std::map<std::string, Manoeuvre> manoeuvres_;  ///< by spacecraft_id + '/' + request_id
+  std::vector<std::string> order_;               ///< keys in first-seen order
+  struct Peer {
+    transport::Heartbeat last;
+    std::chrono::steady_clock::time_point at;
+    bool lost = false;
+  };
+  std::map<std::string, Peer> peers_;  ///< by component/instance
+  std::vector<std::string> alarms_;
+  std::uint64_t n_requests_ = 0, n_statuses_ = 0, n_profiles_ = 0, n_telemetry_ = 0, n_heartbeats_ = 0;
+  std::uint64_t missing_status_ = 0, liveliness_lost_ = 0, deadline_missed_ = 0, incompatible_qos_ = 0;
+  int verdicts_ = 0, failed_verdicts_ = 0;
+};
+
+}  // namespace poinsot::monitor
