@@ -253,10 +253,13 @@ TEST(Optimal, BothWaysRoundNear180) {
     const BoundaryConditions bc{q0, 0.4 * sign * e, q0 * exp_unit(e, std::numbers::pi - 1e-3), 0.3 * sign * e};
     const double want = std::min(eigenaxis_cost(0.4 * sign, 0.3 * sign, std::numbers::pi - 1e-3),
                                  eigenaxis_cost(0.4 * sign, 0.3 * sign, -std::numbers::pi - 1e-3));
-    OptimalReport rep;
-    EXPECT_NEAR(solved(bc, &rep).J, want, 1e-9 * want) << "sign " << sign;
-    EXPECT_GE(rep.extremals_found, 2);
+    EXPECT_NEAR(solved(bc).J, want, 1e-9 * want) << "sign " << sign;
   }
+  // Rest to rest just short of 180°: the two ways cost nearly the same, both are solved and the shorter wins.
+  const BoundaryConditions rest{q0, Vec3::Zero(), q0 * exp_unit(e, std::numbers::pi - 1e-3), Vec3::Zero()};
+  OptimalReport rep;
+  EXPECT_NEAR(solved(rest, &rep).J, eigenaxis_cost(0.0, 0.0, std::numbers::pi - 1e-3), 1e-9 * 120.0);
+  EXPECT_EQ(rep.extremals_found, 2);
 }
 
 TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
