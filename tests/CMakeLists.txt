@@ -3,3 +3,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt AND TARGET poinso
   add_subdirectory(transport)
 endif()
 add_subdirectory(tools)
+if(TARGET poinsot-planner AND TARGET poinsot-sim AND TARGET poinsot-monitor)
+  add_subdirectory(integration)
+endif()

@@ -4,9 +4,11 @@
 //   --backend fastdds|cyclonedds  --domain D  --topic maneuver_request|...  --mode publish|receive
 //   --count N            publish: messages make_sample<T>(0..N-1); receive: exit 0 after N valid samples
 //   --wait-matched K     publish: wait for K matched readers before writing (0 = write at once)
-//   --linger-until-unmatched  publish: after writing, stay until the reader that matched has gone
+//   --linger-until-unmatched  publish: after writing, stay until the reader that matched has gone; with
+//                        --until-event, stay until SIGTERM (so the peer still sees this writer)
 //   --until-event KIND   exit 0 once this event was reported (e.g. requested_incompatible_qos)
-//   --reliability reliable|best_effort  override the table's reliability (to provoke incompatible QoS)
+//   --reliability reliable|best_effort, --durability volatile|transient_local, --deadline-ms T
+//                        override the table's QoS (to provoke incompatible QoS)
 //   --timeout-ms T       give up (exit 2) after T ms
 // Output lines: {"kind":"ready"|"written"|"sample"|"event"|"summary", ...}. SIGINT/SIGTERM end it cleanly.
 #include <atomic>
@@ -45,6 +47,8 @@ struct Args {
   bool linger = false;
   std::string until_event;
   std::string reliability;
+  std::string durability;
+  int deadline_ms = 0;
   int timeout_ms = 15000;
 };
 
@@ -83,6 +87,10 @@ Args parse(int argc, char** argv) {
       a.until_event = next();
     } else if (k == "--reliability") {
       a.reliability = next();
+    } else if (k == "--durability") {
+      a.durability = next();
+    } else if (k == "--deadline-ms") {
+      a.deadline_ms = std::stoi(next());
     } else if (k == "--timeout-ms") {
       a.timeout_ms = std::stoi(next());
     } else {
@@ -100,9 +108,16 @@ struct Progress {
 template <class T>
 int run(const Args& a, pt::Participant& p, Progress& progress) {
   pt::EndpointOptions opts;
-  if (!a.reliability.empty()) {
+  if (!a.reliability.empty() || !a.durability.empty() || a.deadline_ms > 0) {
     pt::QosSpec q = pt::topic_spec(a.topic).qos;
-    q.reliability = a.reliability == "reliable" ? pt::Reliability::reliable : pt::Reliability::best_effort;
+    if (!a.reliability.empty()) {
+      q.reliability = a.reliability == "reliable" ? pt::Reliability::reliable : pt::Reliability::best_effort;
+    }
+    if (!a.durability.empty()) {
+      q.durability = a.durability == "transient_local" ? pt::Durability::transient_local
+                                                       : pt::Durability::volatile_durability;
+    }
+    if (a.deadline_ms > 0) q.deadline = std::chrono::milliseconds(a.deadline_ms);
     opts.qos = q;
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(a.timeout_ms);
@@ -128,13 +143,13 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
       std::this_thread::sleep_for(10ms);
     }
     emit({{"kind", "written"}, {"count", a.count}});
-    bool was_matched = w->matched_count() > 0;
+    bool was_matched = a.wait_matched > 0 || w->matched_count() > 0;  // the reader may be gone already
     while (!expired()) {
       const int m = w->matched_count();
       was_matched = was_matched || m > 0;
       if (a.until_event.empty() && !a.linger) break;
       if (a.until_event.empty() && a.linger && was_matched && m == 0) break;
-      if (!a.until_event.empty() && goal(true)) break;
+      if (!a.until_event.empty() && !a.linger && goal(true)) break;  // with linger: stay until told to stop
       std::this_thread::sleep_for(10ms);
     }
     return (a.until_event.empty() || goal(true)) ? 0 : 2;

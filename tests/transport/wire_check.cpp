@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -100,7 +101,7 @@ bool wait_line(const Child& c, const std::string& kind, std::chrono::millisecond
 }
 
 // Waits for exit; after the timeout, SIGTERM (the probe shuts down cleanly), then SIGKILL.
-void reap(Child& c, std::chrono::milliseconds timeout) {
+void reap(Child& c, std::chrono::milliseconds timeout, bool escalate = true) {
   if (c.pid <= 0 || c.done) return;
   const auto end = std::chrono::steady_clock::now() + timeout;
   bool termed = false;
@@ -110,6 +111,7 @@ void reap(Child& c, std::chrono::milliseconds timeout) {
       return;
     }
     if (std::chrono::steady_clock::now() > end) {
+      if (!escalate) return;
       if (!termed) {
         kill(c.pid, SIGTERM);
         termed = true;
@@ -147,6 +149,37 @@ bool in_use(const std::string& name) {
     }
   }
   return false;
+}
+
+// Fast DDS names its port segments and their mutexes after the port (7400 + 250·domain + offset, one 250-port block
+// per domain), so those can be told apart from a parallel test's; other segments are attributed by being in use.
+std::optional<int> domain_of_port_file(const std::string& name) {
+  const auto pos = name.find("fastrtps_port");
+  if (pos == std::string::npos) return std::nullopt;
+  const int port = std::atoi(name.c_str() + pos + 13);
+  if (port < 7400) return std::nullopt;
+  return (port - 7400) / 250;
+}
+
+// Files left by a dead process: not in use now, nor a second later (Fast opens some semaphores only briefly).
+std::vector<std::string> leftovers(const std::set<std::string>& before, std::optional<int> own_domain) {
+  std::vector<std::string> suspects;
+  for (const auto& f : shm_files()) {
+    if (before.count(f) != 0 || in_use(f)) continue;
+    if (own_domain) {
+      const auto d = domain_of_port_file(f);
+      if (d && *d != *own_domain) continue;
+    }
+    suspects.push_back(f);
+  }
+  if (suspects.empty()) return suspects;
+  std::this_thread::sleep_for(1s);
+  const auto now = shm_files();
+  std::vector<std::string> left;
+  for (const auto& f : suspects) {
+    if (now.count(f) != 0 && !in_use(f)) left.push_back(f);
+  }
+  return left;
 }
 
 std::vector<json> samples_of(const Child& c) {
@@ -199,6 +232,16 @@ int main(int argc, char** argv) {
     else if (k == "--domain") domain = v;
     else if (k == "--count") count = std::stoi(v);
   }
+  if (scenario == "shm_clean") {
+    // Run after all DDS tests (a ctest fixture cleanup): nothing of Fast DDS may remain that no process uses.
+    for (const auto& f : leftovers({}, std::nullopt)) {
+      if (f.find("fastrtps") != std::string::npos || f.find("fastdds") != std::string::npos) {
+        check(false, "left in /dev/shm: " + f);
+      }
+    }
+    std::cerr << "shm_clean: " << (g_failures == 0 ? "PASS" : "FAIL") << '\n';
+    return g_failures == 0 ? 0 : 1;
+  }
   const auto topic = poinsot::transport::topic_from_string(topic_name);
   if (probe.empty() || !topic || domain.empty()) {
     std::cerr << "usage: wire_check --probe P --scenario S --writer B --reader B --topic T --domain D [--count N]\n";
@@ -215,6 +258,9 @@ int main(int argc, char** argv) {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
+  // Known vendor gap (docs/transport.md): a Fast DDS 2.9 writer reports nothing about an incompatible Cyclone reader;
+  // only the Cyclone reader reports. Checked as such, so a fix in either vendor shows up here.
+  const bool fast_writer_cyclone_reader = writer == "fastdds" && reader == "cyclonedds";
   const auto t0 = std::chrono::steady_clock::now();
   Child w, r;
   if (scenario == "cross") {
@@ -231,8 +277,11 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(200ms);
     r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
   } else if (scenario == "incompatible_qos") {
-    w = spawn(args(writer, {"--mode", "publish", "--count", "0", "--until-event", "offered_incompatible_qos"}),
-              dir / "writer.jsonl");
+    // The writer stays until the reader is done: a writer that left at once could be forgotten by the reader's
+    // middleware before it compared the QoS.
+    std::vector<std::string> extra{"--mode", "publish", "--count", "0", "--linger-until-unmatched"};
+    if (!fast_writer_cyclone_reader) extra.insert(extra.end(), {"--until-event", "offered_incompatible_qos"});
+    w = spawn(args(writer, extra), dir / "writer.jsonl");
     r = spawn(args(reader, {"--mode", "receive", "--count", "0", "--reliability", "reliable", "--until-event",
                             "requested_incompatible_qos"}),
               dir / "reader.jsonl");
@@ -242,6 +291,9 @@ int main(int argc, char** argv) {
   }
   check(w.pid > 0 && r.pid > 0, "spawned both probes");
   reap(r, 25s);
+  // The reader's going is what ends a lingering writer, but Fast DDS notices a departed Cyclone participant only
+  // when its lease (10 s) expires; after a grace second, SIGTERM it (the probe then shuts down cleanly).
+  reap(w, 1s);
   reap(w, 25s);
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   check(exit_code(r) == 0, "reader exit code " + std::to_string(exit_code(r)));
@@ -249,18 +301,21 @@ int main(int argc, char** argv) {
 
   if (scenario == "incompatible_qos") {
     check(saw_event(r, "requested_incompatible_qos", "reliability"), "reader reported requested_incompatible_qos");
-    check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
     check(summary_of(r)["events"].value("requested_incompatible_qos", 0) >= 1, "reader counted the event");
-    check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
+    if (fast_writer_cyclone_reader) {
+      const bool reported = summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1;
+      std::cerr << "known gap: Fast DDS writer " << (reported ? "DID" : "did not") << " report the Cyclone reader\n";
+    } else {
+      check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
+      check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
+    }
     check(samples_of(r).empty(), "no sample crossed an incompatible match");
   } else {
     check_samples(r, *topic, count);
   }
 
-  // Files our probes created must be gone; new files a live process still uses belong to a parallel test.
-  for (const auto& f : shm_files()) {
-    if (shm_before.count(f) == 0 && !in_use(f)) check(false, "left in /dev/shm: " + f);
-  }
+  // Files our probes created must be gone; files of another domain or in use belong to a parallel test.
+  for (const auto& f : leftovers(shm_before, std::stoi(domain))) check(false, "left in /dev/shm: " + f);
   std::cerr << "scenario " << scenario << " " << writer << " -> " << reader << " " << topic_name << ": "
             << (g_failures == 0 ? "PASS" : "FAIL") << " in " << elapsed_s << " s (outputs in " << dir << ")\n";
   if (g_failures == 0) fs::remove_all(dir);

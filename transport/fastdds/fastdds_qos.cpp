@@ -12,10 +12,6 @@ using std::chrono::milliseconds;
 
 Duration_t to_duration(milliseconds ms) { return Duration_t(static_cast<double>(ms.count()) / 1000.0); }
 
-std::optional<milliseconds> from_duration(const Duration_t& d) {
-  if (d == eprosima::fastrtps::c_TimeInfinite) return std::nullopt;
-  return milliseconds(static_cast<std::int64_t>(std::llround(static_cast<double>(d.to_ns()) / 1'000'000.0)));
-}
 
 // The policies both endpoint kinds share.
 template <class Qos>
@@ -53,6 +49,11 @@ QosSpec spec_common(const Qos& q) {
 }
 
 }  // namespace
+
+std::optional<milliseconds> from_duration(const Duration_t& d) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return std::nullopt;
+  return milliseconds(static_cast<std::int64_t>(std::llround(static_cast<double>(d.to_ns()) / 1'000'000.0)));
+}
 
 dds::DataWriterQos writer_qos_from_spec(const QosSpec& q) {
   dds::DataWriterQos w;

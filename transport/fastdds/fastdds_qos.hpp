@@ -12,6 +12,8 @@
 
 namespace poinsot::transport::fastdds {
 
+/// none for an infinite duration.
+[[nodiscard]] std::optional<std::chrono::milliseconds> from_duration(const eprosima::fastrtps::Duration_t& d);
 [[nodiscard]] eprosima::fastdds::dds::DataWriterQos writer_qos_from_spec(const QosSpec& q);
 [[nodiscard]] eprosima::fastdds::dds::DataReaderQos reader_qos_from_spec(const QosSpec& q);
 /// The table-relevant part of a QoS, to compare an XML profile with the table.

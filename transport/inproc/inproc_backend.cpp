@@ -54,16 +54,6 @@ TypeOps ops_for(TopicId id) {
   return {nullptr, nullptr};
 }
 
-// Returns the first policy that makes `offered` unable to serve `requested`, or "" when compatible (DDS RxO rules).
-std::string incompatible_policy(const QosSpec& offered, const QosSpec& requested) {
-  if (offered.reliability < requested.reliability) return "reliability";
-  if (offered.durability < requested.durability) return "durability";
-  const auto inf = std::chrono::milliseconds::max();
-  if (offered.deadline.value_or(inf) > requested.deadline.value_or(inf)) return "deadline";
-  if (offered.liveliness_lease.value_or(inf) > requested.liveliness_lease.value_or(inf)) return "liveliness";
-  return {};
-}
-
 struct ReaderState {
   TopicId topic;
   QosSpec qos;

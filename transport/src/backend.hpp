@@ -24,6 +24,17 @@ class EventSink {
   EventCallback callback_;
 };
 
+/// The first policy that makes `offered` (a writer) unable to serve `requested` (a reader), or "" when compatible
+/// (DDS request-vs-offered rules for the policies the topic table sets). Used where the middleware does not tell.
+[[nodiscard]] inline std::string incompatible_policy(const QosSpec& offered, const QosSpec& requested) {
+  if (offered.reliability < requested.reliability) return "reliability";
+  if (offered.durability < requested.durability) return "durability";
+  const auto inf = std::chrono::milliseconds::max();
+  if (offered.deadline.value_or(inf) > requested.deadline.value_or(inf)) return "deadline";
+  if (offered.liveliness_lease.value_or(inf) > requested.liveliness_lease.value_or(inf)) return "liveliness";
+  return {};
+}
+
 /// Calls a user data callback; an exception is caught and reported as callback_failed (never into vendor code).
 void invoke_user_callback(const ErasedCallback& cb, const void* msg, EventSink& sink, TopicId topic) noexcept;
 
