@@ -68,6 +68,7 @@ foreach(pair IN LISTS _pairs)
   poinsot_wire_test(late_joiner ${pair} reference_profile 3)
   poinsot_wire_test(late_joiner ${pair} maneuver_status 3)
   poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
+  poinsot_wire_test(burst ${pair} maneuver_request 1000)
 endforeach()
 # After every DDS test of the run: no Fast DDS file may be left in /dev/shm.
 add_test(NAME transport.no_shm_leftovers COMMAND poinsot_transport_wire_check --scenario shm_clean)

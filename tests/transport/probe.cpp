@@ -9,6 +9,7 @@
 //   --until-event KIND   exit 0 once this event was reported (e.g. requested_incompatible_qos)
 //   --reliability reliable|best_effort, --durability volatile|transient_local, --deadline-ms T
 //                        override the table's QoS (to provoke incompatible QoS)
+//   --interval-ms T      publish: pause between writes (default 10; 0 = burst)
 //   --timeout-ms T       give up (exit 2) after T ms
 // Output lines: {"kind":"ready"|"written"|"sample"|"event"|"summary", ...}. SIGINT/SIGTERM end it cleanly.
 #include <atomic>
@@ -49,6 +50,7 @@ struct Args {
   std::string reliability;
   std::string durability;
   int deadline_ms = 0;
+  int interval_ms = 10;
   int timeout_ms = 15000;
 };
 
@@ -91,6 +93,8 @@ Args parse(int argc, char** argv) {
       a.durability = next();
     } else if (k == "--deadline-ms") {
       a.deadline_ms = std::stoi(next());
+    } else if (k == "--interval-ms") {
+      a.interval_ms = std::stoi(next());
     } else if (k == "--timeout-ms") {
       a.timeout_ms = std::stoi(next());
     } else {
@@ -140,7 +144,7 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
         emit({{"kind", "error"}, {"message", s.error().message()}});
         return 1;
       }
-      std::this_thread::sleep_for(10ms);
+      if (a.interval_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(a.interval_ms));
     }
     emit({{"kind", "written"}, {"count", a.count}});
     bool was_matched = a.wait_matched > 0 || w->matched_count() > 0;  // the reader may be gone already

@@ -5,9 +5,10 @@
 //   wire_check --probe PATH --scenario cross|late_joiner|incompatible_qos --writer B --reader B --topic T
 //              --domain D [--count N]
 //
-// cross:            reader first; writer waits for the match, writes N; the reader must get all N, equal and in order.
+// cross:            reader first; writer waits for the match, writes N; the reader must get all N, each equal.
 // late_joiner:      writer writes N (transient-local) before any reader exists; a reader started afterwards must
 //                   get all N.
+// burst:            as cross, but the writer writes N back to back (e.g. 1,000 requests): zero loss.
 // incompatible_qos: best-effort writer, reader requesting reliable; both sides must report the incompatibility
 //                   through the events callback (and count it), naming the reliability policy.
 #include <fcntl.h>
@@ -190,16 +191,27 @@ std::vector<json> samples_of(const Child& c) {
   return v;
 }
 
+// DDS orders samples per instance only (every test message is its own instance or alternates between two), so the
+// comparison is of the multisets: each expected message received exactly once, equal in every field.
 void check_samples(const Child& reader, poinsot::transport::TopicId topic, int count) {
   const auto got = samples_of(reader);
   check(static_cast<int>(got.size()) == count,
         "received " + std::to_string(got.size()) + " samples, expected " + std::to_string(count));
-  for (int i = 0; i < count && i < static_cast<int>(got.size()); ++i) {
+  std::multiset<std::string> received;
+  for (const auto& j : got) received.insert(j.dump());
+  for (int i = 0; i < count; ++i) {
     const json expected = poinsot::transport::testing::sample_json(topic, i);
-    if (got[static_cast<std::size_t>(i)] != expected) {
-      const json diff = json::diff(expected, got[static_cast<std::size_t>(i)]);
-      check(false, "sample " + std::to_string(i) + " differs: " + diff.dump().substr(0, 2000));
+    auto it = received.find(expected.dump());
+    if (it != received.end()) {
+      received.erase(it);
+      continue;
     }
+    std::string diff = "no received sample equals expected sample " + std::to_string(i);
+    if (static_cast<std::size_t>(i) < got.size()) {
+      diff += "; vs received #" + std::to_string(i) + ": " +
+              json::diff(expected, got[static_cast<std::size_t>(i)]).dump().substr(0, 1500);
+    }
+    check(false, diff);
   }
 }
 
@@ -263,11 +275,11 @@ int main(int argc, char** argv) {
   const bool fast_writer_cyclone_reader = writer == "fastdds" && reader == "cyclonedds";
   const auto t0 = std::chrono::steady_clock::now();
   Child w, r;
-  if (scenario == "cross") {
+  if (scenario == "cross" || scenario == "burst") {
     r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
     check(wait_line(r, "ready", 10s), "reader ready");
     w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "1",
-                            "--linger-until-unmatched"}),
+                            "--linger-until-unmatched", "--interval-ms", scenario == "burst" ? "0" : "10"}),
               dir / "writer.jsonl");
   } else if (scenario == "late_joiner") {
     w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "0",
