@@ -7,7 +7,10 @@
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -84,7 +87,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
 
+  const auto start = std::chrono::steady_clock::now();
   const solver::Result<solver::Profile> r = solver::solve(spec, options);
+  if (std::getenv("POINSOT_FUZZ_PRINT") != nullptr) {  // replaying a reproducer: say what it was
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+        "{\"q0\":[%.17g,%.17g,%.17g,%.17g],\"w0_rad_s\":[%.17g,%.17g,%.17g],\"qT\":[%.17g,%.17g,%.17g,%.17g],"
+        "\"wT_rad_s\":[%.17g,%.17g,%.17g],\"T_s\":%.17g,\"method\":\"%s\"}\n-> %s (%s) in %.1f ms\n",
+        spec.q0.w(), spec.q0.x(), spec.q0.y(), spec.q0.z(), spec.w0_rad_s.x(), spec.w0_rad_s.y(), spec.w0_rad_s.z(),
+        spec.qT.w(), spec.qT.x(), spec.qT.y(), spec.qT.z(), spec.wT_rad_s.x(), spec.wT_rad_s.y(), spec.wT_rad_s.z(),
+        spec.T_s, solver::to_string(options.method).data(), r.ok() ? "ok" : solver::to_string(r.error().code()).data(),
+        r.ok() ? "" : r.error().message().data(), ms);
+  }
   if (r.ok()) fuzz::check_ok_profile(spec, options, r.value());
   return 0;
 }

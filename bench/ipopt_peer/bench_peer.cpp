@@ -129,8 +129,8 @@ void print_table(const std::vector<BenchCase>& cases) {
       peer_ok, n, quasi_ok, n, eig_ok, n, opt_ok, n);
   std::printf("Median time per solve: IPOPT %.1f ms; quasi_optimal %.1f µs (solved cases); optimal %.1f µs.\n",
               median(peer_us) / 1e3, median(quasi_us), median(opt_us));
-  if (!quasi_us.empty()) std::printf("IPOPT / quasi_optimal median time: %.0f×.\n", median(peer_us) / median(quasi_us));
-  if (!opt_us.empty()) std::printf("IPOPT / optimal median time: %.0f×.\n", median(peer_us) / median(opt_us));
+  if (!quasi_us.empty()) std::printf("IPOPT/quasi_optimal median time: %.0f×.\n", median(peer_us) / median(quasi_us));
+  if (!opt_us.empty()) std::printf("IPOPT/optimal median time: %.0f×.\n", median(peer_us) / median(opt_us));
   if (!quasi_gap.empty()) {
     std::printf("quasi_optimal J above IPOPT: median %.2f%%, max %.2f%% (%zu cases).\n", median(quasi_gap),
                 *std::max_element(quasi_gap.begin(), quasi_gap.end()), quasi_gap.size());
@@ -147,52 +147,62 @@ void print_table(const std::vector<BenchCase>& cases) {
   std::fflush(stdout);
 }
 
-// Cycles through the cases, one solve per iteration: the reported time is the mean per solve over the set.
-void register_benchmarks(const std::vector<BenchCase>& cases) {
-  const std::vector<BenchCase> paper{cases.front()};
-  const std::vector<BenchCase> random(cases.begin() + 1, cases.end());
-  std::vector<BenchCase> plane;
-  std::copy_if(random.begin(), random.end(), std::back_inserter(plane), [](const BenchCase& c) { return c.eigenaxis; });
-  struct Set {
-    const char* name;
-    std::vector<BenchCase> cases;
-  };
-  const std::vector<Set> sets{{"paper", paper}, {"random_set", random}};
-  for (const Set& s : sets) {
-    benchmark::RegisterBenchmark((std::string("ipopt_peer/") + s.name).c_str(), [cs = s.cases](benchmark::State& st) {
-      IpoptPeer peer;
-      std::size_t i = 0;
-      for (auto _ : st) benchmark::DoNotOptimize(peer.solve(cs[i++ % cs.size()].bc));
-    })->Unit(benchmark::kMillisecond);
-    for (Method m : {Method::quasi_optimal, Method::optimal}) {
-      const std::string name = std::string(solver::to_string(m)) + "/" + s.name;
-      std::vector<solver::ManeuverSpec> specs;
-      for (const BenchCase& c : s.cases) specs.push_back(test::to_spec(c.bc, kT_s));
-      benchmark::RegisterBenchmark(name.c_str(), [specs, m](benchmark::State& st) {
-        const solver::SolveOptions opt = options_for(m);
-        std::size_t i = 0;
-        for (auto _ : st) benchmark::DoNotOptimize(solver::solve(specs[i++ % specs.size()], opt));
-      })->Unit(benchmark::kMicrosecond);
-    }
+enum class Set { paper, random, plane };
+
+const std::vector<BenchCase>& cases_of(Set set) {
+  static const std::vector<BenchCase> all = all_cases();
+  static const std::vector<BenchCase> paper{all.front()};
+  static const std::vector<BenchCase> random(all.begin() + 1, all.end());
+  static const std::vector<BenchCase> plane = [] {
+    std::vector<BenchCase> p;
+    std::copy_if(random.begin(), random.end(), std::back_inserter(p), [](const BenchCase& c) { return c.eigenaxis; });
+    return p;
+  }();
+  switch (set) {
+    case Set::paper:
+      return paper;
+    case Set::random:
+      return random;
+    case Set::plane:
+      break;
   }
-  std::vector<solver::ManeuverSpec> plane_specs;
-  for (const BenchCase& c : plane) plane_specs.push_back(test::to_spec(c.bc, kT_s));
-  for (Method m : {Method::eigenaxis, Method::quasi_optimal, Method::optimal}) {
-    benchmark::RegisterBenchmark((std::string(solver::to_string(m)) + "/plane_set").c_str(), [plane_specs,
-                                                                                              m](benchmark::State& st) {
-      const solver::SolveOptions opt = options_for(m);
-      std::size_t i = 0;
-      for (auto _ : st) {
-        benchmark::DoNotOptimize(solver::solve(plane_specs[i++ % plane_specs.size()], opt));
-      }
-    })->Unit(benchmark::kMicrosecond);
-  }
-  benchmark::RegisterBenchmark("ipopt_peer/plane_set", [plane](benchmark::State& st) {
-    IpoptPeer peer;
-    std::size_t i = 0;
-    for (auto _ : st) benchmark::DoNotOptimize(peer.solve(plane[i++ % plane.size()].bc));
-  })->Unit(benchmark::kMillisecond);
+  return plane;
 }
+
+// Both cycle through the set, one solve per iteration: the reported time is the mean per solve over the set.
+void ipopt_peer(benchmark::State& st, Set set) {
+  const std::vector<BenchCase>& cs = cases_of(set);
+  IpoptPeer peer;
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(peer.solve(cs[i++ % cs.size()].bc));
+}
+
+void poinsot_solve(benchmark::State& st, Method m, Set set) {
+  std::vector<solver::ManeuverSpec> specs;
+  for (const BenchCase& c : cases_of(set)) specs.push_back(test::to_spec(c.bc, kT_s));
+  const solver::SolveOptions opt = options_for(m);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(solver::solve(specs[i++ % specs.size()], opt));
+}
+
+// Static registration (not RegisterBenchmark at run time): the macros keep the registered pointer, which also
+// keeps clang-analyzer from reporting benchmark's own allocation as a leak.
+// The case names are stringised, and clang-format's "a / b" would keep the spaces.
+// clang-format off
+BENCHMARK_CAPTURE(ipopt_peer, paper, Set::paper)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(poinsot_solve, quasi_optimal/paper, Method::quasi_optimal, Set::paper)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(poinsot_solve, optimal/paper, Method::optimal, Set::paper)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ipopt_peer, random_set, Set::random)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(poinsot_solve, quasi_optimal/random_set, Method::quasi_optimal, Set::random)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(poinsot_solve, optimal/random_set, Method::optimal, Set::random)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ipopt_peer, plane_set, Set::plane)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(poinsot_solve, eigenaxis/plane_set, Method::eigenaxis, Set::plane)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(poinsot_solve, quasi_optimal/plane_set, Method::quasi_optimal, Set::plane)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(poinsot_solve, optimal/plane_set, Method::optimal, Set::plane)->Unit(benchmark::kMicrosecond);
+// clang-format on
 
 }  // namespace
 }  // namespace poinsot::bench
@@ -206,12 +216,10 @@ int main(int argc, char** argv) {
     if (a == "--table-only") benchmarks = false;
     if (a == "--no-table") table = false;
   }
-  const auto cases = poinsot::bench::all_cases();
-  if (table) poinsot::bench::print_table(cases);
+  if (table) poinsot::bench::print_table(poinsot::bench::all_cases());
   if (benchmarks) {
     std::printf("\n<!-- google-benchmark -->\n");
     std::fflush(stdout);
-    poinsot::bench::register_benchmarks(cases);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
   }

@@ -98,7 +98,7 @@ bool HermiteSimpsonNlp::get_starting_point(Index n, bool init_x, Number* x, bool
 bool HermiteSimpsonNlp::eval_f(Index, const Number* x, bool, Number& obj_value) {
   double J = 0.0;
   for (int k = 0; k < nodes(); ++k) {
-    const Number* e = x + kNodeVars * k + 7;
+    const Number* e = node(x, k) + 7;
     J += quadrature_weight(k) * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   }
   obj_value = J;
@@ -119,22 +119,22 @@ bool HermiteSimpsonNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
   for (int i = 0; i < segments_; ++i) {
     std::array<Eigen::Vector4d, 3> f;  // ½ Λ ∘ ω at the three nodes
     for (int k = 0; k < 3; ++k) {
-      const Number* xn = x + kNodeVars * (2 * i + k);
+      const Number* xn = node(x, 2 * i + k);
       f[static_cast<std::size_t>(k)] = 0.5 * right_pure(xn + 4) * Eigen::Map<const Eigen::Vector4d>(xn);
     }
     for (int t = 0; t < 2; ++t) {
       const DefectWeights& w = weights[static_cast<std::size_t>(t)];
-      Number* row = g + kRowsPerSegment * i + 7 * t;
+      Number* row = g + static_cast<std::ptrdiff_t>(kRowsPerSegment * i + 7 * t);
       for (int j = 0; j < 7; ++j) row[j] = 0.0;
       for (int k = 0; k < 3; ++k) {
         const auto ku = static_cast<std::size_t>(k);
-        const Number* xn = x + kNodeVars * (2 * i + k);
+        const Number* xn = node(x, 2 * i + k);
         for (int j = 0; j < 4; ++j) row[j] += w.alpha[ku] * xn[j] + w.beta[ku] * f[ku][j];
         for (int b = 0; b < 3; ++b) row[4 + b] += w.alpha[ku] * xn[4 + b] + w.beta[ku] * xn[7 + b];
       }
     }
   }
-  const Number* qN = x + kNodeVars * (nodes() - 1);
+  const Number* qN = node(x, nodes() - 1);
   const solver::Quat end(qN[0], qN[1], qN[2], qN[3]);
   const solver::Vec3 r = (end * bc_.qT.conjugate()).vec();
   for (int c = 0; c < 3; ++c) g[kRowsPerSegment * segments_ + c] = r[c];
@@ -215,9 +215,10 @@ bool HermiteSimpsonNlp::eval_h(Index, const Number*, bool, Number obj_factor, In
     for (int i = 0; i < segments_; ++i) {
       for (int t = 0; t < 2; ++t) {
         const DefectWeights& w = weights[static_cast<std::size_t>(t)];
-        const Number* lam = lambda + kRowsPerSegment * i + 7 * t;
+        const Number* lam = lambda + static_cast<std::ptrdiff_t>(kRowsPerSegment * i + 7 * t);
         for (int k = 0; k < 3; ++k) {
-          auto& s = sigma[static_cast<std::size_t>(2 * i + k)];
+          const int n = 2 * i + k;
+          auto& s = sigma[static_cast<std::size_t>(n)];
           for (int j = 0; j < 4; ++j) s[static_cast<std::size_t>(j)] += lam[j] * w.beta[static_cast<std::size_t>(k)];
         }
       }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <IpTNLP.hpp>
+#include <cstddef>
 #include <vector>
 
 #include "poinsot/solver/maneuver_spec.hpp"
@@ -18,6 +19,12 @@ namespace poinsot::bench {
 class HermiteSimpsonNlp : public Ipopt::TNLP {
  public:
   static constexpr int kNodeVars = 10;  // Λ (4), ω (3), ε (3)
+
+  /// The variables of node k in a full variable vector.
+  template <class T>
+  [[nodiscard]] static T* node(T* x, int k) {
+    return x + static_cast<std::ptrdiff_t>(kNodeVars) * k;
+  }
 
   HermiteSimpsonNlp(const solver::BoundaryConditions& bc, int segments, std::vector<double> initial_guess);
 

@@ -58,7 +58,7 @@ std::vector<double> eigenaxis_guess(const solver::BoundaryConditions& bc, int se
     const Quat q = bc.q0 * solver::exp_unit(e, theta);
     const Vec3 w = e * dtheta + (1.0 - t) * off0 + t * offT;
     const Vec3 eps = e * ddtheta + (offT - off0);
-    double* xn = x.data() + HermiteSimpsonNlp::kNodeVars * k;
+    double* xn = HermiteSimpsonNlp::node(x.data(), k);
     xn[0] = q.w();
     xn[1] = q.x();
     xn[2] = q.y();
@@ -123,11 +123,11 @@ PeerResult IpoptPeer::solve(const solver::BoundaryConditions& bc) {
       r.J_nd = nlp->objective();
       r.max_defect = nlp->max_constraint_violation();
       for (int k = 0; k < nlp->nodes(); ++k) {
-        const double* xn = x.data() + HermiteSimpsonNlp::kNodeVars * k;
+        const double* xn = HermiteSimpsonNlp::node(x.data(), k);
         const double norm = std::sqrt(xn[0] * xn[0] + xn[1] * xn[1] + xn[2] * xn[2] + xn[3] * xn[3]);
         r.max_norm_error = std::max(r.max_norm_error, std::abs(norm - 1.0));
       }
-      const double* qN = x.data() + HermiteSimpsonNlp::kNodeVars * (nlp->nodes() - 1);
+      const double* qN = HermiteSimpsonNlp::node(x.data(), nlp->nodes() - 1);
       r.attitude_residual = solver::attitude_residual(Quat(qN[0], qN[1], qN[2], qN[3]).normalized(), bc.qT);
     }
     if (!best.ok || (r.ok && r.J_nd < best.J_nd)) {
