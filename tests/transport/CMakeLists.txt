@@ -78,3 +78,8 @@ set_tests_properties(transport.fastdds_profiles_match_table PROPERTIES FIXTURES_
 if(_domain GREATER 99)
   message(FATAL_ERROR "transport tests ran out of their domain ids (60..99)")
 endif()
+
+# ReferenceProfile <-> solver::Profile (needs the solver).
+add_executable(poinsot_profile_codec_tests test_profile_codec.cpp)
+target_link_libraries(poinsot_profile_codec_tests PRIVATE poinsot::profile_codec GTest::gtest_main poinsot::warnings)
+gtest_discover_tests(poinsot_profile_codec_tests PROPERTIES LABELS "unit;transport" DISCOVERY_TIMEOUT 30)
