@@ -41,7 +41,7 @@ struct Axis {
 
 /// The seven closed-form equations at one axis, and the two consistency residuals that remain.
 struct ConeState {
-  Vec3 a, b;       ///< vect(Q∘ω0∘Q̃), vect(Q∘ωT∘Q̃)
+  Vec3 a, b;          ///< vect(Q∘ω0∘Q̃), vect(Q∘ωT∘Q̃)
   Eigen::Vector4d n;  ///< N = Q∘Λ̃0∘ΛT∘Q̃, scalar first
   Vec2 r{0.0, 0.0};
   Mat2 J = Mat2::Zero();  ///< ∂r/∂x in the chart at this axis
@@ -197,7 +197,9 @@ Branch best_branch(const ConeState& s, const EndAngles& principal) noexcept {
   return best;
 }
 
-Branch best_branch(const ConeState& s) noexcept { return best_branch(s, principal_angles(s.n)); }
+Branch best_branch(const ConeState& s) noexcept {
+  return best_branch(s, principal_angles(s.n));
+}
 
 struct Counters {
   int evaluations = 0;
@@ -261,7 +263,9 @@ Root newton(const Problem& p, const Axis& seed, int max_iterations, double toler
 }
 
 /// The same root up to k → −k.
-bool same_axis(const Vec3& a, const Vec3& b) noexcept { return std::abs(a.dot(b)) > 1.0 - 1e-9; }
+bool same_axis(const Vec3& a, const Vec3& b) noexcept {
+  return std::abs(a.dot(b)) > 1.0 - 1e-9;
+}
 
 // Seeds: directions the boundary data single out, then a fixed spread over the hemisphere of axes.
 constexpr int kGridSeeds = 24;
@@ -362,7 +366,6 @@ Candidate minimise_on_curve(const Problem& p, const Candidate& start, double tol
   }
   return best;
 }
-
 
 // Near a half turn the decomposition degenerates on the circle of axes perpendicular to the eigen-axis: there
 // cos(B(1)/2) = 0, and N fixes only Γ(0) + Γ(1). Γ(0) is then free to satisfy the first rate equation and the
@@ -471,8 +474,8 @@ ConicalLaw to_law(const BoundaryConditions& bc, const Candidate& cand) noexcept 
 double closed_form_mismatch(const BoundaryConditions& bc, const ConicalLaw& law) noexcept {
   const KinematicState s0 = law.at(0.0);
   const KinematicState s1 = law.at(1.0);
-  return std::max({(s0.w - bc.w0).norm(), (s1.w - bc.wT).norm(), attitude_residual(s1.q, bc.qT),
-                   attitude_residual(s0.q, bc.q0)});
+  return std::max(
+      {(s0.w - bc.w0).norm(), (s1.w - bc.wT).norm(), attitude_residual(s1.q, bc.qT), attitude_residual(s0.q, bc.q0)});
 }
 
 template <std::size_t K>

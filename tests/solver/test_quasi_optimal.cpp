@@ -28,8 +28,12 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace poinsot::solver {
 namespace {
@@ -44,8 +48,9 @@ ConicalLaw quasi(const BoundaryConditions& bc, QuasiOptimalReport* report = null
 }
 
 /// Attitudes compared sign-free: q and −q are one attitude.
-double attitude_gap(const Quat& a, const Quat& b) { return std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
-                                                                    (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff()); }
+double attitude_gap(const Quat& a, const Quat& b) {
+  return std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(), (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff());
+}
 
 Quat random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> n;
@@ -383,9 +388,10 @@ TEST(QuasiOptimalSweep, ThousandRandomManoeuvres) {
       ADD_FAILURE() << "case " << i << ": " << to_string(p.error().code()) << ": " << p.error().message();
     }
   }
-  std::printf("[ sweep    ] %d random manoeuvres: %d solved (%.1f%%; NOTES.md: ~86%%), %d no_root, %d other; "
-              "%d of them ωT = 0 families; worst boundary residual %.2g\n",
-              kCases, ok, 100.0 * ok / kCases, no_root, other, families, worst_residual);
+  std::printf(
+      "[ sweep    ] %d random manoeuvres: %d solved (%.1f%%; NOTES.md: ~86%%), %d no_root, %d other; "
+      "%d of them ωT = 0 families; worst boundary residual %.2g\n",
+      kCases, ok, 100.0 * ok / kCases, no_root, other, families, worst_residual);
   EXPECT_EQ(other, 0);
   EXPECT_GT(ok, kCases * 3 / 4);
 }
