@@ -109,7 +109,7 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
     bool accepted = false;
     for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
       trial = evaluate(bc, r.z + lambda * dz);
-      if (trial.ok && trial.norm < (1.0 - 1e-4 * lambda) * e.norm) {
+      if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
       }
@@ -159,18 +159,34 @@ double cubic_cost(const Vec3& w0, const Vec3& wT, const Vec3& theta1) noexcept {
   return 4.0 * b.squaredNorm() + 12.0 * b.dot(d) + 12.0 * d.squaredNorm();
 }
 
-// ε(0) of the conical law and p(0) = −4 ε'(0) from a one-sided difference (a seed needs no more).
-bool quasi_seed(const BoundaryConditions& bc, Vec6& z) noexcept {
+// ε(0) of the conical law, and c as the mean over the path of −4 vect(Λ ∘ ε' ∘ Λ̃), which an extremal would hold
+// constant (ε' = −p/4): the conical law only approximates it, and the mean is a better seed than any one point.
+bool quasi_seed(const BoundaryConditions& bc, Vec6& z, double& J) noexcept {
   QuasiOptimalOptions qo;
   const Result<ConicalLaw> law = solve_quasi_optimal(bc, qo);
   if (!law.ok()) return false;
+  J = law->cost();
+  constexpr int kSamples = 16;
   constexpr double h = 1e-4;
-  const Vec3 e0 = law->at(0.0).eps;
-  const Vec3 e1 = law->at(h).eps;
-  const Vec3 e2 = law->at(2.0 * h).eps;
-  z << e0, -4.0 * (-3.0 * e0 + 4.0 * e1 - e2) / (2.0 * h);
+  Vec3 c = Vec3::Zero();
+  for (int i = 0; i < kSamples; ++i) {
+    const double t = (i + 0.5) / kSamples;
+    const KinematicState s = law->at(t);
+    const Vec3 deps = (law->at(t + h).eps - law->at(t - h).eps) / (2.0 * h);
+    c += -4.0 * sandwich(s.q, deps);
+  }
+  c /= kSamples;
+  z << law->at(0.0).eps, conj_sandwich(bc.q0, c);
   return z.allFinite();
 }
+
+struct Winding {
+  Vec3 theta1;
+  double cost;
+  bool converged;
+};
+constexpr int kWindings = 7;             // k = −3..3
+constexpr int kMaxWindingFallbacks = 3;  // windings tried beyond the competitive ones when none has converged
 
 // ---- Candidates -----------------------------------------------------------------------------------------------
 
@@ -320,25 +336,32 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
       std::chrono::duration<double>(std::clamp(opt.time_budget_s, 0.0, 1e6)));
   Search search{bc, opt, Budget{Clock::now() + budget_ns}};
 
+  // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
+  // round, other k add turns, which fast boundary rates can make the cheapest. Seeds in order of cubic cost.
   const Rotation rot = relative_rotation(bc);
-  const Vec3 short_way = rot.phi * rot.axis;
-  const Vec3 long_way = (rot.phi - 2.0 * std::numbers::pi) * rot.axis;
-  const double short_cost = cubic_cost(bc.w0, bc.wT, short_way);
-  const double long_cost = cubic_cost(bc.w0, bc.wT, long_way);
-
-  const bool short_ok = search.try_seed(cubic_seed(bc.w0, bc.wT, short_way));
-  bool long_ok = false;
-  if (!short_ok || long_cost <= opt.other_way_cost_ratio * short_cost) {
-    long_ok = search.try_seed(cubic_seed(bc.w0, bc.wT, long_way));
+  std::array<Winding, kWindings> windings{};
+  for (int k = -kWindings / 2; k <= kWindings / 2; ++k) {
+    const Vec3 theta1 = (rot.phi + 2.0 * std::numbers::pi * k) * rot.axis;
+    windings[static_cast<std::size_t>(k + kWindings / 2)] = {theta1, cubic_cost(bc.w0, bc.wT, theta1), false};
   }
-  if (!search.have_best && opt.quasi_optimal_seed) {
+  std::sort(windings.begin(), windings.end(), [](const Winding& a, const Winding& b) { return a.cost < b.cost; });
+  const double best_cost = windings[0].cost;
+  int failed = 0;
+  for (Winding& w : windings) {
+    const bool competitive = w.cost <= opt.other_way_cost_ratio * best_cost + 1e-12;
+    if (!competitive && (search.have_best || failed >= kMaxWindingFallbacks)) break;
+    w.converged = search.try_seed(cubic_seed(bc.w0, bc.wT, w.theta1));
+    if (!w.converged) ++failed;
+  }
+  // The closed form's own extremal guess: always at fast rates (where the cubic seeds can land on a costlier
+  // extremal than the conical law's), otherwise when nothing converged.
+  const double rate = std::max(bc.w0.norm(), bc.wT.norm());
+  if (opt.quasi_optimal_seed && (!search.have_best || rate > opt.quasi_seed_rate)) {
+    double quasi_J = 0.0;
     Vec6 z;
-    if (quasi_seed(bc, z)) search.try_seed(z);
+    if (quasi_seed(bc, z, quasi_J) && (!search.have_best || quasi_J < search.best.law.J)) search.try_seed(z);
   }
-  if (!search.have_best) {
-    if (!short_ok) search.continuation(short_way);
-    if (!search.have_best && !long_ok) search.continuation(long_way);
-  }
+  for (int i = 0; i < 2 && !search.have_best; ++i) search.continuation(windings[static_cast<std::size_t>(i)].theta1);
 
   if (report) {
     *report = search.rep;

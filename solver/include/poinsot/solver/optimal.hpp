@@ -3,8 +3,8 @@
 // Unknowns ε(0) and c (6; internally ε(0) and p(0) = vect(Λ̃0 ∘ c ∘ Λ0), both in body axes); conditions
 // vect(Λ(1) ∘ Λ̃T) = 0 (either sign of ΛT) and ω(1) = ωT. Newton with line search; the Jacobian comes from the
 // variational equations, integrated with the trajectory on the same Taylor steps (dual numbers). Seeds, in order:
-// the rotation-vector cubic about the eigen-axis both ways round (Φ and Φ − 2π), the quasi-optimal law's ε(0) and
-// implied c, and continuation in the boundary conditions from rest-to-rest at the same attitude. Every extremal found
+// the rotation-vector cubic about the eigen-axis with θ(1) = (Φ + 2πk) e (k = 0 the short way, −1 the long way,
+// others extra turns), the quasi-optimal law's ε(0) and implied c, and continuation in the boundary conditions from rest-to-rest at the same attitude. Every extremal found
 // is verified (terminal residuals, first integral p/4 + ε × ω along the path) and the lowest J is returned.
 #pragma once
 
@@ -24,7 +24,11 @@ struct OptimalOptions {
   /// and always when the short way fails. Several extremals can exist; the lowest J is returned. Measured on 3000
   /// random manoeuvres (angles to 180°, rates to 1.5): the long way won in 137, always with a cost ratio ≤ 1.05.
   double other_way_cost_ratio = 1.5;
-  bool quasi_optimal_seed = true;  ///< use the quasi-optimal law as a seed when the cubic seeds fail
+  bool quasi_optimal_seed = true;  ///< use the quasi-optimal law as a seed (see quasi_seed_rate)
+  /// Above this boundary rate (max |ω0|, |ωT|, rad per manoeuvre time) the quasi-optimal seed is tried even when a
+  /// cubic seed converged, if the conical law's J is lower: fast rates make the cubic seeds land on costlier
+  /// extremals. Below it, only when no cubic seed converged.
+  double quasi_seed_rate = 2.0;
 };
 
 struct OptimalReport {
