@@ -214,7 +214,17 @@ struct Root {
   bool converged = false;
 };
 
-Root newton(const Problem& p, const Axis& seed, int max_iterations, double tolerance, Counters& n) noexcept {
+/// The same root up to k → −k.
+bool same_axis(const Vec3& a, const Vec3& b, double cos_tolerance = 1e-9) noexcept {
+  return std::abs(a.dot(b)) > 1.0 - cos_tolerance;
+}
+
+/// known[0..known_count): roots already found. A run that is closing in on one of them (small residual, axis
+/// within ~1e-4 rad) can only end there, so it stops early and reports no new root.
+Root newton(const Problem& p, const Axis& seed, int max_iterations, double tolerance, Counters& n,
+            const Axis* known = nullptr, int known_count = 0) noexcept {
+  constexpr double kNearRootResidual = 1e-4;
+  constexpr double kNearRootCos = 1e-8;
   constexpr double kMaxStep = 0.5;  // rad on the sphere: keeps the linear model honest
   constexpr int kMaxHalvings = 10;
   Root root{seed, kInf, false};
@@ -256,16 +266,17 @@ Root newton(const Problem& p, const Axis& seed, int max_iterations, double toler
       }
     }
     if (!accepted) break;
+    if (rn < kNearRootResidual && rn > tolerance) {
+      for (int i = 0; i < known_count; ++i) {
+        if (same_axis(known[i].k, root.axis.k, kNearRootCos)) return {root.axis, rn, false};
+      }
+    }
   }
   root.residual = rn;
   root.converged = rn <= tolerance;
   return root;
 }
 
-/// The same root up to k → −k.
-bool same_axis(const Vec3& a, const Vec3& b) noexcept {
-  return std::abs(a.dot(b)) > 1.0 - 1e-9;
-}
 
 // Seeds: directions the boundary data single out, then a fixed spread over the hemisphere of axes.
 constexpr int kGridSeeds = 24;
@@ -527,7 +538,7 @@ Result<ConicalLaw> solve_quasi_optimal(const BoundaryConditions& bc, const Quasi
     auto enough = [&] { return wanted > 0 && roots.count >= wanted && tried >= opt.min_seeds; };
     for (; tried < max_seeds && !enough(); ++tried) {
       const Root r = newton(p, make_axis(seeds.k[tried], seeds.k[tried].unitOrthogonal()), opt.max_newton_iterations,
-                            opt.residual_tolerance, n);
+                            opt.residual_tolerance, n, roots.axis.data(), p.mode == Mode::both ? roots.count : 0);
       if (r.converged) roots.add(r.axis);
     }
     rep.seeds_tried = tried;
