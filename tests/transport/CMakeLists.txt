@@ -25,7 +25,9 @@ set(_backend_includes $<TARGET_PROPERTY:poinsot_transport_fastdds,INTERFACE_INCL
 target_include_directories(poinsot_transport_unit_tests SYSTEM PRIVATE ${POINSOT_ROOT}/transport ${_backend_includes})
 target_link_libraries(poinsot_transport_unit_tests PRIVATE poinsot_transport_test_support fastrtps fastcdr
                       CycloneDDS::ddsc GTest::gtest_main poinsot::warnings)
-gtest_discover_tests(poinsot_transport_unit_tests PROPERTIES LABELS "unit;transport" DISCOVERY_TIMEOUT 30)
+# One ctest per binary: gtest_discover_tests (CMake 3.25) cannot pass a two-label list through.
+add_test(NAME transport.unit COMMAND poinsot_transport_unit_tests)
+set_tests_properties(transport.unit PROPERTIES LABELS "unit;transport" TIMEOUT 60)
 
 add_executable(poinsot_transport_fastdds_profile_test test_fastdds_profiles.cpp)
 target_include_directories(poinsot_transport_fastdds_profile_test SYSTEM PRIVATE
@@ -82,4 +84,5 @@ endif()
 # ReferenceProfile <-> solver::Profile (needs the solver).
 add_executable(poinsot_profile_codec_tests test_profile_codec.cpp)
 target_link_libraries(poinsot_profile_codec_tests PRIVATE poinsot::profile_codec GTest::gtest_main poinsot::warnings)
-gtest_discover_tests(poinsot_profile_codec_tests PROPERTIES LABELS "unit;transport" DISCOVERY_TIMEOUT 30)
+add_test(NAME transport.profile_codec COMMAND poinsot_profile_codec_tests)
+set_tests_properties(transport.profile_codec PROPERTIES LABELS "unit;transport" TIMEOUT 60)

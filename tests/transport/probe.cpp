@@ -118,8 +118,8 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
       q.reliability = a.reliability == "reliable" ? pt::Reliability::reliable : pt::Reliability::best_effort;
     }
     if (!a.durability.empty()) {
-      q.durability = a.durability == "transient_local" ? pt::Durability::transient_local
-                                                       : pt::Durability::volatile_durability;
+      q.durability =
+          a.durability == "transient_local" ? pt::Durability::transient_local : pt::Durability::volatile_durability;
     }
     if (a.deadline_ms > 0) q.deadline = std::chrono::milliseconds(a.deadline_ms);
     opts.qos = q;
@@ -187,8 +187,12 @@ int main(int argc, char** argv) {
   po.domain_id = a.domain;
   po.name = "poinsot-transport-probe";
   po.on_event = [&](const pt::Event& e) {
-    emit({{"kind", "event"}, {"event", std::string(pt::to_string(e.kind))}, {"topic", std::string(pt::to_string(e.topic))},
-          {"total", e.total_count}, {"change", e.count_change}, {"detail", e.detail}});
+    emit({{"kind", "event"},
+          {"event", std::string(pt::to_string(e.kind))},
+          {"topic", std::string(pt::to_string(e.topic))},
+          {"total", e.total_count},
+          {"change", e.count_change},
+          {"detail", e.detail}});
     if (!a.until_event.empty() && pt::to_string(e.kind) == a.until_event) progress.event_seen = true;
   };
   auto p = pt::make_participant(a.backend, po);
@@ -198,11 +202,21 @@ int main(int argc, char** argv) {
   }
   int rc = 1;
   switch (a.topic) {
-    case pt::TopicId::maneuver_request: rc = run<pt::ManeuverRequest>(a, **p, progress); break;
-    case pt::TopicId::maneuver_status: rc = run<pt::ManeuverStatus>(a, **p, progress); break;
-    case pt::TopicId::reference_profile: rc = run<pt::ReferenceProfile>(a, **p, progress); break;
-    case pt::TopicId::attitude_telemetry: rc = run<pt::AttitudeTelemetry>(a, **p, progress); break;
-    case pt::TopicId::heartbeat: rc = run<pt::Heartbeat>(a, **p, progress); break;
+    case pt::TopicId::maneuver_request:
+      rc = run<pt::ManeuverRequest>(a, **p, progress);
+      break;
+    case pt::TopicId::maneuver_status:
+      rc = run<pt::ManeuverStatus>(a, **p, progress);
+      break;
+    case pt::TopicId::reference_profile:
+      rc = run<pt::ReferenceProfile>(a, **p, progress);
+      break;
+    case pt::TopicId::attitude_telemetry:
+      rc = run<pt::AttitudeTelemetry>(a, **p, progress);
+      break;
+    case pt::TopicId::heartbeat:
+      rc = run<pt::Heartbeat>(a, **p, progress);
+      break;
   }
   nlohmann::json events;
   for (std::size_t k = 0; k < pt::kEventKindCount; ++k) {

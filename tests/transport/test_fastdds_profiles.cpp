@@ -14,7 +14,8 @@ namespace pt = poinsot::transport;
 
 TEST(FastDdsProfiles, EveryTopicProfileMatchesTheTable) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  ASSERT_EQ(factory->load_XML_profiles_file(POINSOT_FASTDDS_PROFILES), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  ASSERT_EQ(factory->load_XML_profiles_file(POINSOT_FASTDDS_PROFILES),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   fdds::DomainParticipant* p = factory->create_participant_with_profile(99, "poinsot_participant");
   ASSERT_NE(p, nullptr);
   fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

@@ -71,8 +71,8 @@ struct Types<pt::Heartbeat> {
 
 template <class T>
 class Mapping : public ::testing::Test {};
-using MessageTypes =
-    ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile, pt::AttitudeTelemetry, pt::Heartbeat>;
+using MessageTypes = ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile,
+                                      pt::AttitudeTelemetry, pt::Heartbeat>;
 TYPED_TEST_SUITE(Mapping, MessageTypes);
 
 template <class T>

@@ -21,8 +21,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -124,7 +124,9 @@ void reap(Child& c, std::chrono::milliseconds timeout, bool escalate = true) {
   }
 }
 
-int exit_code(const Child& c) { return WIFEXITED(c.status) ? WEXITSTATUS(c.status) : 128 + WTERMSIG(c.status); }
+int exit_code(const Child& c) {
+  return WIFEXITED(c.status) ? WEXITSTATUS(c.status) : 128 + WTERMSIG(c.status);
+}
 
 std::set<std::string> shm_files() {
   std::set<std::string> s;
@@ -236,13 +238,20 @@ int main(int argc, char** argv) {
   int count = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--probe") probe = v;
-    else if (k == "--scenario") scenario = v;
-    else if (k == "--writer") writer = v;
-    else if (k == "--reader") reader = v;
-    else if (k == "--topic") topic_name = v;
-    else if (k == "--domain") domain = v;
-    else if (k == "--count") count = std::stoi(v);
+    if (k == "--probe")
+      probe = v;
+    else if (k == "--scenario")
+      scenario = v;
+    else if (k == "--writer")
+      writer = v;
+    else if (k == "--reader")
+      reader = v;
+    else if (k == "--topic")
+      topic_name = v;
+    else if (k == "--domain")
+      domain = v;
+    else if (k == "--count")
+      count = std::stoi(v);
   }
   if (scenario == "shm_clean") {
     // Run after all DDS tests (a ctest fixture cleanup): nothing of Fast DDS may remain that no process uses.

@@ -15,24 +15,38 @@
 namespace poinsot::transport::detail {
 namespace {
 
-std::string retcode(dds_return_t rc) { return std::string(dds_strretcode(rc)) + " (" + std::to_string(rc) + ")"; }
+std::string retcode(dds_return_t rc) {
+  return std::string(dds_strretcode(rc)) + " (" + std::to_string(rc) + ")";
+}
 
 std::string policy_name(std::uint32_t id) {
   switch (id) {
-    case DDS_RELIABILITY_QOS_POLICY_ID: return "reliability";
-    case DDS_DURABILITY_QOS_POLICY_ID: return "durability";
-    case DDS_DEADLINE_QOS_POLICY_ID: return "deadline";
-    case DDS_LIVELINESS_QOS_POLICY_ID: return "liveliness";
-    case DDS_OWNERSHIP_QOS_POLICY_ID: return "ownership";
-    case DDS_DESTINATIONORDER_QOS_POLICY_ID: return "destination_order";
-    case DDS_PRESENTATION_QOS_POLICY_ID: return "presentation";
-    case DDS_LATENCYBUDGET_QOS_POLICY_ID: return "latency_budget";
-    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: return "data_representation";
-    default: return "policy " + std::to_string(id);
+    case DDS_RELIABILITY_QOS_POLICY_ID:
+      return "reliability";
+    case DDS_DURABILITY_QOS_POLICY_ID:
+      return "durability";
+    case DDS_DEADLINE_QOS_POLICY_ID:
+      return "deadline";
+    case DDS_LIVELINESS_QOS_POLICY_ID:
+      return "liveliness";
+    case DDS_OWNERSHIP_QOS_POLICY_ID:
+      return "ownership";
+    case DDS_DESTINATIONORDER_QOS_POLICY_ID:
+      return "destination_order";
+    case DDS_PRESENTATION_QOS_POLICY_ID:
+      return "presentation";
+    case DDS_LATENCYBUDGET_QOS_POLICY_ID:
+      return "latency_budget";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    default:
+      return "policy " + std::to_string(id);
   }
 }
 
-dds_duration_t to_dds(std::chrono::milliseconds ms) { return DDS_MSECS(ms.count()); }
+dds_duration_t to_dds(std::chrono::milliseconds ms) {
+  return DDS_MSECS(ms.count());
+}
 
 struct QosDeleter {
   void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
@@ -44,8 +58,8 @@ QosPtr make_qos(const QosSpec& q) {
   dds_qset_reliability(qos.get(),
                        q.reliability == Reliability::reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_SECS(1));
-  dds_qset_durability(qos.get(),
-                      q.durability == Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(qos.get(), q.durability == Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                             : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, q.history_depth);
   dds_qset_resource_limits(qos.get(), DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   // Cyclone keeps transient-local data for late joiners according to the durability-service history.
@@ -126,7 +140,9 @@ struct EndpointContext {
   }
 };
 
-EndpointContext& ctx(void* arg) { return *static_cast<EndpointContext*>(arg); }
+EndpointContext& ctx(void* arg) {
+  return *static_cast<EndpointContext*>(arg);
+}
 
 template <class Domain_, class Wire>
 void take_all(EndpointContext& c, dds_entity_t reader) {
@@ -237,7 +253,9 @@ class CycloneWriter final : public WriterImpl {
   CycloneWriter(std::shared_ptr<Core> core, dds_entity_t w, std::unique_ptr<EndpointContext> c)
       : core_(std::move(core)), writer_(w), ctx_(std::move(c)) {}
   ~CycloneWriter() override { dds_delete(writer_); }  // waits for running listener callbacks
-  Status write(const void* msg) override { return write_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg)); }
+  Status write(const void* msg) override {
+    return write_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg));
+  }
   int matched_count() const override {
     dds_publication_matched_status_t s{};
     return dds_get_publication_matched_status(writer_, &s) == DDS_RETCODE_OK ? static_cast<int>(s.current_count) : 0;
@@ -290,7 +308,8 @@ class CycloneParticipant final : public ParticipantImpl {
       case TopicId::attitude_telemetry:
         return make_writer<AttitudeTelemetry, poinsot_AttitudeTelemetry>(topic, options,
                                                                          &poinsot_AttitudeTelemetry_desc);
-      case TopicId::heartbeat: return make_writer<Heartbeat, poinsot_Heartbeat>(topic, options, &poinsot_Heartbeat_desc);
+      case TopicId::heartbeat:
+        return make_writer<Heartbeat, poinsot_Heartbeat>(topic, options, &poinsot_Heartbeat_desc);
     }
     return Error(ErrorCode::invalid_argument, "unknown topic");
   }
@@ -372,9 +391,8 @@ ImplResult make_cyclonedds_participant(const ParticipantOptions& options, std::s
   if (core->participant < 0) {
     const dds_entity_t rc = core->participant;
     core->participant = 0;
-    return Error(ErrorCode::entity_creation_failed,
-                 "Cyclone DDS refused a participant on domain " + std::to_string(options.domain_id) + ": " +
-                     retcode(rc));
+    return Error(ErrorCode::entity_creation_failed, "Cyclone DDS refused a participant on domain " +
+                                                        std::to_string(options.domain_id) + ": " + retcode(rc));
   }
   return std::unique_ptr<ParticipantImpl>(std::make_unique<CycloneParticipant>(std::move(core)));
 }

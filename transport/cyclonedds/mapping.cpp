@@ -69,9 +69,15 @@ void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out) {
   put(in.spacecraft_id, out.spacecraft_id);
   put(in.request_id, out.request_id);
   switch (in.code) {
-    case StatusCode::ok: out.code = poinsot_STATUS_OK; break;
-    case StatusCode::rejected: out.code = poinsot_STATUS_REJECTED; break;
-    case StatusCode::failed: out.code = poinsot_STATUS_FAILED; break;
+    case StatusCode::ok:
+      out.code = poinsot_STATUS_OK;
+      break;
+    case StatusCode::rejected:
+      out.code = poinsot_STATUS_REJECTED;
+      break;
+    case StatusCode::failed:
+      out.code = poinsot_STATUS_FAILED;
+      break;
   }
   put(in.error_code, out.error_code);
   put(in.error_message, out.error_message);
@@ -83,9 +89,15 @@ Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out) {
   out.spacecraft_id = get(in.spacecraft_id);
   out.request_id = get(in.request_id);
   switch (in.code) {
-    case poinsot_STATUS_OK: out.code = StatusCode::ok; break;
-    case poinsot_STATUS_REJECTED: out.code = StatusCode::rejected; break;
-    case poinsot_STATUS_FAILED: out.code = StatusCode::failed; break;
+    case poinsot_STATUS_OK:
+      out.code = StatusCode::ok;
+      break;
+    case poinsot_STATUS_REJECTED:
+      out.code = StatusCode::rejected;
+      break;
+    case poinsot_STATUS_FAILED:
+      out.code = StatusCode::failed;
+      break;
     default:
       return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(static_cast<unsigned>(in.code)));
   }

@@ -17,16 +17,16 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <map>
-#include <sstream>
-#include <vector>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../src/backend.hpp"
 #include "fastdds_qos.hpp"
-#include "mapping.hpp"
 #include "fastdds_types/poinsotPubSubTypes.h"
+#include "mapping.hpp"
 
 namespace poinsot::transport::detail {
 namespace {
@@ -44,13 +44,20 @@ constexpr const char* kParticipantProfile = "poinsot_participant";
 
 std::string policy_name(dds::QosPolicyId_t id) {
   switch (id) {
-    case dds::RELIABILITY_QOS_POLICY_ID: return "reliability";
-    case dds::DURABILITY_QOS_POLICY_ID: return "durability";
-    case dds::DEADLINE_QOS_POLICY_ID: return "deadline";
-    case dds::LIVELINESS_QOS_POLICY_ID: return "liveliness";
-    case dds::OWNERSHIP_QOS_POLICY_ID: return "ownership";
-    case dds::DATAREPRESENTATION_QOS_POLICY_ID: return "data_representation";
-    default: return "policy " + std::to_string(static_cast<int>(id));
+    case dds::RELIABILITY_QOS_POLICY_ID:
+      return "reliability";
+    case dds::DURABILITY_QOS_POLICY_ID:
+      return "durability";
+    case dds::DEADLINE_QOS_POLICY_ID:
+      return "deadline";
+    case dds::LIVELINESS_QOS_POLICY_ID:
+      return "liveliness";
+    case dds::OWNERSHIP_QOS_POLICY_ID:
+      return "ownership";
+    case dds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "data_representation";
+    default:
+      return "policy " + std::to_string(static_cast<int>(id));
   }
 }
 
@@ -147,8 +154,8 @@ class DiscoveryListener final : public dds::DomainParticipantListener {
   template <class RemoteQos>
   static QosSpec remote_spec(const RemoteQos& q) {
     QosSpec s;
-    s.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::reliable
-                                                                          : Reliability::best_effort;
+    s.reliability =
+        q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::reliable : Reliability::best_effort;
     s.durability = q.m_durability.kind >= dds::TRANSIENT_LOCAL_DURABILITY_QOS ? Durability::transient_local
                                                                               : Durability::volatile_durability;
     s.deadline = fastdds::from_duration(q.m_deadline.period);
@@ -158,7 +165,7 @@ class DiscoveryListener final : public dds::DomainParticipantListener {
   std::mutex mutex_;
   std::uint64_t last_key_ = 0;
   std::map<std::uint64_t, LocalEndpoint> locals_;
-  std::map<std::string, Remote> remotes_;       // keyed by GUID
+  std::map<std::string, Remote> remotes_;  // keyed by GUID
 };
 
 // The middleware state of one participant; writers and readers share it, so it dies last.
@@ -184,8 +191,8 @@ struct Core {
         type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
       return Error(ErrorCode::entity_creation_failed, "Fast DDS refused type " + std::string(spec.type_name));
     }
-    dds::Topic* t = participant->create_topic(std::string(spec.topic_name), type.get_type_name(),
-                                              dds::TOPIC_QOS_DEFAULT);
+    dds::Topic* t =
+        participant->create_topic(std::string(spec.topic_name), type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
     if (t == nullptr) {
       return Error(ErrorCode::entity_creation_failed, "Fast DDS refused topic " + std::string(spec.topic_name));
     }
@@ -273,12 +280,13 @@ class ReaderListener final : public dds::DataReaderListener {
     sink_->emit(make_event(EventKind::requested_deadline_missed, topic_, s.total_count, s.total_count_change, {}));
   }
   void on_liveliness_changed(dds::DataReader*, const dds::LivelinessChangedStatus& s) override {
-    sink_->emit(make_event(EventKind::liveliness_changed, topic_, s.alive_count, s.alive_count_change + s.not_alive_count_change,
-                 "alive " + std::to_string(s.alive_count) + ", not alive " + std::to_string(s.not_alive_count)));
+    sink_->emit(make_event(
+        EventKind::liveliness_changed, topic_, s.alive_count, s.alive_count_change + s.not_alive_count_change,
+        "alive " + std::to_string(s.alive_count) + ", not alive " + std::to_string(s.not_alive_count)));
   }
   void on_sample_rejected(dds::DataReader*, const dds::SampleRejectedStatus& s) override {
     sink_->emit(make_event(EventKind::sample_rejected, topic_, static_cast<std::int32_t>(s.total_count),
-                 static_cast<std::int32_t>(s.total_count_change), {}));
+                           static_cast<std::int32_t>(s.total_count_change), {}));
   }
   void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& s) override {
     sink_->emit(make_event(EventKind::sample_lost, topic_, s.total_count, s.total_count_change, {}));
@@ -324,10 +332,10 @@ class FastParticipant final : public ParticipantImpl {
     switch (topic.id) {
       case TopicId::maneuver_request:
         return make_writer<ManeuverRequest, ::poinsot::ManeuverRequest, ::poinsot::ManeuverRequestPubSubType>(topic,
-                                                                                                           options);
+                                                                                                              options);
       case TopicId::maneuver_status:
         return make_writer<ManeuverStatus, ::poinsot::ManeuverStatus, ::poinsot::ManeuverStatusPubSubType>(topic,
-                                                                                                        options);
+                                                                                                           options);
       case TopicId::reference_profile:
         return make_writer<ReferenceProfile, ::poinsot::ReferenceProfile, ::poinsot::ReferenceProfilePubSubType>(
             topic, options);
@@ -357,7 +365,7 @@ class FastParticipant final : public ParticipantImpl {
             topic, options, std::move(cb));
       case TopicId::heartbeat:
         return make_reader<Heartbeat, ::poinsot::Heartbeat, ::poinsot::HeartbeatPubSubType>(topic, options,
-                                                                                          std::move(cb));
+                                                                                            std::move(cb));
     }
     return Error(ErrorCode::invalid_argument, "unknown topic");
   }
@@ -418,8 +426,8 @@ ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shar
   core->participant = factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos,
                                                   &core->discovery, dds::StatusMask::none());
   if (core->participant == nullptr) {
-    return Error(ErrorCode::entity_creation_failed, "Fast DDS refused a participant on domain " +
-                                                        std::to_string(options.domain_id));
+    return Error(ErrorCode::entity_creation_failed,
+                 "Fast DDS refused a participant on domain " + std::to_string(options.domain_id));
   }
   core->publisher = core->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   core->subscriber = core->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

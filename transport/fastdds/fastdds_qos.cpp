@@ -10,16 +10,17 @@ namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::Duration_t;
 using std::chrono::milliseconds;
 
-Duration_t to_duration(milliseconds ms) { return Duration_t(static_cast<double>(ms.count()) / 1000.0); }
-
+Duration_t to_duration(milliseconds ms) {
+  return Duration_t(static_cast<double>(ms.count()) / 1000.0);
+}
 
 // The policies both endpoint kinds share.
 template <class Qos>
 void apply_common(const QosSpec& q, Qos& out) {
-  out.reliability().kind = q.reliability == Reliability::reliable ? dds::RELIABLE_RELIABILITY_QOS
-                                                                  : dds::BEST_EFFORT_RELIABILITY_QOS;
-  out.durability().kind = q.durability == Durability::transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
-                                                                      : dds::VOLATILE_DURABILITY_QOS;
+  out.reliability().kind =
+      q.reliability == Reliability::reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.durability().kind =
+      q.durability == Durability::transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
   out.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   out.history().depth = q.history_depth;
   // Fast DDS defaults to 10 instances; requests and statuses have one instance per request. <= 0 is unlimited.
@@ -38,8 +39,8 @@ void apply_common(const QosSpec& q, Qos& out) {
 template <class Qos>
 QosSpec spec_common(const Qos& q) {
   QosSpec s;
-  s.reliability = q.reliability().kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::reliable
-                                                                        : Reliability::best_effort;
+  s.reliability =
+      q.reliability().kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::reliable : Reliability::best_effort;
   s.durability = q.durability().kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS ? Durability::transient_local
                                                                             : Durability::volatile_durability;
   s.history_depth = q.history().depth;
@@ -74,12 +75,15 @@ QosSpec spec_from(const dds::DataWriterQos& q) {
   return s;
 }
 
-QosSpec spec_from(const dds::DataReaderQos& q) { return spec_common(q); }
+QosSpec spec_from(const dds::DataReaderQos& q) {
+  return spec_common(q);
+}
 
 dds::DataWriterQos writer_qos(const TopicSpec& spec, const std::optional<QosSpec>& override, dds::Publisher& pub) {
   if (override) return writer_qos_from_spec(*override);
   dds::DataWriterQos qos;
-  if (pub.get_datawriter_qos_from_profile(std::string(spec.profile_name) + ".writer", qos) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  if (pub.get_datawriter_qos_from_profile(std::string(spec.profile_name) + ".writer", qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     return writer_qos_from_spec(spec.qos);
   }
   qos.data_sharing().off();
@@ -89,7 +93,8 @@ dds::DataWriterQos writer_qos(const TopicSpec& spec, const std::optional<QosSpec
 dds::DataReaderQos reader_qos(const TopicSpec& spec, const std::optional<QosSpec>& override, dds::Subscriber& sub) {
   if (override) return reader_qos_from_spec(*override);
   dds::DataReaderQos qos;
-  if (sub.get_datareader_qos_from_profile(std::string(spec.profile_name) + ".reader", qos) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+  if (sub.get_datareader_qos_from_profile(std::string(spec.profile_name) + ".reader", qos) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     return reader_qos_from_spec(spec.qos);
   }
   qos.data_sharing().off();

@@ -40,9 +40,15 @@ void to_wire(const ManeuverStatus& in, ::poinsot::ManeuverStatus& out) {
   out.spacecraft_id() = in.spacecraft_id;
   out.request_id() = in.request_id;
   switch (in.code) {
-    case StatusCode::ok: out.code() = ::poinsot::STATUS_OK; break;
-    case StatusCode::rejected: out.code() = ::poinsot::STATUS_REJECTED; break;
-    case StatusCode::failed: out.code() = ::poinsot::STATUS_FAILED; break;
+    case StatusCode::ok:
+      out.code() = ::poinsot::STATUS_OK;
+      break;
+    case StatusCode::rejected:
+      out.code() = ::poinsot::STATUS_REJECTED;
+      break;
+    case StatusCode::failed:
+      out.code() = ::poinsot::STATUS_FAILED;
+      break;
   }
   out.error_code() = in.error_code;
   out.error_message() = in.error_message;
@@ -54,9 +60,15 @@ Status from_wire(const ::poinsot::ManeuverStatus& in, ManeuverStatus& out) {
   out.spacecraft_id = in.spacecraft_id().to_string();
   out.request_id = in.request_id().to_string();
   switch (in.code()) {
-    case ::poinsot::STATUS_OK: out.code = StatusCode::ok; break;
-    case ::poinsot::STATUS_REJECTED: out.code = StatusCode::rejected; break;
-    case ::poinsot::STATUS_FAILED: out.code = StatusCode::failed; break;
+    case ::poinsot::STATUS_OK:
+      out.code = StatusCode::ok;
+      break;
+    case ::poinsot::STATUS_REJECTED:
+      out.code = StatusCode::rejected;
+      break;
+    case ::poinsot::STATUS_FAILED:
+      out.code = StatusCode::failed;
+      break;
     default:
       return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(static_cast<unsigned>(in.code())));
   }

@@ -6,8 +6,8 @@
 // returns invalid_value for such a sample. Both allocate (strings, sample vector); thread-safe on distinct objects.
 #pragma once
 
-#include "poinsot/transport/messages.hpp"
 #include "fastdds_types/poinsot.h"  // generated into the build tree
+#include "poinsot/transport/messages.hpp"
 
 namespace poinsot::transport::fastdds {
 

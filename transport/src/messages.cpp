@@ -20,8 +20,8 @@ Status check_string(const std::string& s, std::size_t bound, const char* field) 
 
 Status check_schema(std::uint16_t v) {
   if (v != kSchemaVersion) {
-    return Error(ErrorCode::invalid_value, "schema_version " + std::to_string(v) + ", this build speaks " +
-                                               std::to_string(kSchemaVersion));
+    return Error(ErrorCode::invalid_value,
+                 "schema_version " + std::to_string(v) + ", this build speaks " + std::to_string(kSchemaVersion));
   }
   return {};
 }
@@ -38,9 +38,12 @@ Status first_error(S&&... statuses) {
 
 std::string_view to_string(StatusCode code) noexcept {
   switch (code) {
-    case StatusCode::ok: return "ok";
-    case StatusCode::rejected: return "rejected";
-    case StatusCode::failed: return "failed";
+    case StatusCode::ok:
+      return "ok";
+    case StatusCode::rejected:
+      return "rejected";
+    case StatusCode::failed:
+      return "failed";
   }
   return "unknown";
 }

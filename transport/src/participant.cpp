@@ -15,9 +15,12 @@ namespace poinsot::transport {
 
 std::string_view to_string(Backend b) noexcept {
   switch (b) {
-    case Backend::fastdds: return "fastdds";
-    case Backend::cyclonedds: return "cyclonedds";
-    case Backend::inproc: return "inproc";
+    case Backend::fastdds:
+      return "fastdds";
+    case Backend::cyclonedds:
+      return "cyclonedds";
+    case Backend::inproc:
+      return "inproc";
   }
   return "unknown";
 }
@@ -38,18 +41,30 @@ Result<Backend> backend_from_env(Backend fallback) {
 
 std::string_view to_string(EventKind k) noexcept {
   switch (k) {
-    case EventKind::publication_matched: return "publication_matched";
-    case EventKind::subscription_matched: return "subscription_matched";
-    case EventKind::offered_incompatible_qos: return "offered_incompatible_qos";
-    case EventKind::requested_incompatible_qos: return "requested_incompatible_qos";
-    case EventKind::offered_deadline_missed: return "offered_deadline_missed";
-    case EventKind::requested_deadline_missed: return "requested_deadline_missed";
-    case EventKind::liveliness_lost: return "liveliness_lost";
-    case EventKind::liveliness_changed: return "liveliness_changed";
-    case EventKind::sample_lost: return "sample_lost";
-    case EventKind::sample_rejected: return "sample_rejected";
-    case EventKind::invalid_sample: return "invalid_sample";
-    case EventKind::callback_failed: return "callback_failed";
+    case EventKind::publication_matched:
+      return "publication_matched";
+    case EventKind::subscription_matched:
+      return "subscription_matched";
+    case EventKind::offered_incompatible_qos:
+      return "offered_incompatible_qos";
+    case EventKind::requested_incompatible_qos:
+      return "requested_incompatible_qos";
+    case EventKind::offered_deadline_missed:
+      return "offered_deadline_missed";
+    case EventKind::requested_deadline_missed:
+      return "requested_deadline_missed";
+    case EventKind::liveliness_lost:
+      return "liveliness_lost";
+    case EventKind::liveliness_changed:
+      return "liveliness_changed";
+    case EventKind::sample_lost:
+      return "sample_lost";
+    case EventKind::sample_rejected:
+      return "sample_rejected";
+    case EventKind::invalid_sample:
+      return "invalid_sample";
+    case EventKind::callback_failed:
+      return "callback_failed";
   }
   return "unknown";
 }
@@ -69,9 +84,12 @@ std::string default_config_file(Backend backend) {
   const char* dir = std::getenv("POINSOT_CONFIG_DIR");  // NOLINT(concurrency-mt-unsafe)
   std::filesystem::path base = (dir != nullptr && *dir != '\0') ? dir : POINSOT_SOURCE_CONFIG_DIR;
   switch (backend) {
-    case Backend::fastdds: return (base / "fastdds_profiles.xml").string();
-    case Backend::cyclonedds: return (base / "cyclonedds.xml").string();
-    case Backend::inproc: return {};
+    case Backend::fastdds:
+      return (base / "fastdds_profiles.xml").string();
+    case Backend::cyclonedds:
+      return (base / "cyclonedds.xml").string();
+    case Backend::inproc:
+      return {};
   }
   return {};
 }
@@ -85,9 +103,12 @@ Result<std::unique_ptr<Participant>> make_participant(Backend backend, const Par
   auto sink = std::make_shared<detail::EventSink>(counters, options.on_event);
   detail::ImplResult impl = [&]() -> detail::ImplResult {
     switch (backend) {
-      case Backend::fastdds: return detail::make_fastdds_participant(options, sink);
-      case Backend::cyclonedds: return detail::make_cyclonedds_participant(options, sink);
-      case Backend::inproc: return detail::make_inproc_participant(options, sink);
+      case Backend::fastdds:
+        return detail::make_fastdds_participant(options, sink);
+      case Backend::cyclonedds:
+        return detail::make_cyclonedds_participant(options, sink);
+      case Backend::inproc:
+        return detail::make_inproc_participant(options, sink);
     }
     return Error(ErrorCode::backend_unavailable, "unknown backend");
   }();

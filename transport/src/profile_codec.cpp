@@ -62,8 +62,8 @@ Result<ReferenceProfile> make_reference_profile(const solver::Profile& profile, 
 solver::Result<solver::Profile> to_solver_profile(const ReferenceProfile& msg) {
   const auto method = solver::method_from_string(msg.method);
   if (!method) {
-    return solver::Error(solver::ErrorCode::unknown_method, "unknown method '%.*s'", static_cast<int>(msg.method.size()),
-                         msg.method.data());
+    return solver::Error(solver::ErrorCode::unknown_method, "unknown method '%.*s'",
+                         static_cast<int>(msg.method.size()), msg.method.data());
   }
   if (msg.law_kind != kLawConical && msg.law_kind != kLawExtremal) {
     return solver::Error(solver::ErrorCode::bad_request, "unknown law_kind %u", static_cast<unsigned>(msg.law_kind));

@@ -16,20 +16,35 @@ using std::chrono::milliseconds;
 //  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
 //  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
 constexpr std::array<TopicSpec, kTopicCount> kTopics{{
-    {TopicId::maneuver_request, "poinsot/maneuver_request", "poinsot::ManeuverRequest", "poinsot.maneuver_request",
+    {TopicId::maneuver_request,
+     "poinsot/maneuver_request",
+     "poinsot::ManeuverRequest",
+     "poinsot.maneuver_request",
      "spacecraft_id, request_id",
      {Reliability::reliable, Durability::volatile_durability, 100, std::nullopt, std::nullopt, milliseconds{100}}},
-    {TopicId::maneuver_status, "poinsot/maneuver_status", "poinsot::ManeuverStatus", "poinsot.maneuver_status",
+    {TopicId::maneuver_status,
+     "poinsot/maneuver_status",
+     "poinsot::ManeuverStatus",
+     "poinsot.maneuver_status",
      "spacecraft_id, request_id",
      {Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt, milliseconds{100}}},
-    {TopicId::reference_profile, "poinsot/reference_profile", "poinsot::ReferenceProfile", "poinsot.reference_profile",
+    {TopicId::reference_profile,
+     "poinsot/reference_profile",
+     "poinsot::ReferenceProfile",
+     "poinsot.reference_profile",
      "spacecraft_id",
      {Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt, milliseconds{100}}},
-    {TopicId::attitude_telemetry, "poinsot/attitude_telemetry", "poinsot::AttitudeTelemetry",
-     "poinsot.attitude_telemetry", "spacecraft_id",
+    {TopicId::attitude_telemetry,
+     "poinsot/attitude_telemetry",
+     "poinsot::AttitudeTelemetry",
+     "poinsot.attitude_telemetry",
+     "spacecraft_id",
      {Reliability::best_effort, Durability::volatile_durability, 10, milliseconds{1000}, std::nullopt,
       milliseconds{100}}},
-    {TopicId::heartbeat, "poinsot/heartbeat", "poinsot::Heartbeat", "poinsot.heartbeat",
+    {TopicId::heartbeat,
+     "poinsot/heartbeat",
+     "poinsot::Heartbeat",
+     "poinsot.heartbeat",
      "component_name, instance_name",
      {Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000}, milliseconds{3000},
       milliseconds{100}}},
@@ -37,17 +52,26 @@ constexpr std::array<TopicSpec, kTopicCount> kTopics{{
 
 }  // namespace
 
-const TopicSpec& topic_spec(TopicId id) noexcept { return kTopics[static_cast<std::size_t>(id)]; }
+const TopicSpec& topic_spec(TopicId id) noexcept {
+  return kTopics[static_cast<std::size_t>(id)];
+}
 
-std::span<const TopicSpec> all_topics() noexcept { return kTopics; }
+std::span<const TopicSpec> all_topics() noexcept {
+  return kTopics;
+}
 
 std::string_view to_string(TopicId id) noexcept {
   switch (id) {
-    case TopicId::maneuver_request: return "maneuver_request";
-    case TopicId::maneuver_status: return "maneuver_status";
-    case TopicId::reference_profile: return "reference_profile";
-    case TopicId::attitude_telemetry: return "attitude_telemetry";
-    case TopicId::heartbeat: return "heartbeat";
+    case TopicId::maneuver_request:
+      return "maneuver_request";
+    case TopicId::maneuver_status:
+      return "maneuver_status";
+    case TopicId::reference_profile:
+      return "reference_profile";
+    case TopicId::attitude_telemetry:
+      return "attitude_telemetry";
+    case TopicId::heartbeat:
+      return "heartbeat";
   }
   return "unknown";
 }

@@ -26,7 +26,9 @@ Quaternion quat(int index, int field) {
   return q;
 }
 
-Vector3 vec(int index, int field) { return {value(index, field), value(index, field + 1), value(index, field + 2)}; }
+Vector3 vec(int index, int field) {
+  return {value(index, field), value(index, field + 1), value(index, field + 2)};
+}
 
 }  // namespace
 
@@ -119,15 +121,24 @@ Heartbeat make_sample<Heartbeat>(int i) {
 }
 
 nlohmann::json to_json(const ManeuverRequest& m) {
-  return {{"schema_version", m.schema_version}, {"spacecraft_id", m.spacecraft_id}, {"request_id", m.request_id},
-          {"requester", m.requester}, {"q0", m.q0}, {"w0_rad_s", m.w0_rad_s}, {"qT", m.qT},
-          {"wT_rad_s", m.wT_rad_s}, {"T_s", m.T_s}, {"method", m.method}, {"epoch_s", m.epoch_s},
+  return {{"schema_version", m.schema_version},
+          {"spacecraft_id", m.spacecraft_id},
+          {"request_id", m.request_id},
+          {"requester", m.requester},
+          {"q0", m.q0},
+          {"w0_rad_s", m.w0_rad_s},
+          {"qT", m.qT},
+          {"wT_rad_s", m.wT_rad_s},
+          {"T_s", m.T_s},
+          {"method", m.method},
+          {"epoch_s", m.epoch_s},
           {"sample_period_s", m.sample_period_s}};
 }
 
 nlohmann::json to_json(const ManeuverStatus& m) {
-  return {{"schema_version", m.schema_version}, {"spacecraft_id", m.spacecraft_id}, {"request_id", m.request_id},
-          {"code", std::string(to_string(m.code))}, {"error_code", m.error_code}, {"error_message", m.error_message},
+  return {{"schema_version", m.schema_version}, {"spacecraft_id", m.spacecraft_id},
+          {"request_id", m.request_id},         {"code", std::string(to_string(m.code))},
+          {"error_code", m.error_code},         {"error_message", m.error_message},
           {"solve_time_us", m.solve_time_us}};
 }
 
@@ -136,35 +147,65 @@ nlohmann::json to_json(const ReferenceProfile& m) {
   for (const auto& s : m.samples) {
     samples.push_back({{"t_s", s.t_s}, {"q", s.q}, {"w_rad_s", s.w_rad_s}, {"eps_rad_s2", s.eps_rad_s2}});
   }
-  return {{"schema_version", m.schema_version}, {"spacecraft_id", m.spacecraft_id}, {"request_id", m.request_id},
-          {"method", m.method}, {"epoch_s", m.epoch_s}, {"T_s", m.T_s}, {"J_rad2_s3", m.J_rad2_s3},
-          {"J_nd", m.J_nd}, {"peak_eps_rad_s2", m.peak_eps_rad_s2}, {"peak_w_rad_s", m.peak_w_rad_s},
-          {"bc_residual", m.bc_residual}, {"law_kind", m.law_kind}, {"law_parameters", m.law_parameters},
-          {"law_parameter_count", m.law_parameter_count}, {"samples", samples}};
+  return {{"schema_version", m.schema_version},
+          {"spacecraft_id", m.spacecraft_id},
+          {"request_id", m.request_id},
+          {"method", m.method},
+          {"epoch_s", m.epoch_s},
+          {"T_s", m.T_s},
+          {"J_rad2_s3", m.J_rad2_s3},
+          {"J_nd", m.J_nd},
+          {"peak_eps_rad_s2", m.peak_eps_rad_s2},
+          {"peak_w_rad_s", m.peak_w_rad_s},
+          {"bc_residual", m.bc_residual},
+          {"law_kind", m.law_kind},
+          {"law_parameters", m.law_parameters},
+          {"law_parameter_count", m.law_parameter_count},
+          {"samples", samples}};
 }
 
 nlohmann::json to_json(const AttitudeTelemetry& m) {
-  return {{"schema_version", m.schema_version}, {"spacecraft_id", m.spacecraft_id}, {"request_id", m.request_id},
-          {"t_s", m.t_s}, {"q", m.q}, {"w_rad_s", m.w_rad_s}, {"eps_cmd_rad_s2", m.eps_cmd_rad_s2},
-          {"q_ref", m.q_ref}, {"w_ref_rad_s", m.w_ref_rad_s}, {"attitude_error_rad", m.attitude_error_rad}};
+  return {{"schema_version", m.schema_version},
+          {"spacecraft_id", m.spacecraft_id},
+          {"request_id", m.request_id},
+          {"t_s", m.t_s},
+          {"q", m.q},
+          {"w_rad_s", m.w_rad_s},
+          {"eps_cmd_rad_s2", m.eps_cmd_rad_s2},
+          {"q_ref", m.q_ref},
+          {"w_ref_rad_s", m.w_ref_rad_s},
+          {"attitude_error_rad", m.attitude_error_rad}};
 }
 
 nlohmann::json to_json(const Heartbeat& m) {
-  return {{"schema_version", m.schema_version}, {"component_name", m.component_name},
-          {"instance_name", m.instance_name}, {"lifecycle_state", m.lifecycle_state}, {"uptime_s", m.uptime_s},
-          {"received", m.received}, {"answered", m.answered}, {"rejected", m.rejected}, {"failed", m.failed},
-          {"incompatible_qos", m.incompatible_qos}, {"deadline_missed", m.deadline_missed},
-          {"liveliness_changed", m.liveliness_changed}, {"transport", m.transport},
+  return {{"schema_version", m.schema_version},
+          {"component_name", m.component_name},
+          {"instance_name", m.instance_name},
+          {"lifecycle_state", m.lifecycle_state},
+          {"uptime_s", m.uptime_s},
+          {"received", m.received},
+          {"answered", m.answered},
+          {"rejected", m.rejected},
+          {"failed", m.failed},
+          {"incompatible_qos", m.incompatible_qos},
+          {"deadline_missed", m.deadline_missed},
+          {"liveliness_changed", m.liveliness_changed},
+          {"transport", m.transport},
           {"security_enabled", m.security_enabled}};
 }
 
 nlohmann::json sample_json(TopicId topic, int index) {
   switch (topic) {
-    case TopicId::maneuver_request: return to_json(make_sample<ManeuverRequest>(index));
-    case TopicId::maneuver_status: return to_json(make_sample<ManeuverStatus>(index));
-    case TopicId::reference_profile: return to_json(make_sample<ReferenceProfile>(index));
-    case TopicId::attitude_telemetry: return to_json(make_sample<AttitudeTelemetry>(index));
-    case TopicId::heartbeat: return to_json(make_sample<Heartbeat>(index));
+    case TopicId::maneuver_request:
+      return to_json(make_sample<ManeuverRequest>(index));
+    case TopicId::maneuver_status:
+      return to_json(make_sample<ManeuverStatus>(index));
+    case TopicId::reference_profile:
+      return to_json(make_sample<ReferenceProfile>(index));
+    case TopicId::attitude_telemetry:
+      return to_json(make_sample<AttitudeTelemetry>(index));
+    case TopicId::heartbeat:
+      return to_json(make_sample<Heartbeat>(index));
   }
   return {};
 }

@@ -16,15 +16,15 @@
 namespace poinsot::transport {
 
 enum class ErrorCode {
-  invalid_argument,       ///< a bad option: unknown backend name, domain id out of range, ...
-  bound_exceeded,         ///< a string or sequence longer than the IDL bound (never truncated), or an embedded NUL
-  invalid_value,          ///< a field outside its domain (enum value, law_parameter_count > 16, schema_version)
-  backend_unavailable,    ///< the backend is not built into this binary
-  config_error,           ///< the DDS configuration file is missing or was rejected by the vendor
-  entity_creation_failed, ///< the vendor refused to create a participant, topic, writer or reader
-  write_failed,           ///< the vendor refused a write (timeout on a full reliable history, ...)
-  timeout,                ///< a wait did not complete in time
-  wrong_topic,            ///< a topic id used with the wrong message type
+  invalid_argument,        ///< a bad option: unknown backend name, domain id out of range, ...
+  bound_exceeded,          ///< a string or sequence longer than the IDL bound (never truncated), or an embedded NUL
+  invalid_value,           ///< a field outside its domain (enum value, law_parameter_count > 16, schema_version)
+  backend_unavailable,     ///< the backend is not built into this binary
+  config_error,            ///< the DDS configuration file is missing or was rejected by the vendor
+  entity_creation_failed,  ///< the vendor refused to create a participant, topic, writer or reader
+  write_failed,            ///< the vendor refused a write (timeout on a full reliable history, ...)
+  timeout,                 ///< a wait did not complete in time
+  wrong_topic,             ///< a topic id used with the wrong message type
 };
 
 /// Stable machine-readable name ("bound_exceeded", ...).

@@ -25,13 +25,13 @@ namespace poinsot::transport {
 inline constexpr std::uint16_t kSchemaVersion = 1;
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
-inline constexpr std::size_t kMaxIdLength = 64;              ///< spacecraft_id, request_id, requester, component, instance
-inline constexpr std::size_t kMaxMethodLength = 32;          ///< method names
-inline constexpr std::size_t kMaxErrorCodeLength = 32;       ///< ManeuverStatus::error_code
-inline constexpr std::size_t kMaxErrorMessageLength = 192;   ///< ManeuverStatus::error_message
-inline constexpr std::size_t kMaxShortNameLength = 16;       ///< Heartbeat::lifecycle_state, Heartbeat::transport
-inline constexpr std::size_t kMaxLawParameters = 16;         ///< ReferenceProfile::law_parameters
-inline constexpr std::size_t kMaxProfileSamples = 1024;      ///< ReferenceProfile::samples
+inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
+inline constexpr std::size_t kMaxMethodLength = 32;     ///< method names
+inline constexpr std::size_t kMaxErrorCodeLength = 32;  ///< ManeuverStatus::error_code
+inline constexpr std::size_t kMaxErrorMessageLength = 192;  ///< ManeuverStatus::error_message
+inline constexpr std::size_t kMaxShortNameLength = 16;      ///< Heartbeat::lifecycle_state, Heartbeat::transport
+inline constexpr std::size_t kMaxLawParameters = 16;        ///< ReferenceProfile::law_parameters
+inline constexpr std::size_t kMaxProfileSamples = 1024;     ///< ReferenceProfile::samples
 
 using Quaternion = std::array<double, 4>;  ///< scalar-first
 using Vector3 = std::array<double, 3>;

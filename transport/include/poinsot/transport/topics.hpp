@@ -15,7 +15,13 @@
 
 namespace poinsot::transport {
 
-enum class TopicId : std::uint8_t { maneuver_request, maneuver_status, reference_profile, attitude_telemetry, heartbeat };
+enum class TopicId : std::uint8_t {
+  maneuver_request,
+  maneuver_status,
+  reference_profile,
+  attitude_telemetry,
+  heartbeat
+};
 inline constexpr std::size_t kTopicCount = 5;
 
 enum class Reliability : std::uint8_t { best_effort, reliable };
@@ -24,8 +30,8 @@ enum class Durability : std::uint8_t { volatile_durability, transient_local };
 struct QosSpec {
   Reliability reliability = Reliability::reliable;
   Durability durability = Durability::volatile_durability;
-  std::int32_t history_depth = 1;                    ///< keep-last depth per instance
-  std::optional<std::chrono::milliseconds> deadline;  ///< none = infinite
+  std::int32_t history_depth = 1;                             ///< keep-last depth per instance
+  std::optional<std::chrono::milliseconds> deadline;          ///< none = infinite
   std::optional<std::chrono::milliseconds> liveliness_lease;  ///< automatic liveliness; none = infinite
   /// Reliable writers: the heartbeat period (Fast DDS's 3 s default stalls acknowledgements from Cyclone readers).
   std::chrono::milliseconds heartbeat_period{100};
@@ -34,10 +40,10 @@ struct QosSpec {
 
 struct TopicSpec {
   TopicId id;
-  std::string_view topic_name;   ///< DDS topic name, e.g. "poinsot/maneuver_request"
-  std::string_view type_name;    ///< "poinsot::ManeuverRequest", identical for both vendors
-  std::string_view profile_name; ///< Fast DDS data_writer/data_reader profile base name ("<name>.writer"/".reader")
-  std::string_view key_fields;   ///< for documentation and logs
+  std::string_view topic_name;    ///< DDS topic name, e.g. "poinsot/maneuver_request"
+  std::string_view type_name;     ///< "poinsot::ManeuverRequest", identical for both vendors
+  std::string_view profile_name;  ///< Fast DDS data_writer/data_reader profile base name ("<name>.writer"/".reader")
+  std::string_view key_fields;    ///< for documentation and logs
   QosSpec qos;
 };
 

@@ -169,10 +169,10 @@ class Reader {
 // ---- Participant -------------------------------------------------------------------------------------------------
 
 struct ParticipantOptions {
-  int domain_id = 0;                 ///< 0..232 (RTPS port mapping); each test uses its own
-  std::string name = "poinsot";      ///< participant name seen by DDS tools
-  std::string config_file;           ///< vendor XML; empty = user's vendor env variable, else the project's config/
-  EventCallback on_event;            ///< optional; events are counted whether or not it is set
+  int domain_id = 0;             ///< 0..232 (RTPS port mapping); each test uses its own
+  std::string name = "poinsot";  ///< participant name seen by DDS tools
+  std::string config_file;       ///< vendor XML; empty = user's vendor env variable, else the project's config/
+  EventCallback on_event;        ///< optional; events are counted whether or not it is set
 };
 
 class Participant {
