@@ -108,6 +108,11 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
     Evaluation trial;
     bool accepted = false;
     for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
+      // Far from a root one trial can integrate thousands of steps: the budget is checked per trial.
+      if (h > 0 && budget.exhausted()) {
+        r.outcome = Outcome::time_budget;
+        return r;
+      }
       trial = evaluate(bc, r.z + lambda * dz);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;

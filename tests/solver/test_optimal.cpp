@@ -262,6 +262,16 @@ TEST(Optimal, BothWaysRoundNear180) {
   EXPECT_EQ(rep.extremals_found, 2);
 }
 
+TEST(Optimal, FuzzFinding180DegreesAboutZ) {
+  // fuzz/crashes/fuzz_solver-slow-optimal-180deg: exhausted the time budget before the winding seeds; the IPOPT
+  // peer finds J_nd = 129.1258.
+  const ManeuverSpec spec{Quat{-1, 0, 0, 0}, Vec3{-0.11214680435390384, -0.23031000783835054, 0}, Quat{0, 0, 0, -1},
+                          Vec3::Zero(), 8.6839474270859967};
+  const Result<Profile> p = solve(spec, SolveOptions{.method = Method::optimal});
+  ASSERT_TRUE(p.ok()) << p.error().message();
+  EXPECT_NEAR(p->J_nd(), 129.1258, 1e-4);
+}
+
 TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
   std::mt19937_64 rng(2026);
   int converged = 0, compared = 0, worse = 0;
