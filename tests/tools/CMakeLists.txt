@@ -6,4 +6,5 @@ target_include_directories(test_solve_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/so
 target_compile_definitions(test_solve_cli PRIVATE POINSOT_BIN="$<TARGET_FILE:poinsot>"
                            POINSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_solve_cli poinsot)
-gtest_discover_tests(test_solve_cli PROPERTIES LABELS "unit;tools" DISCOVERY_TIMEOUT 60)
+set_property(DIRECTORY PROPERTY LABELS unit tools)
+gtest_discover_tests(test_solve_cli DISCOVERY_TIMEOUT 60)
