@@ -188,6 +188,7 @@ void Planner::handle(const tp::ManeuverRequest& r) {
   solver::SolveOptions options;
   options.method = *method;
 
+  if (config_.inject_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(config_.inject_delay_ms));
   const auto t0 = Clock::now();
   const solver::Result<solver::Profile> result = solver::solve(spec, options);
   const double solve_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();

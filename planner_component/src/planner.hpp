@@ -31,6 +31,7 @@ struct PlannerConfig {
   std::size_t queue_capacity = 10000;   ///< pending requests; beyond it a request is answered failed/overloaded
   std::size_t dedup_capacity = 100000;  ///< remembered request ids (oldest forgotten first)
   std::string default_method = "auto";  ///< used when a request's method is empty
+  int inject_delay_ms = 0;              ///< fault injection: sleep before each solve (a slow planner, for tests)
 };
 
 /// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (worker thread only).

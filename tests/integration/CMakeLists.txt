@@ -1,0 +1,24 @@
+# Multi-process tests: real planner, sim, monitor and `poinsot request` processes on localhost.
+# Each test has its own DDS domain id (181..188 here) so that ctest -j runs them in parallel; all use the project's
+# loopback-only configuration. Labels: integration; interop where vendors are mixed.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(test_components test_components.cpp process.cpp)
+target_link_libraries(test_components PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                      poinsot::warnings)
+target_compile_definitions(test_components PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(test_components poinsot poinsot-planner poinsot-sim poinsot-monitor)
+
+function(poinsot_component_test name labels)
+  add_test(NAME integration.${name} COMMAND test_components --gtest_filter=Components.${name})
+  set_tests_properties(integration.${name} PROPERTIES LABELS "${labels}" TIMEOUT 180)
+endfunction()
+poinsot_component_test(FlightAllFastDds "integration")
+poinsot_component_test(FlightAllCyclone "integration")
+poinsot_component_test(FlightFastPlannerCycloneSimMonitor "integration;interop")
+poinsot_component_test(FlightCyclonePlannerFastSimMonitor "integration;interop")
+poinsot_component_test(BadRequestRejectedPlannerKeepsServing "integration")
+poinsot_component_test(PlannerKilledAndRestartedAnswersEveryRequest "integration")
+poinsot_component_test(BurstOfThousandRequests "integration")
+poinsot_component_test(LateStartingSimFliesCurrentProfile "integration")
