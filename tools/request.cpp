@@ -3,7 +3,7 @@
 //
 // Delivery: requests are volatile, so a request written while no planner listens, or to a planner that is killed
 // before answering, is lost. The tool therefore re-sends every request that has no status yet, with the same
-// request_id, every --resend-period seconds until --timeout; the planner answers each id once (it de-duplicates).
+// request_id, until --timeout (policy in run_request); the planner answers each id once (it de-duplicates).
 // That is how a killed-and-restarted planner still answers every request (docs/planner.md).
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -41,8 +41,9 @@ Answer line:
    "solve_time_us":..., "latency_ms":<first send to status>, "sends":<1 + re-sends>, "statuses_received":<n>,
    "profile":{"method","J","J_nd","peak_eps_rad_s2","peak_w_rad_s","bc_residual","epoch_s","T_s"} | "superseded" | null}
   Lines that do not parse are answered locally ("status":"rejected", "local":true) and never sent.
-Delivery: a request without a status is re-sent with the same request_id every --resend-period seconds; the
-  planner answers each id once. --repeat N sends every input request N times under distinct ids (<id>-<k>).
+Delivery: a request without a status is re-sent with the same request_id when no status at all arrived for
+  --resend-period seconds (or after ten periods regardless, and once after 0.25 s when nothing was answered yet);
+  the planner answers each id once. --repeat N sends every input request N times under distinct ids (<id>-<k>).
 Exit status: 0 when every answer is ok, 1 when any is rejected or failed, 3 when any timed out, 2 on a
   command-line, I/O or transport error. A summary JSON line goes to stderr (or --summary FILE).)";
 
@@ -264,18 +265,37 @@ int run_request(const RequestArgs& a) {
     const auto n = newest_profile_order.find(p.request->spacecraft_id);
     return n != newest_profile_order.end() && n->second > p.order + 1;  // superseded by a later one of ours
   };
+  // Re-send policy. While statuses keep arriving the planner is alive and busy: re-sending then only adds load.
+  // So an unanswered request is re-sent when no status at all arrived for a resend period (planner dead,
+  // restarting, or the request lost), or when it has waited ten periods regardless. Once, early: when nothing at
+  // all was answered 0.25 s after the first send, the first writes most likely raced discovery (a writer can
+  // report "matched" before the remote reader has matched it back, and volatile samples are then dropped).
   bool interrupted = false;
+  bool early_retry_done = false;
+  std::uint64_t seen_status_samples = 0;
+  auto last_status_progress = start;
   for (;;) {
     bool all_done = true;
     const auto now = Clock::now();
     {
       std::lock_guard lock(m);
+      if (status_samples != seen_status_samples) {
+        seen_status_samples = status_samples;
+        last_status_progress = now;
+      }
+      const bool quiet = now - last_status_progress >= resend;
+      const bool early = !early_retry_done && status_samples == 0 &&
+                         now - start >= std::min(resend, std::chrono::duration_cast<Clock::duration>(
+                                                             std::chrono::milliseconds(250)));
+      if (early) early_retry_done = true;
       for (Pending& p : pending) {
         if (!p.request || complete(p)) continue;
         all_done = false;
-        const bool has_status = received.contains(key_of(p.request->spacecraft_id, p.request->request_id)) &&
-                                received[key_of(p.request->spacecraft_id, p.request->request_id)].status;
-        if (!has_status && now - p.last_sent >= resend) {
+        const auto it = received.find(key_of(p.request->spacecraft_id, p.request->request_id));
+        const bool has_status = it != received.end() && it->second.status;
+        if (has_status) continue;
+        const auto waited = now - p.last_sent;
+        if (early || (quiet && waited >= resend) || waited >= 10 * resend) {
           send(p);
           ++resends;
         }
