@@ -34,6 +34,11 @@
           <transport_id>poinsot_udp_loopback</transport_id>
         </userTransports>
         <builtin>
+          <!-- Announce every 1 s (default 3 s): a peer whose first announcements were missed is found within ~1 s. -->
+          <discovery_config>
+            <leaseDuration><sec>10</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>

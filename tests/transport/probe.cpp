@@ -33,7 +33,11 @@ namespace {
 std::atomic<bool> g_stop{false};
 std::mutex g_out_mutex;
 
-void emit(const nlohmann::json& j) {
+const auto g_start = std::chrono::steady_clock::now();
+
+// Every line carries t_ms since the process started, for the timing figures in the test logs.
+void emit(nlohmann::json j) {
+  j["t_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - g_start).count();
   std::lock_guard lock(g_out_mutex);
   std::cout << j.dump() << '\n' << std::flush;
 }

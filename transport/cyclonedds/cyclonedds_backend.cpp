@@ -289,10 +289,6 @@ class CycloneReader final : public ReaderImpl {
   std::unique_ptr<EndpointContext> ctx_;
 };
 
-struct TypeInfo {
-  const dds_topic_descriptor_t* desc;
-};
-
 class CycloneParticipant final : public ParticipantImpl {
  public:
   explicit CycloneParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}

@@ -326,7 +326,7 @@ class FastReader final : public ReaderImpl {
 
 class FastParticipant final : public ParticipantImpl {
  public:
-  FastParticipant(std::shared_ptr<Core> core, bool project_config) : core_(std::move(core)), project_(project_config) {}
+  explicit FastParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}
 
   Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
     switch (topic.id) {
@@ -402,7 +402,6 @@ class FastParticipant final : public ParticipantImpl {
   }
 
   std::shared_ptr<Core> core_;
-  bool project_;
 };
 
 }  // namespace
@@ -434,7 +433,7 @@ ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shar
   if (core->publisher == nullptr || core->subscriber == nullptr) {
     return Error(ErrorCode::entity_creation_failed, "Fast DDS refused a publisher or subscriber");
   }
-  return std::unique_ptr<ParticipantImpl>(std::make_unique<FastParticipant>(std::move(core), !file.empty()));
+  return std::unique_ptr<ParticipantImpl>(std::make_unique<FastParticipant>(std::move(core)));
 }
 
 }  // namespace poinsot::transport::detail

@@ -100,7 +100,7 @@ void report_incompatible(const WriterState& w, const ReaderState& r, TopicId top
 class InprocWriter final : public WriterImpl {
  public:
   InprocWriter(const TopicSpec& spec, std::shared_ptr<TopicBus> bus, std::shared_ptr<WriterState> state)
-      : spec_(spec), ops_(ops_for(spec.id)), bus_(std::move(bus)), state_(std::move(state)) {}
+      : ops_(ops_for(spec.id)), bus_(std::move(bus)), state_(std::move(state)) {}
   ~InprocWriter() override {
     std::lock_guard lock(bus_->mutex);
     std::erase(bus_->writers, state_);
@@ -129,7 +129,6 @@ class InprocWriter final : public WriterImpl {
   }
 
  private:
-  const TopicSpec& spec_;
   TypeOps ops_;
   std::shared_ptr<TopicBus> bus_;
   std::shared_ptr<WriterState> state_;
