@@ -59,3 +59,5 @@ if(POINSOT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+include(cmake/PoinsotInstall.cmake)

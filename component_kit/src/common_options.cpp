@@ -12,9 +12,6 @@
 #ifndef POINSOT_SOURCE_CONFIG_DIR
 #error "POINSOT_SOURCE_CONFIG_DIR must be defined"
 #endif
-#ifndef POINSOT_INSTALL_CONFIG_DIR
-#error "POINSOT_INSTALL_CONFIG_DIR must be defined"
-#endif
 
 namespace poinsot::component {
 
@@ -25,9 +22,12 @@ std::string config_dir() {
   if (env != nullptr && *env != '\0') return env;
   std::error_code ec;
   if (fs::is_directory(POINSOT_SOURCE_CONFIG_DIR, ec)) return POINSOT_SOURCE_CONFIG_DIR;
-  if (fs::is_directory(POINSOT_INSTALL_CONFIG_DIR, ec)) {
-    setenv("POINSOT_CONFIG_DIR", POINSOT_INSTALL_CONFIG_DIR, 0);  // NOLINT(concurrency-mt-unsafe)
-    return POINSOT_INSTALL_CONFIG_DIR;
+  // Installed tree: <prefix>/bin/<exe> next to <prefix>/share/poinsot/config, wherever the prefix was chosen.
+  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "poinsot" /
+                             "config";
+  if (!ec && fs::is_directory(installed, ec)) {
+    setenv("POINSOT_CONFIG_DIR", installed.c_str(), 0);  // NOLINT(concurrency-mt-unsafe)
+    return installed.string();
   }
   return POINSOT_SOURCE_CONFIG_DIR;
 }

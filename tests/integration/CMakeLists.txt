@@ -22,3 +22,9 @@ poinsot_component_test(BadRequestRejectedPlannerKeepsServing "integration")
 poinsot_component_test(PlannerKilledAndRestartedAnswersEveryRequest "integration")
 poinsot_component_test(BurstOfThousandRequests "integration")
 poinsot_component_test(LateStartingSimFliesCurrentProfile "integration")
+
+# Deployment: cmake --install, then find_package(Poinsot) from a separate project.
+add_test(NAME install.find_package
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-check)
+set_tests_properties(install.find_package PROPERTIES LABELS "install" TIMEOUT 300)

@@ -29,8 +29,8 @@ struct CommonOptions {
 };
 
 /// Where the project's default configuration files live: $POINSOT_CONFIG_DIR, else the source tree's config/,
-/// else the installed share/poinsot/config. Also exports POINSOT_CONFIG_DIR when it was unset and only the installed
-/// copy exists, so that the transport finds its loopback-only XML in an installed tree too.
+/// else <prefix>/share/poinsot/config next to the running executable's bin/ (an installed tree). In the last case
+/// it also exports POINSOT_CONFIG_DIR, so that the transport finds its loopback-only XML there too.
 [[nodiscard]] std::string config_dir();
 
 /// Loads the YAML file named by `--config FILE` in argv (pre-scanned, so flags can override it), else
