@@ -5,7 +5,8 @@
 //   --count N            publish: messages make_sample<T>(0..N-1); receive: exit 0 after N valid samples
 //   --wait-matched K     publish: wait for K matched readers before writing (0 = write at once)
 //   --linger-until-unmatched  publish: after writing, stay until the reader that matched has gone; with
-//                        --until-event, stay until SIGTERM (so the peer still sees this writer)
+//                        --until-event, stay until SIGTERM (so the peer still sees this writer); receive:
+//                        stay until SIGTERM
 //   --until-event KIND   exit 0 once this event was reported (e.g. requested_incompatible_qos)
 //   --reliability reliable|best_effort, --durability volatile|transient_local, --deadline-ms T
 //                        override the table's QoS (to provoke incompatible QoS)
@@ -175,7 +176,8 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
     return 1;
   }
   emit({{"kind", "ready"}});
-  while (!expired() && !goal(progress.received >= a.count)) std::this_thread::sleep_for(5ms);
+  // With --linger-until-unmatched a reader stays until SIGTERM, so its peer can still discover it.
+  while (!expired() && (a.linger || !goal(progress.received >= a.count))) std::this_thread::sleep_for(5ms);
   return goal(progress.received >= a.count) ? 0 : 2;
 }
 

@@ -304,8 +304,24 @@ int main(int argc, char** argv) {
     if (!fast_writer_cyclone_reader) extra.insert(extra.end(), {"--until-event", "offered_incompatible_qos"});
     w = spawn(args(writer, extra), dir / "writer.jsonl");
     r = spawn(args(reader, {"--mode", "receive", "--count", "0", "--reliability", "reliable", "--until-event",
-                            "requested_incompatible_qos"}),
+                            "requested_incompatible_qos", "--linger-until-unmatched"}),
               dir / "reader.jsonl");
+    // Both stay until both have reported (or 15 s): one that left early could be forgotten by the other's middleware
+    // before it compared the QoS.
+    const auto end = std::chrono::steady_clock::now() + 15s;
+    auto reported = [](const Child& c, const std::string& kind) {
+      for (const auto& j : lines(c)) {
+        if (j.value("event", "") == kind) return true;
+      }
+      return false;
+    };
+    while (std::chrono::steady_clock::now() < end &&
+           !(reported(r, "requested_incompatible_qos") &&
+             (fast_writer_cyclone_reader || reported(w, "offered_incompatible_qos")))) {
+      std::this_thread::sleep_for(20ms);
+    }
+    if (fast_writer_cyclone_reader) std::this_thread::sleep_for(2s);  // give the known gap a chance to close
+    kill(r.pid, SIGTERM);
   } else {
     std::cerr << "unknown scenario " << scenario << '\n';
     return 64;
