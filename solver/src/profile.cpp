@@ -26,6 +26,35 @@ Vec3 get_vec(const LawParameters& p, std::size_t at) {
   return {p.values[at], p.values[at + 1], p.values[at + 2]};
 }
 
+// Largest value of a smooth f on [0, 1]: the best of kPeakSamples samples, then the vertex of the parabola through
+// it and its neighbours, which is exact to third order in the sample spacing.
+template <class F>
+double sampled_max(F&& f) {
+  constexpr int n = Profile::kPeakSamples;
+  constexpr double h = 1.0 / (n - 1);
+  int best = 0;
+  double best_value = f(0.0);
+  double prev = best_value;
+  double before_best = best_value;
+  double after_best = best_value;
+  for (int i = 1; i < n; ++i) {
+    const double v = f(i * h);
+    if (i == best + 1) after_best = v;
+    if (v > best_value) {
+      best = i;
+      before_best = prev;
+      best_value = v;
+      after_best = v;
+    }
+    prev = v;
+  }
+  if (best == 0 || best == n - 1) return best_value;
+  const double curvature = before_best - 2.0 * best_value + after_best;
+  if (!(curvature < 0.0)) return best_value;
+  const double offset = 0.5 * (before_best - after_best) / curvature;  // in samples, within (−½, ½)
+  return std::max(best_value, f((best + offset) * h));
+}
+
 }  // namespace
 
 Profile::Profile(Method method, double T_s, const ConicalLaw& law) noexcept
@@ -43,16 +72,18 @@ void Profile::compute_peaks() noexcept {
   peak_w_nd_ = 0.0;
   eps_sq_bound_nd_ = 0.0;
   visit_law(law_, Overloaded{[this](const ConicalLaw& law) {
-                               // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
-                               for (int i = 0; i < kPeakSamples; ++i) {
-                                 const double tau = static_cast<double>(i) / (kPeakSamples - 1);
-                                 const ConicalAngles a = conical_angles(law.c, tau);
-                                 peak_w_nd_ = std::max(peak_w_nd_, std::hypot(a.B1, a.G1));
-                                 peak_eps_nd_ = std::max(peak_eps_nd_, std::sqrt(law.eps_sq(tau)));
-                                 eps_sq_bound_nd_ = std::max(eps_sq_bound_nd_, law.eps_sq_bound(tau));
-                               }
-                             },
-                             [this](const ExtremalLaw& law) {
+                    // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
+                    auto w_sq = [&law](double t) {
+                      const ConicalAngles a = conical_angles(law.c, t);
+                      return a.B1 * a.B1 + a.G1 * a.G1;
+                    };
+                    auto eps_sq = [&law](double t) { return law.eps_sq(t); };
+                    auto bound = [&law](double t) { return law.eps_sq_bound(t); };
+                    peak_w_nd_ = std::sqrt(sampled_max(w_sq));
+                    peak_eps_nd_ = std::sqrt(sampled_max(eps_sq));
+                    eps_sq_bound_nd_ = sampled_max(bound);
+                  },
+                        [this](const ExtremalLaw& law) {
                                for (std::size_t k = 0; k < law.knots.size(); ++k) {
                                  const double tau = static_cast<double>(k) / (ExtremalLaw::kKnots - 1);
                                  peak_w_nd_ = std::max(peak_w_nd_, law.knots[k].w.norm());

@@ -9,9 +9,10 @@ namespace poinsot::solver {
 namespace {
 
 // RK4 on the kinematics alone, with the rate supplied by the law: the attitude is never taken from the law's own
-// closed form. Global error ≈ (h·|ω|)^4; 100 steps per radian of peak rate keep it near 1e-11
-// (measured on regular precessions with |ω| from 2 to 8: 9e-12 to 2e-11), a hundred times below the 1e-9 tolerance.
-constexpr double kStepsPerRadian = 100.0;
+// closed form. Global error ≈ (h·|ω|)^4. Measured on regular precessions with peak |ω| from 2 to 8: 60 steps per
+// radian leave 7e-11 to 1.6e-10, 100 leave 9e-12 to 2e-11; 70 keeps the check's own error ten times below the
+// 1e-9 tolerance at two thirds of the cost.
+constexpr double kStepsPerRadian = 70.0;
 constexpr int kMinSteps = 64;
 constexpr int kMaxSteps = 40000;
 
@@ -32,13 +33,13 @@ struct RateOf;
 
 template <>
 struct RateOf<ConicalLaw> {
-  explicit RateOf(const ConicalLaw& law) : c(law.c), Q(law.cone_frame()) {}
+  explicit RateOf(const ConicalLaw& law) : c(law.c), to_body(law.cone_frame().conjugate().toRotationMatrix()) {}
   Vec3 operator()(double t) const noexcept {
     const ConicalAngles a = conical_angles(c, t);
-    return conj_sandwich(Q, Vec3{a.B1 * std::sin(a.G), a.B1 * std::cos(a.G), a.G1});
+    return to_body * Vec3{a.B1 * std::sin(a.G), a.B1 * std::cos(a.G), a.G1};
   }
   const std::array<double, 8>& c;
-  Quat Q;
+  Eigen::Matrix3d to_body;  ///< v ↦ vect(Q̃ ∘ v ∘ Q), computed once
 };
 
 template <>

@@ -37,7 +37,7 @@ struct LawParameters {
 
 class Profile {
  public:
-  static constexpr int kPeakSamples = 513;  ///< samples used to find peak |ε| and |ω|
+  static constexpr int kPeakSamples = 129;  ///< samples for peak |ε| and |ω|, refined by a parabola at the largest
 
   Profile(Method method, double T_s, const ConicalLaw& law) noexcept;
   Profile(Method method, double T_s, const ExtremalLaw& law) noexcept;
