@@ -279,9 +279,6 @@ int main(int argc, char** argv) {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  // Known vendor gap (docs/transport.md): a Fast DDS 2.9 writer reports nothing about an incompatible Cyclone reader;
-  // only the Cyclone reader reports. Checked as such, so a fix in either vendor shows up here.
-  const bool fast_writer_cyclone_reader = writer == "fastdds" && reader == "cyclonedds";
   const auto t0 = std::chrono::steady_clock::now();
   Child w, r;
   if (scenario == "cross" || scenario == "burst") {
@@ -300,9 +297,9 @@ int main(int argc, char** argv) {
   } else if (scenario == "incompatible_qos") {
     // The writer stays until the reader is done: a writer that left at once could be forgotten by the reader's
     // middleware before it compared the QoS.
-    std::vector<std::string> extra{"--mode", "publish", "--count", "0", "--linger-until-unmatched"};
-    if (!fast_writer_cyclone_reader) extra.insert(extra.end(), {"--until-event", "offered_incompatible_qos"});
-    w = spawn(args(writer, extra), dir / "writer.jsonl");
+    w = spawn(args(writer, {"--mode", "publish", "--count", "0", "--linger-until-unmatched", "--until-event",
+                            "offered_incompatible_qos"}),
+              dir / "writer.jsonl");
     r = spawn(args(reader, {"--mode", "receive", "--count", "0", "--reliability", "reliable", "--until-event",
                             "requested_incompatible_qos", "--linger-until-unmatched"}),
               dir / "reader.jsonl");
@@ -316,11 +313,9 @@ int main(int argc, char** argv) {
       return false;
     };
     while (std::chrono::steady_clock::now() < end &&
-           !(reported(r, "requested_incompatible_qos") &&
-             (fast_writer_cyclone_reader || reported(w, "offered_incompatible_qos")))) {
+           !(reported(r, "requested_incompatible_qos") && reported(w, "offered_incompatible_qos"))) {
       std::this_thread::sleep_for(20ms);
     }
-    if (fast_writer_cyclone_reader) std::this_thread::sleep_for(2s);  // give the known gap a chance to close
     kill(r.pid, SIGTERM);
   } else {
     std::cerr << "unknown scenario " << scenario << '\n';
@@ -339,13 +334,8 @@ int main(int argc, char** argv) {
   if (scenario == "incompatible_qos") {
     check(saw_event(r, "requested_incompatible_qos", "reliability"), "reader reported requested_incompatible_qos");
     check(summary_of(r)["events"].value("requested_incompatible_qos", 0) >= 1, "reader counted the event");
-    if (fast_writer_cyclone_reader) {
-      const bool reported = summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1;
-      std::cerr << "known gap: Fast DDS writer " << (reported ? "DID" : "did not") << " report the Cyclone reader\n";
-    } else {
-      check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
-      check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
-    }
+    check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
+    check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
     check(samples_of(r).empty(), "no sample crossed an incompatible match");
   } else {
     check_samples(r, *topic, count);

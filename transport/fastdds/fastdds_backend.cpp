@@ -3,7 +3,6 @@
 // it exists (so a user's XML can tune them), else from the table itself.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -19,7 +18,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -78,100 +76,9 @@ Status load_config(const std::string& file) {
   return {};
 }
 
-// A local endpoint as the discovery-based incompatibility check sees it.
-struct LocalEndpoint {
-  std::string topic_name;
-  TopicId topic;
-  QosSpec qos;
-  bool writer;  // always false today: only readers need the check
-};
-
-// Fast DDS 2.9 never calls on_requested_incompatible_qos (measured: tests/transport incompatible_qos), so the
-// reader side decides itself, from the QoS each discovered remote writer announces. The writer side keeps the native
-// on_offered_incompatible_qos, which Fast DDS calls for Fast DDS readers; for Cyclone readers it calls neither that
-// nor on_subscriber_discovery (measured), so there only the Cyclone side reports (docs/transport.md, known gaps).
-class DiscoveryListener final : public dds::DomainParticipantListener {
- public:
-  using WriterInfo = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
-
-  void on_publisher_discovery(dds::DomainParticipant*, WriterInfo&& info) override {
-    remote(guid(info.info.guid()), info.info.topicName().to_string(), remote_spec(info.info.m_qos),
-           info.status == WriterInfo::REMOVED_WRITER);
-  }
-
-  /// Registers a local reader before it is created (so no remote writer can slip between creation and
-  /// registration) and checks it against the remote writers already discovered. Returns its key.
-  std::uint64_t add_local(LocalEndpoint local) {
-    std::vector<Event> events;
-    std::uint64_t key = 0;
-    {
-      std::lock_guard lock(mutex_);
-      for (const auto& [id, r] : remotes_) collect(local, r, events);
-      key = ++last_key_;
-      locals_.emplace(key, std::move(local));
-    }
-    for (auto& e : events) sink->emit(std::move(e));
-    return key;
-  }
-  void remove_local(std::uint64_t key) {
-    std::lock_guard lock(mutex_);
-    locals_.erase(key);
-  }
-
-  std::shared_ptr<EventSink> sink;
-
- private:
-  struct Remote {
-    std::string topic_name;
-    QosSpec qos;
-  };
-
-  static std::string guid(const eprosima::fastrtps::rtps::GUID_t& g) {
-    std::ostringstream os;
-    os << g;
-    return os.str();
-  }
-  static void collect(const LocalEndpoint& local, const Remote& r, std::vector<Event>& events) {
-    if (local.topic_name != r.topic_name) return;
-    const std::string policy = incompatible_policy(r.qos, local.qos);
-    if (!policy.empty()) events.push_back({EventKind::requested_incompatible_qos, local.topic, 0, 1, policy});
-  }
-  void remote(const std::string& id, std::string topic_name, const QosSpec& qos, bool removed) {
-    std::vector<Event> events;
-    {
-      std::lock_guard lock(mutex_);
-      if (removed) {
-        remotes_.erase(id);
-        return;
-      }
-      Remote r{std::move(topic_name), qos};
-      for (const auto& [owner, local] : locals_) collect(local, r, events);
-      remotes_[id] = std::move(r);
-    }
-    for (auto& e : events) sink->emit(std::move(e));
-  }
-
-  template <class RemoteQos>
-  static QosSpec remote_spec(const RemoteQos& q) {
-    QosSpec s;
-    s.reliability =
-        q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::reliable : Reliability::best_effort;
-    s.durability = q.m_durability.kind >= dds::TRANSIENT_LOCAL_DURABILITY_QOS ? Durability::transient_local
-                                                                              : Durability::volatile_durability;
-    s.deadline = fastdds::from_duration(q.m_deadline.period);
-    s.liveliness_lease = fastdds::from_duration(q.m_liveliness.lease_duration);
-    return s;
-  }
-  std::mutex mutex_;
-  std::uint64_t last_key_ = 0;
-  std::map<std::uint64_t, LocalEndpoint> locals_;
-  std::map<std::string, Remote> remotes_;  // keyed by GUID
-};
-
 // The middleware state of one participant; writers and readers share it, so it dies last.
 struct Core {
   std::shared_ptr<EventSink> sink;
-  DiscoveryListener discovery;  // outlives the participant (deleted in ~Core before members)
   dds::DomainParticipant* participant = nullptr;
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
@@ -288,6 +195,10 @@ class ReaderListener final : public dds::DataReaderListener {
     sink_->emit(make_event(EventKind::sample_rejected, topic_, static_cast<std::int32_t>(s.total_count),
                            static_cast<std::int32_t>(s.total_count_change), {}));
   }
+  void on_requested_incompatible_qos(dds::DataReader*, const dds::RequestedIncompatibleQosStatus& s) override {
+    sink_->emit(make_event(EventKind::requested_incompatible_qos, topic_, s.total_count, s.total_count_change,
+                           policy_name(s.last_policy_id)));
+  }
   void on_sample_lost(dds::DataReader*, const dds::SampleLostStatus& s) override {
     sink_->emit(make_event(EventKind::sample_lost, topic_, s.total_count, s.total_count_change, {}));
   }
@@ -303,11 +214,9 @@ class ReaderListener final : public dds::DataReaderListener {
 template <class Domain, class Wire>
 class FastReader final : public ReaderImpl {
  public:
-  FastReader(std::shared_ptr<Core> core, dds::DataReader* reader, std::unique_ptr<ReaderListener<Domain, Wire>> l,
-             std::uint64_t discovery_key)
-      : core_(std::move(core)), reader_(reader), listener_(std::move(l)), key_(discovery_key) {}
+  FastReader(std::shared_ptr<Core> core, dds::DataReader* reader, std::unique_ptr<ReaderListener<Domain, Wire>> l)
+      : core_(std::move(core)), reader_(reader), listener_(std::move(l)) {}
   ~FastReader() override {
-    core_->discovery.remove_local(key_);
     listener_->stop();
     reader_->set_listener(nullptr);
     core_->subscriber->delete_datareader(reader_);
@@ -321,7 +230,6 @@ class FastReader final : public ReaderImpl {
   std::shared_ptr<Core> core_;
   dds::DataReader* reader_;
   std::unique_ptr<ReaderListener<Domain, Wire>> listener_;
-  std::uint64_t key_;
 };
 
 class FastParticipant final : public ParticipantImpl {
@@ -391,14 +299,11 @@ class FastParticipant final : public ParticipantImpl {
     if (!t) return t.error();
     dds::DataReaderQos qos = fastdds::reader_qos(spec, options.qos, *core_->subscriber);
     auto listener = std::make_unique<ReaderListener<Domain, Wire>>(core_->sink, spec.id, std::move(cb));
-    const std::uint64_t key =
-        core_->discovery.add_local({std::string(spec.topic_name), spec.id, fastdds::spec_from(qos), false});
     dds::DataReader* r = core_->subscriber->create_datareader(*t, qos, listener.get(), dds::StatusMask::all());
     if (r == nullptr) {
-      core_->discovery.remove_local(key);
       return Error(ErrorCode::entity_creation_failed, "Fast DDS refused a reader on " + std::string(spec.topic_name));
     }
-    return std::unique_ptr<ReaderImpl>(std::make_unique<FastReader<Domain, Wire>>(core_, r, std::move(listener), key));
+    return std::unique_ptr<ReaderImpl>(std::make_unique<FastReader<Domain, Wire>>(core_, r, std::move(listener)));
   }
 
   std::shared_ptr<Core> core_;
@@ -419,11 +324,9 @@ ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shar
   }
   qos.name(options.name);
   auto core = std::make_shared<Core>();
-  core->sink = sink;
-  core->discovery.sink = std::move(sink);
-  // StatusMask::none(): the discovery callbacks are always delivered, and no endpoint status is intercepted here.
-  core->participant = factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos,
-                                                  &core->discovery, dds::StatusMask::none());
+  core->sink = std::move(sink);
+  core->participant = factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos, nullptr,
+                                                  dds::StatusMask::none());
   if (core->participant == nullptr) {
     return Error(ErrorCode::entity_creation_failed,
                  "Fast DDS refused a participant on domain " + std::to_string(options.domain_id));
