@@ -174,7 +174,7 @@ void ipopt_peer(benchmark::State& st, Set set) {
   const std::vector<BenchCase>& cs = cases_of(set);
   IpoptPeer peer;
   std::size_t i = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(peer.solve(cs[i++ % cs.size()].bc));
+  for ([[maybe_unused]] auto _ : st) benchmark::DoNotOptimize(peer.solve(cs[i++ % cs.size()].bc));
 }
 
 void poinsot_solve(benchmark::State& st, Method m, Set set) {
@@ -182,7 +182,7 @@ void poinsot_solve(benchmark::State& st, Method m, Set set) {
   for (const BenchCase& c : cases_of(set)) specs.push_back(test::to_spec(c.bc, kT_s));
   const solver::SolveOptions opt = options_for(m);
   std::size_t i = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(solver::solve(specs[i++ % specs.size()], opt));
+  for ([[maybe_unused]] auto _ : st) benchmark::DoNotOptimize(solver::solve(specs[i++ % specs.size()], opt));
 }
 
 // Static registration (not RegisterBenchmark at run time): the macros keep the registered pointer, which also
