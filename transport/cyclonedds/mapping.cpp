@@ -1,6 +1,7 @@
 #include "mapping.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -88,18 +89,23 @@ Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out) {
   out.schema_version = in.schema_version;
   out.spacecraft_id = get(in.spacecraft_id);
   out.request_id = get(in.request_id);
-  switch (in.code) {
-    case poinsot_STATUS_OK:
+  // The wire may carry any 32-bit value, but loading one outside a C enum's range is undefined behaviour in C++
+  // (UBSan: "load of value 256"), so the raw bits are read instead of the enum.
+  static_assert(sizeof(in.code) == sizeof(std::uint32_t));
+  std::uint32_t raw_code = 0;
+  std::memcpy(&raw_code, &in.code, sizeof raw_code);
+  switch (raw_code) {
+    case static_cast<std::uint32_t>(poinsot_STATUS_OK):
       out.code = StatusCode::ok;
       break;
-    case poinsot_STATUS_REJECTED:
+    case static_cast<std::uint32_t>(poinsot_STATUS_REJECTED):
       out.code = StatusCode::rejected;
       break;
-    case poinsot_STATUS_FAILED:
+    case static_cast<std::uint32_t>(poinsot_STATUS_FAILED):
       out.code = StatusCode::failed;
       break;
     default:
-      return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(static_cast<unsigned>(in.code)));
+      return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(raw_code));
   }
   out.error_code = get(in.error_code);
   out.error_message = get(in.error_message);
