@@ -1,5 +1,6 @@
 # poinsot::component_kit — what every component needs besides topics: signal-driven shutdown, configuration
-# (YAML file overridden by flags), logging set-up, the 1 Hz heartbeat and the ReferenceProfile <-> Profile bridge.
+# (YAML file overridden by flags), logging set-up, the 1 Hz heartbeat
+# (and, through poinsot::profile_codec, the ReferenceProfile <-> Profile codec).
 # Pulled in by each component's CMakeLists.txt (whichever comes first), never by the top level.
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
@@ -9,11 +10,10 @@ add_library(poinsot_component_kit STATIC
   src/shutdown.cpp
   src/common_options.cpp
   src/heartbeat.cpp
-  src/profile_bridge.cpp
 )
 add_library(poinsot::component_kit ALIAS poinsot_component_kit)
 target_compile_definitions(poinsot_component_kit PRIVATE POINSOT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_include_directories(poinsot_component_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poinsot_component_kit
-  PUBLIC poinsot::transport poinsot::solver yaml-cpp spdlog::spdlog CLI11::CLI11
+  PUBLIC poinsot::transport poinsot::profile_codec poinsot::solver yaml-cpp spdlog::spdlog CLI11::CLI11
   PRIVATE poinsot::warnings)

@@ -5,6 +5,7 @@
 // before answering, is lost. The tool therefore re-sends every request that has no status yet, with the same
 // request_id, until --timeout (policy in run_request); the planner answers each id once (it de-duplicates).
 // That is how a killed-and-restarted planner still answers every request (docs/planner.md).
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -17,7 +18,6 @@
 #include <optional>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "commands.hpp"
@@ -31,7 +31,8 @@ namespace tp = poinsot::transport;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kRequestHelp = R"(Publish manoeuvre requests to a running poinsot-planner and print one JSON answer per request.
+constexpr const char* kRequestHelp =
+    R"(Publish manoeuvre requests to a running poinsot-planner and print one JSON answer per request.
 
 Input: the JSON Lines of `poinsot solve` (from --json, --input FILE or stdin), plus optional per-line fields
   "spacecraft_id", "request_id" (default: the "id" if it is a string, else <requester>-<pid>-<n>),
@@ -63,6 +64,9 @@ struct RequestArgs {
   double epoch_s = 0.0;
   double sample_period_s = 0.0;
   std::string summary_file;
+  std::string security_dir;  ///< DDS Security credentials (docs/security.md); empty = off
+  std::string security_identity = "request";
+  std::string security_log;
 };
 
 struct Pending {
@@ -149,10 +153,14 @@ std::vector<Pending> build_requests(const RequestArgs& a, const std::vector<std:
 }
 
 json profile_json(const tp::ReferenceProfile& p) {
-  return {{"method", p.method},        {"J", p.J_rad2_s3},
-          {"J_nd", p.J_nd},            {"peak_eps_rad_s2", p.peak_eps_rad_s2},
-          {"peak_w_rad_s", p.peak_w_rad_s}, {"bc_residual", p.bc_residual},
-          {"epoch_s", p.epoch_s},      {"T_s", p.T_s}};
+  return {{"method", p.method},
+          {"J", p.J_rad2_s3},
+          {"J_nd", p.J_nd},
+          {"peak_eps_rad_s2", p.peak_eps_rad_s2},
+          {"peak_w_rad_s", p.peak_w_rad_s},
+          {"bc_residual", p.bc_residual},
+          {"epoch_s", p.epoch_s},
+          {"T_s", p.T_s}};
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -191,6 +199,11 @@ int run_request(const RequestArgs& a) {
   po.domain_id = a.domain_id;
   po.name = "poinsot-request";
   po.config_file = a.dds_config;
+  if (!a.security_dir.empty()) {
+    po.security = tp::security_from_dir(a.security_dir, a.security_identity);
+    po.security.log_file = a.security_log;
+    std::cerr << "poinsot request: DDS Security on (identity " << po.security.identity_cert << ")\n";
+  }
   auto participant = tp::make_participant(backend, po);
   if (!participant) {
     std::cerr << "poinsot request: " << participant.error().message() << "\n";
@@ -198,8 +211,8 @@ int run_request(const RequestArgs& a) {
   }
 
   std::mutex m;
-  std::map<std::string, Received> received;  // by spacecraft_id + '\x1f' + request_id
-  std::map<std::string, std::size_t> index;  // same key -> position in `pending`
+  std::map<std::string, Received> received;                 // by spacecraft_id + '\x1f' + request_id
+  std::map<std::string, std::size_t> index;                 // same key -> position in `pending`
   std::map<std::string, std::size_t> newest_profile_order;  // per spacecraft: latest of our requests with a profile
   std::uint64_t status_samples = 0;
   for (std::size_t i = 0; i < pending.size(); ++i) {
@@ -207,8 +220,8 @@ int run_request(const RequestArgs& a) {
   }
   const auto key_of = [](const std::string& sc, const std::string& rid) { return sc + '\x1f' + rid; };
 
-  auto status_reader = (*participant)->create_reader<tp::ManeuverStatus>(
-      tp::TopicId::maneuver_status, [&](const tp::ManeuverStatus& s) {
+  auto status_reader =
+      (*participant)->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status, [&](const tp::ManeuverStatus& s) {
         std::lock_guard lock(m);
         const std::string key = key_of(s.spacecraft_id, s.request_id);
         if (!index.contains(key)) return;  // someone else's request (statuses are transient-local)
@@ -220,24 +233,25 @@ int run_request(const RequestArgs& a) {
           r.status_at = Clock::now();
         }
       });
-  auto profile_reader = (*participant)->create_reader<tp::ReferenceProfile>(
-      tp::TopicId::reference_profile, [&](const tp::ReferenceProfile& p) {
-        std::lock_guard lock(m);
-        const std::string key = key_of(p.spacecraft_id, p.request_id);
-        const auto it = index.find(key);
-        if (it == index.end()) return;
-        received[key].profile = p;
-        auto& newest = newest_profile_order[p.spacecraft_id];
-        newest = std::max(newest, pending[it->second].order + 1);
-      });
+  auto profile_reader =
+      (*participant)
+          ->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile, [&](const tp::ReferenceProfile& p) {
+            std::lock_guard lock(m);
+            const std::string key = key_of(p.spacecraft_id, p.request_id);
+            const auto it = index.find(key);
+            if (it == index.end()) return;
+            received[key].profile = p;
+            auto& newest = newest_profile_order[p.spacecraft_id];
+            newest = std::max(newest, pending[it->second].order + 1);
+          });
   auto writer = (*participant)->create_writer<tp::ManeuverRequest>();
   if (!status_reader || !profile_reader || !writer) {
     std::cerr << "poinsot request: cannot create the DDS endpoints\n";
     return 2;
   }
   // Volatile requests written before a planner matched are lost; wait for one (re-sending covers the rest).
-  const bool matched = writer->wait_for_matched(
-      1, std::chrono::milliseconds(static_cast<long>(a.wait_planner_s * 1000.0)));
+  const bool matched =
+      writer->wait_for_matched(1, std::chrono::milliseconds(static_cast<long>(a.wait_planner_s * 1000.0)));
   if (!matched) std::cerr << "poinsot request: no planner matched after " << a.wait_planner_s << " s; sending anyway\n";
 
   const auto start = Clock::now();
@@ -284,9 +298,9 @@ int run_request(const RequestArgs& a) {
         last_status_progress = now;
       }
       const bool quiet = now - last_status_progress >= resend;
-      const bool early = !early_retry_done && status_samples == 0 &&
-                         now - start >= std::min(resend, std::chrono::duration_cast<Clock::duration>(
-                                                             std::chrono::milliseconds(250)));
+      const bool early =
+          !early_retry_done && status_samples == 0 &&
+          now - start >= std::min(resend, std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(250)));
       if (early) early_retry_done = true;
       for (Pending& p : pending) {
         if (!p.request || complete(p)) continue;
@@ -410,6 +424,9 @@ void add_request_command(CLI::App& app) {
   cmd->add_option("--epoch", a->epoch_s, "epoch_s when a line names none [s]")->capture_default_str();
   cmd->add_option("--sample-period", a->sample_period_s, "sampled copy in the profile every N s (0 = none)");
   cmd->add_option("--summary", a->summary_file, "write the summary JSON here instead of stderr");
+  cmd->add_option("--security-dir", a->security_dir, "DDS Security credentials directory (default: security off)");
+  cmd->add_option("--security-identity", a->security_identity, "identity in --security-dir")->capture_default_str();
+  cmd->add_option("--security-log", a->security_log, "Fast DDS security log file (refused handshakes)");
   cmd->final_callback([a]() { throw CLI::RuntimeError(run_request(*a)); });
 }
 

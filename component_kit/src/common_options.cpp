@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #ifndef POINSOT_SOURCE_CONFIG_DIR
 #error "POINSOT_SOURCE_CONFIG_DIR must be defined"
@@ -23,8 +24,8 @@ std::string config_dir() {
   std::error_code ec;
   if (fs::is_directory(POINSOT_SOURCE_CONFIG_DIR, ec)) return POINSOT_SOURCE_CONFIG_DIR;
   // Installed tree: <prefix>/bin/<exe> next to <prefix>/share/poinsot/config, wherever the prefix was chosen.
-  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "poinsot" /
-                             "config";
+  const fs::path installed =
+      fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "poinsot" / "config";
   if (!ec && fs::is_directory(installed, ec)) {
     setenv("POINSOT_CONFIG_DIR", installed.c_str(), 0);  // NOLINT(concurrency-mt-unsafe)
     return installed.string();
@@ -62,6 +63,16 @@ void apply_common_config(const YAML::Node& root, CommonOptions& common) {
   read(c, "instance", common.instance);
   read(c, "log_level", common.log_level);
   read(c, "heartbeat_period_s", common.heartbeat_period_s);
+  const YAML::Node sec = root["security"];
+  read(sec, "dir", common.security_dir);
+  read(sec, "identity", common.security_identity);
+  read(sec, "log_file", common.security.log_file);
+  read(sec, "identity_ca", common.security.identity_ca);
+  read(sec, "identity_cert", common.security.identity_cert);
+  read(sec, "private_key", common.security.private_key);
+  read(sec, "permissions_ca", common.security.permissions_ca);
+  read(sec, "governance", common.security.governance);
+  read(sec, "permissions", common.security.permissions);
   const char* env = std::getenv("POINSOT_TRANSPORT");  // NOLINT(concurrency-mt-unsafe): set-up code
   if (env != nullptr && *env != '\0') common.transport = env;
 }
@@ -76,6 +87,10 @@ void add_common_flags(CLI::App& app, CommonOptions& common) {
   app.add_option("--log-level", common.log_level, "trace | debug | info | warn | error");
   app.add_option("--heartbeat-period", common.heartbeat_period_s, "heartbeat period [s]")
       ->check(CLI::Range(0.05, 60.0));
+  app.add_option("--security-dir", common.security_dir,
+                 "DDS Security credentials directory (as scripts/make-test-pki.sh makes it; default: security off)");
+  app.add_option("--security-identity", common.security_identity, "identity in --security-dir (default: the role)");
+  app.add_option("--security-log", common.security.log_file, "Fast DDS security log file (refused handshakes)");
 }
 
 void setup_logging(const std::string& component, const std::string& level) {
@@ -97,7 +112,34 @@ transport::Result<std::unique_ptr<transport::Participant>> make_participant(cons
   po.name = "poinsot-" + component + "/" + common.instance;
   po.config_file = common.dds_config_file;
   po.on_event = std::move(on_event);
+  po.security = security_options(common, component);
+  if (po.security.enabled()) {
+    spdlog::info("DDS Security: on (identity {}, permissions {}, governance {})", po.security.identity_cert,
+                 po.security.permissions, po.security.governance);
+  } else {
+    spdlog::info("DDS Security: off");
+  }
   return transport::make_participant(*backend, po);
+}
+
+transport::SecurityOptions security_options(const CommonOptions& common, const std::string& component) {
+  transport::SecurityOptions s;
+  if (!common.security_dir.empty()) {
+    s = transport::security_from_dir(common.security_dir,
+                                     common.security_identity.empty() ? component : common.security_identity);
+  }
+  const transport::SecurityOptions& e = common.security;
+  for (auto [to, from] : {std::pair{&s.identity_ca, &e.identity_ca}, std::pair{&s.identity_cert, &e.identity_cert},
+                          std::pair{&s.private_key, &e.private_key}, std::pair{&s.permissions_ca, &e.permissions_ca},
+                          std::pair{&s.governance, &e.governance}, std::pair{&s.permissions, &e.permissions},
+                          std::pair{&s.log_file, &e.log_file}}) {
+    if (!from->empty()) *to = *from;
+  }
+  return s;
+}
+
+bool security_enabled(const CommonOptions& common) {
+  return !common.security_dir.empty() || common.security.enabled();
 }
 
 }  // namespace poinsot::component

@@ -8,7 +8,9 @@ HeartbeatPublisher::HeartbeatPublisher(transport::Writer<transport::Heartbeat> w
                                        std::chrono::milliseconds period)
     : writer_(std::move(writer)), fill_(std::move(fill)), period_(period) {}
 
-HeartbeatPublisher::~HeartbeatPublisher() { stop(); }
+HeartbeatPublisher::~HeartbeatPublisher() {
+  stop();
+}
 
 void HeartbeatPublisher::start() {
   if (thread_.joinable()) return;

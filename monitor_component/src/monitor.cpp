@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "poinsot/component/profile_bridge.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 
 namespace poinsot::monitor {
 
@@ -19,14 +19,20 @@ using nlohmann::json;
 namespace {
 constexpr double kArcsecPerRad = 206264.80624709636;
 
-double seconds_since(Clock::time_point t, Clock::time_point now) { return std::chrono::duration<double>(now - t).count(); }
-std::string key_of(const std::string& sc, const std::string& rid) { return sc + '/' + rid; }
+double seconds_since(Clock::time_point t, Clock::time_point now) {
+  return std::chrono::duration<double>(now - t).count();
+}
+std::string key_of(const std::string& sc, const std::string& rid) {
+  return sc + '/' + rid;
+}
 }  // namespace
 
 Monitor::Monitor(component::CommonOptions common, MonitorConfig config)
     : common_(std::move(common)), config_(std::move(config)), tty_(isatty(STDOUT_FILENO) == 1) {}
 
-Monitor::~Monitor() { shutdown(); }
+Monitor::~Monitor() {
+  shutdown();
+}
 
 bool Monitor::configure() {
   auto p = component::make_participant(common_, "monitor", [this](const tp::Event& e) { on_event(e); });
@@ -44,12 +50,12 @@ bool Monitor::configure() {
                                                              [this](const tp::ManeuverRequest& r) { on_request(r); });
   auto sr = participant_->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status,
                                                             [this](const tp::ManeuverStatus& s) { on_status(s); });
-  auto pr = participant_->create_reader<tp::ReferenceProfile>(
-      tp::TopicId::reference_profile, [this](const tp::ReferenceProfile& m) { on_profile(m); });
+  auto pr = participant_->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile,
+                                                              [this](const tp::ReferenceProfile& m) { on_profile(m); });
   auto tr = participant_->create_reader<tp::AttitudeTelemetry>(
       tp::TopicId::attitude_telemetry, [this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
-  auto br =
-      participant_->create_reader<tp::Heartbeat>(tp::TopicId::heartbeat, [this](const tp::Heartbeat& h) { on_heartbeat(h); });
+  auto br = participant_->create_reader<tp::Heartbeat>(tp::TopicId::heartbeat,
+                                                       [this](const tp::Heartbeat& h) { on_heartbeat(h); });
   if (!rr || !sr || !pr || !tr || !br) {
     spdlog::error("configure: reader creation failed");
     return false;
@@ -129,7 +135,8 @@ void Monitor::on_status(const tp::ManeuverStatus& s) {
   if (m.status) return;  // transient-local re-delivery
   m.status = s;
   m.status_at = Clock::now();
-  if (m.missing_flagged) std::printf("late status for %s: %s\n", s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str());
+  if (m.missing_flagged)
+    std::printf("late status for %s: %s\n", s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str());
   if (m.request) {
     std::printf("[%s] %s: %s%s%s%s (solve %.0f us, answered in %.1f ms)\n", s.spacecraft_id.c_str(),
                 s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str(), s.error_code.empty() ? "" : " ",
@@ -143,7 +150,7 @@ void Monitor::on_profile(const tp::ReferenceProfile& p) {
   std::lock_guard lock(m_);
   ++n_profiles_;
   Manoeuvre& m = get(p.spacecraft_id, p.request_id);
-  auto profile = component::to_solver_profile(p);
+  auto profile = tp::to_solver_profile(p);
   if (!profile) {
     alarm("profile " + p.request_id + " is not a valid law: " + std::string(profile.error().message()));
     return;
@@ -202,7 +209,8 @@ void Monitor::on_event(const tp::Event& e) {
     case tp::EventKind::liveliness_changed:
       spdlog::info("liveliness changed on {}: {} ({:+d})", tp::to_string(e.topic), e.detail, e.count_change);
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -235,8 +243,7 @@ bool Monitor::poll() {
         if (!m.progress_printed[q] && frac >= 0.25 * q) {
           m.progress_printed[q] = true;
           std::printf("[%s] %s flying: t = %.2f / %.2f s, tracking error %.3g arcsec\n", m.spacecraft_id.c_str(),
-                      m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s,
-                      err_arcsec);
+                      m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s, err_arcsec);
           std::fflush(stdout);
         }
       }
@@ -277,8 +284,8 @@ void Monitor::judge(Manoeuvre& m) {
   const Row& last = m.rows.back();
   const solver::KinematicState end = profile.at(profile.T_s());
   const solver::Quat qT = m.request ? solver::from_wxyz(m.request->qT).normalized() : end.q;
-  const solver::Vec3 wT = m.request ? solver::Vec3(m.request->wT_rad_s[0], m.request->wT_rad_s[1], m.request->wT_rad_s[2])
-                                    : end.w;
+  const solver::Vec3 wT =
+      m.request ? solver::Vec3(m.request->wT_rad_s[0], m.request->wT_rad_s[1], m.request->wT_rad_s[2]) : end.w;
   const double terminal_arcsec = solver::attitude_error_angle_rad(solver::from_wxyz(last.tm.q), qT) * kArcsecPerRad;
   const double rate_err = (solver::Vec3(last.tm.w_rad_s[0], last.tm.w_rad_s[1], last.tm.w_rad_s[2]) - wT).norm();
   std::vector<double> dts;
@@ -287,28 +294,29 @@ void Monitor::judge(Manoeuvre& m) {
   const double dt = dts.empty() ? 0.0 : dts[dts.size() / 2];
   const long expected = dt > 0.0 ? std::lround((last.t_s - m.rows.front().t_s) / dt) + 1 : 1;
   const long lost = std::max(0L, expected - static_cast<long>(m.rows.size()));
-  const bool pass = terminal_arcsec <= config_.terminal_error_bound_arcsec && mismatch_rad <= config_.reference_tolerance_rad;
+  const bool pass =
+      terminal_arcsec <= config_.terminal_error_bound_arcsec && mismatch_rad <= config_.reference_tolerance_rad;
 
-  json v = {{"spacecraft_id", m.spacecraft_id},
-            {"request_id", m.request_id},
-            {"pass", pass},
-            {"method", pm.method},
-            {"J_rad2_s3", pm.J_rad2_s3},
-            {"J_nd", pm.J_nd},
-            {"T_s", pm.T_s},
-            {"peak_eps_rad_s2", pm.peak_eps_rad_s2},
-            {"solve_time_us", m.status ? m.status->solve_time_us : -1.0},
-            {"status_latency_ms", (m.status && m.request)
-                                      ? std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count()
-                                      : -1.0},
-            {"telemetry_samples", m.rows.size()},
-            {"telemetry_lost_estimate", lost},
-            {"peak_tracking_error_arcsec", peak_rad * kArcsecPerRad},
-            {"reference_mismatch_rad", mismatch_rad},
-            {"terminal_attitude_error_arcsec", terminal_arcsec},
-            {"terminal_rate_error_rad_s", rate_err},
-            {"terminal_error_bound_arcsec", config_.terminal_error_bound_arcsec},
-            {"against", m.request ? "request" : "profile end"}};
+  json v = {
+      {"spacecraft_id", m.spacecraft_id},
+      {"request_id", m.request_id},
+      {"pass", pass},
+      {"method", pm.method},
+      {"J_rad2_s3", pm.J_rad2_s3},
+      {"J_nd", pm.J_nd},
+      {"T_s", pm.T_s},
+      {"peak_eps_rad_s2", pm.peak_eps_rad_s2},
+      {"solve_time_us", m.status ? m.status->solve_time_us : -1.0},
+      {"status_latency_ms",
+       (m.status && m.request) ? std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count() : -1.0},
+      {"telemetry_samples", m.rows.size()},
+      {"telemetry_lost_estimate", lost},
+      {"peak_tracking_error_arcsec", peak_rad * kArcsecPerRad},
+      {"reference_mismatch_rad", mismatch_rad},
+      {"terminal_attitude_error_arcsec", terminal_arcsec},
+      {"terminal_rate_error_rad_s", rate_err},
+      {"terminal_error_bound_arcsec", config_.terminal_error_bound_arcsec},
+      {"against", m.request ? "request" : "profile end"}};
   write_outputs(m, v);
   if (tty_) std::printf("\n");
   std::printf("=== verdict %s (%s): %s ===\n", m.request_id.c_str(), m.spacecraft_id.c_str(), pass ? "PASS" : "FAIL");
@@ -322,8 +330,9 @@ void Monitor::judge(Manoeuvre& m) {
   std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n", terminal_arcsec,
               config_.terminal_error_bound_arcsec, v["against"].get<std::string>().c_str());
   std::printf("  terminal rate error: %.3g rad/s\n", rate_err);
-  if (v.contains("csv")) std::printf("  wrote %s and %s\n", v["csv"].get<std::string>().c_str(),
-                                     v.value("plot", std::string("no plot")).c_str());
+  if (v.contains("csv"))
+    std::printf("  wrote %s and %s\n", v["csv"].get<std::string>().c_str(),
+                v.value("plot", std::string("no plot")).c_str());
   std::fflush(stdout);
   m.verdict = v;
   ++verdicts_;
@@ -355,6 +364,7 @@ tp::Heartbeat Monitor::heartbeat() const {
     hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
   }
   hb.transport = common_.transport;
+  hb.security_enabled = component::security_enabled(common_);
   return hb;
 }
 

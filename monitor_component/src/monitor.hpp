@@ -27,15 +27,15 @@
 namespace poinsot::monitor {
 
 struct MonitorConfig {
-  double status_timeout_s = 3.0;          ///< a request without a status after this long is a missing answer
-  double liveliness_timeout_s = 3.0;      ///< a component silent this long has lost liveliness
+  double status_timeout_s = 3.0;             ///< a request without a status after this long is a missing answer
+  double liveliness_timeout_s = 3.0;         ///< a component silent this long has lost liveliness
   double terminal_error_bound_arcsec = 1.0;  ///< verdict PASS bound on the terminal attitude error
-  double reference_tolerance_rad = 1e-6;  ///< sim's reference vs the monitor's own evaluation
-  std::string output_dir = "monitor-out"; ///< CSV and SVG per manoeuvre; empty = none
-  std::string plot = "svg";               ///< svg | png (gnuplot) | none
-  int exit_after = 0;                     ///< exit after this many verdicts (0 = until a signal)
-  double timeout_s = 0.0;                 ///< give up after this long (0 = never)
-  std::string summary_file;               ///< JSON summary written at exit; empty = none
+  double reference_tolerance_rad = 1e-6;     ///< sim's reference vs the monitor's own evaluation
+  std::string output_dir = "monitor-out";    ///< CSV and SVG per manoeuvre; empty = none
+  std::string plot = "svg";                  ///< svg | png (gnuplot) | none
+  int exit_after = 0;                        ///< exit after this many verdicts (0 = until a signal)
+  double timeout_s = 0.0;                    ///< give up after this long (0 = never)
+  std::string summary_file;                  ///< JSON summary written at exit; empty = none
 };
 
 struct Row {

@@ -16,8 +16,8 @@ constexpr double kArcsecPerRad = 206264.80624709636;
 std::string file_stem(const std::string& request_id) {
   std::string s = request_id;
   for (char& c : s) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                      c == '-' || c == '_';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
     if (!keep) c = '_';
   }
   return s.empty() ? "unnamed" : s;
@@ -83,8 +83,8 @@ void Monitor::write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const {
     panels[3].series[0].y.push_back(r.error_rad * kArcsecPerRad);
   }
   const std::string svg = base.string() + ".svg";
-  const std::string title = m.request_id + " (" + m.profile_msg->method + ", T = " + std::to_string(m.profile_msg->T_s) +
-                            " s): terminal attitude error " +
+  const std::string title = m.request_id + " (" + m.profile_msg->method +
+                            ", T = " + std::to_string(m.profile_msg->T_s) + " s): terminal attitude error " +
                             std::to_string(verdict["terminal_attitude_error_arcsec"].get<double>()) + " arcsec";
   if (write_svg(svg, title, "t [s] since the profile's epoch", panels)) {
     verdict["plot"] = svg;

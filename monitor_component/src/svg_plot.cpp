@@ -20,10 +20,14 @@ std::string fmt(double v) {
 std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -70,7 +74,8 @@ bool write_svg(const std::string& path, const std::string& title, const std::str
     const auto Y = [&](double v) { return top + kPanelHeight - (v - y0) / (y1 - y0) * kPanelHeight; };
     out << "<rect x=\"" << kLeft << "\" y=\"" << top << "\" width=\"" << plot_w << "\" height=\"" << kPanelHeight
         << "\" fill=\"none\" stroke=\"black\"/>\n";
-    out << "<text x=\"" << kLeft << "\" y=\"" << top - 6 << "\" font-size=\"12\">" << escape(panel.title) << "</text>\n";
+    out << "<text x=\"" << kLeft << "\" y=\"" << top - 6 << "\" font-size=\"12\">" << escape(panel.title)
+        << "</text>\n";
     out << "<text transform=\"translate(18," << top + kPanelHeight / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
         << escape(panel.y_label) << "</text>\n";
     const double ys = tick_step(y1 - y0);

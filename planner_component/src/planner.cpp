@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "poinsot/component/profile_bridge.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 #include "poinsot/solver/solver.hpp"
 
 namespace poinsot::planner {
@@ -13,7 +13,9 @@ namespace poinsot::planner {
 namespace tp = poinsot::transport;
 using Clock = std::chrono::steady_clock;
 
-RecentKeys::RecentKeys(std::size_t capacity) : capacity_(capacity) { set_.reserve(capacity); }
+RecentKeys::RecentKeys(std::size_t capacity) : capacity_(capacity) {
+  set_.reserve(capacity);
+}
 
 bool RecentKeys::insert(const std::string& key) {
   if (!set_.insert(key).second) return false;
@@ -31,7 +33,9 @@ Planner::Planner(component::CommonOptions common, PlannerConfig config)
       served_(config_.spacecraft.begin(), config_.spacecraft.end()),
       seen_(config_.dedup_capacity) {}
 
-Planner::~Planner() { shutdown(); }
+Planner::~Planner() {
+  shutdown();
+}
 
 bool Planner::configure() {
   auto on_event = [](const tp::Event& e) {
@@ -61,8 +65,8 @@ bool Planner::configure() {
       std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
   // The reader comes last: a request can then always be answered. Requests that arrive before activate() wait in
   // the queue.
-  auto rr = participant_->create_reader<tp::ManeuverRequest>(
-      tp::TopicId::maneuver_request, [this](const tp::ManeuverRequest& r) { on_request(r); });
+  auto rr = participant_->create_reader<tp::ManeuverRequest>(tp::TopicId::maneuver_request,
+                                                             [this](const tp::ManeuverRequest& r) { on_request(r); });
   if (!rr) {
     spdlog::error("configure: request reader: {}", rr.error().message());
     return false;
@@ -100,10 +104,11 @@ void Planner::shutdown() {
     heartbeat_->publish_now();
   }
   const auto n = solves_.load();
-  spdlog::info("shutdown: received {}, answered {} (rejected {}, failed {}), duplicates {}, solve time mean {:.1f} us "
-               "max {:.1f} us",
-               received_.load(), answered_.load(), rejected_.load(), failed_.load(), duplicates_.load(),
-               n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n), solve_time_max_us_.load());
+  spdlog::info(
+      "shutdown: received {}, answered {} (rejected {}, failed {}), duplicates {}, solve time mean {:.1f} us "
+      "max {:.1f} us",
+      received_.load(), answered_.load(), rejected_.load(), failed_.load(), duplicates_.load(),
+      n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n), solve_time_max_us_.load());
   heartbeat_.reset();
   status_writer_.reset();
   profile_writer_.reset();
@@ -163,20 +168,9 @@ void Planner::handle(const tp::ManeuverRequest& r) {
     answer(r, tp::StatusCode::rejected, "unknown_method", "unknown method '" + method_name.substr(0, 40) + "'", 0.0);
     return;
   }
-  std::size_t sample_count = 0;
   if (!std::isfinite(r.sample_period_s) || r.sample_period_s < 0.0 || !std::isfinite(r.epoch_s)) {
     answer(r, tp::StatusCode::rejected, "bad_request", "sample_period_s and epoch_s must be finite, period >= 0", 0.0);
     return;
-  }
-  if (r.sample_period_s > 0.0 && std::isfinite(r.T_s) && r.T_s > 0.0) {
-    const double n = std::floor(r.T_s / r.sample_period_s) + 1.0;
-    if (n > static_cast<double>(tp::kMaxProfileSamples)) {
-      answer(r, tp::StatusCode::rejected, "bad_sample_time",
-             fmt::format("sample_period_s {} gives {} samples (max {})", r.sample_period_s, n, tp::kMaxProfileSamples),
-             0.0);
-      return;
-    }
-    sample_count = static_cast<std::size_t>(n);
   }
 
   solver::ManeuverSpec spec;
@@ -198,13 +192,19 @@ void Planner::handle(const tp::ManeuverRequest& r) {
 
   if (!result) {
     const auto code = result.error().code();
-    answer(r, solver::is_rejection(code) ? tp::StatusCode::rejected : tp::StatusCode::failed,
-           solver::to_string(code), result.error().message(), solve_us);
+    answer(r, solver::is_rejection(code) ? tp::StatusCode::rejected : tp::StatusCode::failed, solver::to_string(code),
+           result.error().message(), solve_us);
     return;
   }
   // Profile before status: a requester that sees "ok" can already read the profile (transient-local).
-  const tp::ReferenceProfile msg =
-      component::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, sample_count);
+  auto encoded = tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s,
+                                            r.sample_period_s);
+  if (!encoded) {
+    // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
+    answer(r, tp::StatusCode::rejected, "bad_sample_time", encoded.error().message(), solve_us);
+    return;
+  }
+  const tp::ReferenceProfile& msg = encoded.value();
   if (auto s = profile_writer_->write(msg); !s) {
     answer(r, tp::StatusCode::failed, "publish_failed", s.error().message().substr(0, 150), solve_us);
     return;
@@ -252,10 +252,10 @@ tp::Heartbeat Planner::heartbeat() const {
     hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
   }
   hb.transport = common_.transport;
+  hb.security_enabled = component::security_enabled(common_);
   const auto n = solves_.load();
-  spdlog::debug("heartbeat: received {} answered {} solves {} mean {:.1f} us max {:.1f} us", hb.received,
-                hb.answered, n, n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n),
-                solve_time_max_us_.load());
+  spdlog::debug("heartbeat: received {} answered {} solves {} mean {:.1f} us max {:.1f} us", hb.received, hb.answered,
+                n, n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n), solve_time_max_us_.load());
   return hb;
 }
 

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "poinsot/component/profile_bridge.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 
 namespace poinsot::sim {
 
@@ -19,8 +19,12 @@ namespace {
 constexpr std::size_t kMaxCachedRequests = 1024;
 constexpr double kTimeEps_s = 1e-9;
 
-Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-std::array<double, 3> arr(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 vec(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
+std::array<double, 3> arr(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 }  // namespace
 
 Sim::Sim(component::CommonOptions common, SimConfig config)
@@ -32,7 +36,9 @@ Sim::Sim(component::CommonOptions common, SimConfig config)
   }
 }
 
-Sim::~Sim() { shutdown(); }
+Sim::~Sim() {
+  shutdown();
+}
 
 bool Sim::configure() {
   if (config_.time_mode != "realtime" && config_.time_mode != "scaled" && config_.time_mode != "afap") {
@@ -65,10 +71,10 @@ bool Sim::configure() {
   heartbeat_ = std::make_unique<component::HeartbeatPublisher>(
       std::move(hw).value(), [this] { return heartbeat(); },
       std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
-  auto rr = participant_->create_reader<tp::ManeuverRequest>(
-      tp::TopicId::maneuver_request, [this](const tp::ManeuverRequest& r) { on_request(r); });
-  auto pr = participant_->create_reader<tp::ReferenceProfile>(
-      tp::TopicId::reference_profile, [this](const tp::ReferenceProfile& m) { on_profile(m); });
+  auto rr = participant_->create_reader<tp::ManeuverRequest>(tp::TopicId::maneuver_request,
+                                                             [this](const tp::ManeuverRequest& r) { on_request(r); });
+  auto pr = participant_->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile,
+                                                              [this](const tp::ReferenceProfile& m) { on_profile(m); });
   if (!rr || !pr) {
     spdlog::error("configure: reader creation failed");
     return false;
@@ -76,10 +82,11 @@ bool Sim::configure() {
   request_reader_.emplace(std::move(rr).value());
   profile_reader_.emplace(std::move(pr).value());
   state_ = "inactive";
-  spdlog::info("configured: spacecraft {}, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
-               "domain {}",
-               config_.spacecraft, config_.time_mode, config_.time_scale, config_.integration_rate_hz,
-               config_.telemetry_rate_hz, config_.feedback ? "on" : "off", common_.transport, common_.domain_id);
+  spdlog::info(
+      "configured: spacecraft {}, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
+      "domain {}",
+      config_.spacecraft, config_.time_mode, config_.time_scale, config_.integration_rate_hz, config_.telemetry_rate_hz,
+      config_.feedback ? "on" : "off", common_.transport, common_.domain_id);
   return true;
 }
 
@@ -102,8 +109,7 @@ void Sim::shutdown() {
   heartbeat_.reset();
   telemetry_writer_.reset();
   participant_.reset();
-  spdlog::info("shutdown: profiles received {}, manoeuvres completed {}", profiles_received_.load(),
-               completed_.load());
+  spdlog::info("shutdown: profiles received {}, manoeuvres completed {}", profiles_received_.load(), completed_.load());
 }
 
 void Sim::on_request(const tp::ManeuverRequest& r) {
@@ -116,7 +122,7 @@ void Sim::on_request(const tp::ManeuverRequest& r) {
 void Sim::on_profile(const tp::ReferenceProfile& m) {
   if (m.spacecraft_id != config_.spacecraft) return;
   profiles_received_.fetch_add(1, std::memory_order_relaxed);
-  auto profile = component::to_solver_profile(m);
+  auto profile = tp::to_solver_profile(m);
   if (!profile) {
     profiles_rejected_.fetch_add(1, std::memory_order_relaxed);
     spdlog::error("profile {} refused: {}", m.request_id, profile.error().message());
@@ -200,10 +206,11 @@ void Sim::finish() {
   report_.terminal_attitude_error_arcsec = solver::attitude_error_angle_rad(s_.q, *f.qT) * kArcsecPerRad;
   report_.terminal_rate_error_rad_s = (s_.w_rad_s - *f.wT).norm();
   report_.wall_s = std::chrono::duration<double>(Clock::now() - flight_wall_start_).count();
-  spdlog::info("{} complete at t = {:.3f} s: terminal attitude error: {:.6g} arcsec, rate error {:.3g} rad/s, peak "
-               "tracking error {:.6g} arcsec, {} steps in {:.3f} s wall",
-               report_.request_id, t_s_, report_.terminal_attitude_error_arcsec, report_.terminal_rate_error_rad_s,
-               report_.peak_tracking_error_arcsec, report_.steps, report_.wall_s);
+  spdlog::info(
+      "{} complete at t = {:.3f} s: terminal attitude error: {:.6g} arcsec, rate error {:.3g} rad/s, peak "
+      "tracking error {:.6g} arcsec, {} steps in {:.3f} s wall",
+      report_.request_id, t_s_, report_.terminal_attitude_error_arcsec, report_.terminal_rate_error_rad_s,
+      report_.peak_tracking_error_arcsec, report_.steps, report_.wall_s);
   // One JSON line per manoeuvre on stdout: the machine-readable report test harnesses read.
   std::printf(
       "{\"request_id\":\"%s\",\"terminal_attitude_error_arcsec\":%.9g,\"terminal_rate_error_rad_s\":%.9g,"
@@ -309,6 +316,7 @@ tp::Heartbeat Sim::heartbeat() const {
     hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
   }
   hb.transport = common_.transport;
+  hb.security_enabled = component::security_enabled(common_);
   return hb;
 }
 

@@ -38,14 +38,14 @@ struct SimConfig {
   double integration_rate_hz = 100.0;
   double telemetry_rate_hz = 10.0;
   bool feedback = false;
-  double kp_per_s2 = 0.04;  ///< attitude gain [rad/s² per rad]
-  double kd_per_s = 0.4;    ///< rate gain [rad/s² per rad/s]
-  double rate_noise_rad_s = 0.0;           ///< 1-σ white noise on the measured rate (feedback only sees it)
+  double kp_per_s2 = 0.04;        ///< attitude gain [rad/s² per rad]
+  double kd_per_s = 0.4;          ///< rate gain [rad/s² per rad/s]
+  double rate_noise_rad_s = 0.0;  ///< 1-σ white noise on the measured rate (feedback only sees it)
   std::vector<double> disturbance_rad_s2{0.0, 0.0, 0.0};  ///< constant, added to the commanded ε
   std::uint32_t seed = 1;
-  int exit_after = 0;                      ///< exit after this many completed manoeuvres (0 = run until a signal)
-  int afap_publish_pause_us = 200;         ///< afap: pause after each telemetry sample so best-effort readers keep up
-  int final_sample_repeats = 3;            ///< the terminal sample is sent this often (best effort)
+  int exit_after = 0;               ///< exit after this many completed manoeuvres (0 = run until a signal)
+  int afap_publish_pause_us = 200;  ///< afap: pause after each telemetry sample so best-effort readers keep up
+  int final_sample_repeats = 3;     ///< the terminal sample is sent this often (best effort)
 };
 
 struct ManeuverReport {
@@ -99,7 +99,7 @@ class Sim {
   std::unique_ptr<component::HeartbeatPublisher> heartbeat_;
 
   std::mutex inbox_m_;
-  std::optional<Flight> inbox_;                         ///< newest profile not yet taken by run()
+  std::optional<Flight> inbox_;                                 ///< newest profile not yet taken by run()
   std::map<std::string, transport::ManeuverRequest> requests_;  ///< recent requests by request_id (bounded)
 
   // Integration state (run() thread only).

@@ -26,7 +26,9 @@ namespace poinsot::itest {
 
 namespace fs = std::filesystem;
 
-std::string bin(const std::string& exe) { return std::string(POINSOT_BIN_DIR) + "/" + exe; }
+std::string bin(const std::string& exe) {
+  return std::string(POINSOT_BIN_DIR) + "/" + exe;
+}
 
 std::string test_dir(const std::string& test_name) {
   const fs::path d = fs::path(POINSOT_TEST_OUT_DIR) / test_name;
@@ -124,8 +126,12 @@ ExitStatus Process::kill9() {
   return *wait(std::chrono::milliseconds(10000));
 }
 
-std::string Process::stdout_text() const { return read_file(out_path_); }
-std::string Process::stderr_text() const { return read_file(err_path_); }
+std::string Process::stdout_text() const {
+  return read_file(out_path_);
+}
+std::string Process::stderr_text() const {
+  return read_file(err_path_);
+}
 
 std::set<std::string> orphaned_shm_files() {
   std::set<std::string> in_use;

@@ -23,8 +23,8 @@ class Process {
  public:
   /// Starts `exe` (a file in the build's bin/) with `args`; stdout and stderr go to <dir>/<name>.out / .err.
   /// `env` entries override the inherited environment (e.g. POINSOT_TRANSPORT).
-  Process(const std::string& name, const std::string& exe, const std::vector<std::string>& args,
-          const std::string& dir, const std::map<std::string, std::string>& env = {});
+  Process(const std::string& name, const std::string& exe, const std::vector<std::string>& args, const std::string& dir,
+          const std::map<std::string, std::string>& env = {});
   ~Process();
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;

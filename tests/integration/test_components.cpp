@@ -30,7 +30,9 @@ const std::string kPaperRequest =
     R"("qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],)"
     R"("wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"})";
 
-std::map<std::string, std::string> on(const std::string& backend) { return {{"POINSOT_TRANSPORT", backend}}; }
+std::map<std::string, std::string> on(const std::string& backend) {
+  return {{"POINSOT_TRANSPORT", backend}};
+}
 std::vector<std::string> with_domain(int domain, std::vector<std::string> args) {
   // At the end: `poinsot` takes its options after the subcommand.
   args.insert(args.end(), {"--domain", std::to_string(domain)});
@@ -124,7 +126,7 @@ void expect_paper_flight(const FlightResult& r) {
   EXPECT_TRUE(v["pass"].get<bool>()) << v.dump();
   EXPECT_LT(v["terminal_attitude_error_arcsec"].get<double>(), kTerminalBoundArcsec);
   EXPECT_LT(v["reference_mismatch_rad"].get<double>(), 1e-9);  // sim and monitor evaluate the same law
-  EXPECT_GE(v["telemetry_samples"].get<int>(), 500);            // 601 sent at 10 Hz over 60 s, best effort
+  EXPECT_GE(v["telemetry_samples"].get<int>(), 500);           // 601 sent at 10 Hz over 60 s, best effort
   EXPECT_EQ(r.monitor_summary["counts"]["missing_status"].get<int>(), 0);
   EXPECT_EQ(r.monitor_summary["counts"]["incompatible_qos"].get<int>(), 0);
   std::printf("terminal attitude error: sim %.3g arcsec, monitor %.3g arcsec; status latency %.2f ms; %d samples\n",
@@ -133,7 +135,9 @@ void expect_paper_flight(const FlightResult& r) {
               v["telemetry_samples"].get<int>());
 }
 
-TEST_F(Components, FlightAllFastDds) { expect_paper_flight(fly_paper_case("FlightAllFastDds", 181, "fastdds", "fastdds", "fastdds", "fastdds")); }
+TEST_F(Components, FlightAllFastDds) {
+  expect_paper_flight(fly_paper_case("FlightAllFastDds", 181, "fastdds", "fastdds", "fastdds", "fastdds"));
+}
 TEST_F(Components, FlightAllCyclone) {
   expect_paper_flight(fly_paper_case("FlightAllCyclone", 182, "cyclonedds", "cyclonedds", "cyclonedds", "cyclonedds"));
 }
@@ -202,14 +206,14 @@ TEST_F(Components, PlannerKilledAndRestartedAnswersEveryRequest) {
   const std::string dir = test_dir("PlannerKilledAndRestartedAnswersEveryRequest");
   const int domain = 186;
   constexpr int kRequests = 20;
-  auto planner_a = std::make_unique<Process>(
-      "planner-a", bin("poinsot-planner"), with_domain(domain, {"--inject-delay-ms", "100", "--instance", "a"}), dir,
-      on("cyclonedds"));
-  Process request("request", bin("poinsot"),
-                  with_domain(domain, {"request", "--json", kPaperRequest, "--repeat", std::to_string(kRequests),
-                                       "--no-profile", "--resend-period", "0.5", "--timeout", "60", "--summary",
-                                       dir + "/request-summary.json"}),
-                  dir, on("cyclonedds"));
+  auto planner_a = std::make_unique<Process>("planner-a", bin("poinsot-planner"),
+                                             with_domain(domain, {"--inject-delay-ms", "100", "--instance", "a"}), dir,
+                                             on("cyclonedds"));
+  Process request(
+      "request", bin("poinsot"),
+      with_domain(domain, {"request", "--json", kPaperRequest, "--repeat", std::to_string(kRequests), "--no-profile",
+                           "--resend-period", "0.5", "--timeout", "60", "--summary", dir + "/request-summary.json"}),
+      dir, on("cyclonedds"));
   // Wait until planner A has answered a few (100 ms each), then kill it mid-batch.
   const auto t0 = std::chrono::steady_clock::now();
   while (planner_a->stderr_text().find("request paper-6.6-6.7-2 ") == std::string::npos &&

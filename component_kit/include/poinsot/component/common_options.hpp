@@ -19,13 +19,19 @@ class App;
 namespace poinsot::component {
 
 struct CommonOptions {
-  std::string config_file;        ///< the component's YAML file (resolved by load_component_config)
+  std::string config_file;  ///< the component's YAML file (resolved by load_component_config)
   int domain_id = 0;
   std::string transport = "fastdds";
-  std::string dds_config_file;    ///< vendor XML; empty = the project's loopback-only config/*.xml
+  std::string dds_config_file;  ///< vendor XML; empty = the project's loopback-only config/*.xml
   std::string instance = "default";
   std::string log_level = "info";
   double heartbeat_period_s = 1.0;
+  /// DDS Security (docs/security.md); all empty = off. security_dir + security_identity (default: the component's
+  /// role) name files laid out as scripts/make-test-pki.sh makes them; the explicit paths in `security` win over
+  /// those, one by one (for credentials kept elsewhere).
+  std::string security_dir;
+  std::string security_identity;
+  transport::SecurityOptions security;
 };
 
 /// Where the project's default configuration files live: $POINSOT_CONFIG_DIR, else the source tree's config/,
@@ -39,12 +45,19 @@ struct CommonOptions {
 [[nodiscard]] YAML::Node load_component_config(int argc, char** argv, const std::string& default_name,
                                                CommonOptions& common);
 
-/// Reads the `common` keys (domain_id, transport, dds_config_file, instance, log_level, heartbeat_period_s) from the
-/// file, then POINSOT_TRANSPORT.
+/// Reads the `common` keys (domain_id, transport, dds_config_file, instance, log_level, heartbeat_period_s) and the
+/// `security` block (dir, identity, log_file, identity_ca, identity_cert, private_key, permissions_ca, governance,
+/// permissions) from the file, then POINSOT_TRANSPORT.
 void apply_common_config(const YAML::Node& root, CommonOptions& common);
 
-/// Registers --config, --domain, --transport, --dds-config, --instance, --log-level, --heartbeat-period.
+/// Registers --config, --domain, --transport, --dds-config, --instance, --log-level, --heartbeat-period,
+/// --security-dir, --security-identity, --security-log.
 void add_common_flags(CLI::App& app, CommonOptions& common);
+
+/// The security files the component's participant will use (empty = off): see CommonOptions::security_dir.
+[[nodiscard]] transport::SecurityOptions security_options(const CommonOptions& common, const std::string& component);
+/// Whether the component runs with DDS Security (for its heartbeat's security_enabled).
+[[nodiscard]] bool security_enabled(const CommonOptions& common);
 
 /// Sets up spdlog (stderr, "[time] [component] [level] message").
 void setup_logging(const std::string& component, const std::string& level);
