@@ -18,6 +18,7 @@ add_library(poinsot_transport STATIC
   src/messages.cpp
   src/topics.cpp
   src/participant.cpp
+  src/security.cpp
   inproc/inproc_backend.cpp
 )
 add_library(poinsot::transport ALIAS poinsot_transport)

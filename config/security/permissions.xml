@@ -15,7 +15,7 @@
       </validity>
       <allow_rule>
         <domains>
-          <id_range><min>0</min><max>232</max></id_range>
+          <id_range><min>0</min><max>230</max></id_range>
         </domains>
 @RULES@
       </allow_rule>

@@ -13,10 +13,10 @@ target_link_libraries(poinsot_cyclone_types PUBLIC CycloneDDS::ddsc)
 set_target_properties(poinsot_cyclone_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(poinsot_cyclone_types poinsot_cyclone_idl_generate)
 
-add_library(poinsot_transport_cyclonedds OBJECT mapping.cpp cyclonedds_backend.cpp)
+add_library(poinsot_transport_cyclonedds OBJECT mapping.cpp cyclonedds_security.cpp cyclonedds_backend.cpp)
 target_include_directories(poinsot_transport_cyclonedds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${POINSOT_ROOT}/transport/include)
-target_link_libraries(poinsot_transport_cyclonedds PUBLIC poinsot_cyclone_types CycloneDDS::ddsc
+target_link_libraries(poinsot_transport_cyclonedds PUBLIC poinsot_cyclone_types CycloneDDS::ddsc ${CMAKE_DL_LIBS}
                       PRIVATE poinsot::warnings)
 target_compile_features(poinsot_transport_cyclonedds PUBLIC cxx_std_20)
 set_target_properties(poinsot_transport_cyclonedds PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../src/backend.hpp"
+#include "cyclonedds_security.hpp"
 #include "mapping.hpp"
 
 namespace poinsot::transport::detail {
@@ -383,6 +384,7 @@ ImplResult make_cyclonedds_participant(const ParticipantOptions& options, std::s
   core->sink = std::move(sink);
   QosPtr qos(dds_create_qos());
   dds_qset_entity_name(qos.get(), options.name.c_str());
+  cyclonedds::apply_security(options.security, qos.get());
   core->participant = dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos.get(), nullptr);
   if (core->participant < 0) {
     const dds_entity_t rc = core->participant;

@@ -23,6 +23,7 @@
 
 #include "../src/backend.hpp"
 #include "fastdds_qos.hpp"
+#include "fastdds_security.hpp"
 #include "fastdds_types/poinsotPubSubTypes.h"
 #include "mapping.hpp"
 
@@ -323,6 +324,7 @@ ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shar
     qos = factory->get_default_participant_qos();  // the user's file; its default profile applies
   }
   qos.name(options.name);
+  fastdds::apply_security(options.security, qos);
   auto core = std::make_shared<Core>();
   core->sink = std::move(sink);
   core->participant = factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos, nullptr,

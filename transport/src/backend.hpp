@@ -42,6 +42,12 @@ void invoke_user_callback(const ErasedCallback& cb, const void* msg, EventSink& 
 /// vendor variable is set (the vendor then reads it itself), else the project default.
 [[nodiscard]] std::string resolve_config_file(Backend backend, const ParticipantOptions& options);
 
+/// OK when security is off or all six files are set and exist (transport/src/security.cpp).
+[[nodiscard]] Status check_security(const SecurityOptions& s);
+/// `scheme` + the absolute path. Fast DDS 2.9 takes only "file://" + path ("file:/x" is an "unsupported URI
+/// format"); Cyclone 0.10 takes "file:" + path.
+[[nodiscard]] std::string file_uri(const std::string& path, const char* scheme);
+
 using ImplResult = Result<std::unique_ptr<ParticipantImpl>>;
 [[nodiscard]] ImplResult make_inproc_participant(const ParticipantOptions& options, std::shared_ptr<EventSink> sink);
 [[nodiscard]] ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shared_ptr<EventSink> sink);

@@ -99,6 +99,10 @@ Result<std::unique_ptr<Participant>> make_participant(Backend backend, const Par
   if (options.domain_id < 0 || options.domain_id > 232) {
     return Error(ErrorCode::invalid_argument, "domain id " + std::to_string(options.domain_id) + " not in 0..232");
   }
+  if (Status s = detail::check_security(options.security); !s) return s.error();
+  if (backend == Backend::inproc && options.security.enabled()) {
+    return Error(ErrorCode::invalid_argument, "the inproc backend has no DDS Security");
+  }
   auto counters = std::make_shared<EventCounters>();
   auto sink = std::make_shared<detail::EventSink>(counters, options.on_event);
   detail::ImplResult impl = [&]() -> detail::ImplResult {

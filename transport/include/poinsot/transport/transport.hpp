@@ -168,11 +168,37 @@ class Reader {
 
 // ---- Participant -------------------------------------------------------------------------------------------------
 
+/// DDS Security with the builtin plugins (PKI-DH authentication, permissions access control, AES-GCM-GMAC crypto):
+/// docs/security.md. Paths of PEM files and S/MIME-signed (.p7s) documents; all empty = security off (the default).
+/// Either all six are set or none: make_participant refuses a partial set (invalid_argument) and missing files
+/// (config_error), because a half-secured participant would silently talk plain DDS.
+struct SecurityOptions {
+  std::string identity_ca;     ///< CA that signs the identity certificates of every participant we trust
+  std::string identity_cert;   ///< this participant's certificate
+  std::string private_key;     ///< its private key (unencrypted PEM)
+  std::string permissions_ca;  ///< CA that signs governance and permissions
+  std::string governance;      ///< signed governance document (domain-wide protection rules)
+  std::string permissions;     ///< signed permissions document of this identity (its grants)
+  /// Fast DDS only: where its security logging plugin writes (refused handshakes, denied endpoints); empty = none.
+  /// Cyclone reports these through its own tracing (stderr at the project's default verbosity).
+  std::string log_file;
+  [[nodiscard]] bool enabled() const noexcept {
+    return !(identity_ca.empty() && identity_cert.empty() && private_key.empty() && permissions_ca.empty() &&
+             governance.empty() && permissions.empty());
+  }
+};
+
+/// The files of `identity` in a directory laid out as scripts/make-test-pki.sh makes it: identity_ca.pem,
+/// permissions_ca.pem, governance.p7s and <identity>.cert.pem, <identity>.key.pem, <identity>.permissions.p7s.
+/// Does not touch the file system (make_participant checks the files).
+[[nodiscard]] SecurityOptions security_from_dir(const std::string& dir, const std::string& identity);
+
 struct ParticipantOptions {
   int domain_id = 0;             ///< 0..232 (RTPS port mapping); each test uses its own
   std::string name = "poinsot";  ///< participant name seen by DDS tools
   std::string config_file;       ///< vendor XML; empty = user's vendor env variable, else the project's config/
   EventCallback on_event;        ///< optional; events are counted whether or not it is set
+  SecurityOptions security;      ///< empty = plain DDS; inproc refuses a non-empty one (invalid_argument)
 };
 
 class Participant {
