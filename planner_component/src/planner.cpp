@@ -254,8 +254,11 @@ tp::Heartbeat Planner::heartbeat() const {
   hb.transport = common_.transport;
   hb.security_enabled = component::security_enabled(common_);
   const auto n = solves_.load();
+  hb.solves = n;
+  hb.solve_time_mean_us = n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n);
+  hb.solve_time_max_us = solve_time_max_us_.load();
   spdlog::debug("heartbeat: received {} answered {} solves {} mean {:.1f} us max {:.1f} us", hb.received, hb.answered,
-                n, n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n), solve_time_max_us_.load());
+                n, hb.solve_time_mean_us, hb.solve_time_max_us);
   return hb;
 }
 

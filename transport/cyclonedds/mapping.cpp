@@ -204,6 +204,9 @@ void to_wire(const Heartbeat& in, poinsot_Heartbeat& out) {
   out.incompatible_qos = in.incompatible_qos;
   out.deadline_missed = in.deadline_missed;
   out.liveliness_changed = in.liveliness_changed;
+  out.solves = in.solves;
+  out.solve_time_mean_us = in.solve_time_mean_us;
+  out.solve_time_max_us = in.solve_time_max_us;
   put(in.transport, out.transport);
   out.security_enabled = in.security_enabled;
 }
@@ -221,6 +224,9 @@ Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out) {
   out.incompatible_qos = in.incompatible_qos;
   out.deadline_missed = in.deadline_missed;
   out.liveliness_changed = in.liveliness_changed;
+  out.solves = in.solves;
+  out.solve_time_mean_us = in.solve_time_mean_us;
+  out.solve_time_max_us = in.solve_time_max_us;
   out.transport = get(in.transport);
   out.security_enabled = in.security_enabled;
   return validate(out);

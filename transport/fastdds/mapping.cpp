@@ -169,6 +169,9 @@ void to_wire(const Heartbeat& in, ::poinsot::Heartbeat& out) {
   out.incompatible_qos() = in.incompatible_qos;
   out.deadline_missed() = in.deadline_missed;
   out.liveliness_changed() = in.liveliness_changed;
+  out.solves() = in.solves;
+  out.solve_time_mean_us() = in.solve_time_mean_us;
+  out.solve_time_max_us() = in.solve_time_max_us;
   out.transport() = in.transport;
   out.security_enabled() = in.security_enabled;
 }
@@ -186,6 +189,9 @@ Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out) {
   out.incompatible_qos = in.incompatible_qos();
   out.deadline_missed = in.deadline_missed();
   out.liveliness_changed = in.liveliness_changed();
+  out.solves = in.solves();
+  out.solve_time_mean_us = in.solve_time_mean_us();
+  out.solve_time_max_us = in.solve_time_max_us();
   out.transport = in.transport().to_string();
   out.security_enabled = in.security_enabled();
   return validate(out);

@@ -115,6 +115,9 @@ Heartbeat make_sample<Heartbeat>(int i) {
   m.incompatible_qos = 5;
   m.deadline_missed = 6;
   m.liveliness_changed = 0xFFFFFFFFFFFFFFFFULL - static_cast<std::uint64_t>(i);
+  m.solves = 7 + static_cast<std::uint64_t>(i);
+  m.solve_time_mean_us = 31.25 + value(i, 1);
+  m.solve_time_max_us = 419.5 + value(i, 2);
   m.transport = filled("cyclonedds", i, kMaxShortNameLength);
   m.security_enabled = i % 2 == 1;
   return m;
@@ -190,6 +193,9 @@ nlohmann::json to_json(const Heartbeat& m) {
           {"incompatible_qos", m.incompatible_qos},
           {"deadline_missed", m.deadline_missed},
           {"liveliness_changed", m.liveliness_changed},
+          {"solves", m.solves},
+          {"solve_time_mean_us", m.solve_time_mean_us},
+          {"solve_time_max_us", m.solve_time_max_us},
           {"transport", m.transport},
           {"security_enabled", m.security_enabled}};
 }

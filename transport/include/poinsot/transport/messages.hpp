@@ -22,7 +22,7 @@
 namespace poinsot::transport {
 
 /// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
-inline constexpr std::uint16_t kSchemaVersion = 1;
+inline constexpr std::uint16_t kSchemaVersion = 2;  // 2: Heartbeat solve-time statistics
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
 inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
@@ -123,6 +123,9 @@ struct Heartbeat {
   std::uint64_t incompatible_qos = 0;
   std::uint64_t deadline_missed = 0;
   std::uint64_t liveliness_changed = 0;
+  std::uint64_t solves = 0;          ///< planner: solver calls so far; 0 elsewhere
+  double solve_time_mean_us = 0.0;   ///< planner: mean whole solver call [µs]
+  double solve_time_max_us = 0.0;    ///< planner: slowest solver call [µs]
   std::string transport;
   bool security_enabled = false;
   bool operator==(const Heartbeat&) const = default;
