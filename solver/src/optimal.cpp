@@ -224,17 +224,18 @@ bool build_and_verify(const BoundaryConditions& bc, const Vec6& z, double tolera
 }
 
 struct Search {
+  // Largest members first: the flags last keep the struct free of padding.
+  Candidate best{};
+  std::array<Vec6, 8> found{};
   const BoundaryConditions& bc;
   const OptimalOptions& opt;
   Budget budget;
   OptimalReport rep{};
-  Candidate best{};
+  int n_found = 0;
   bool have_best = false;
   bool hit_iteration_limit = false;
   bool hit_time_budget = false;
   bool failed_verification = false;
-  std::array<Vec6, 8> found{};
-  int n_found = 0;
 
   void note(Outcome o) noexcept {
     if (o == Outcome::iteration_limit) hit_iteration_limit = true;
@@ -339,7 +340,7 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
                                   OptimalReport* report) noexcept {
   const auto budget_ns = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(std::clamp(opt.time_budget_s, 0.0, 1e6)));
-  Search search{bc, opt, Budget{Clock::now() + budget_ns}};
+  Search search{.bc = bc, .opt = opt, .budget = Budget{Clock::now() + budget_ns}};
 
   // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
   // round, other k add turns, which fast boundary rates can make the cheapest. Seeds in order of cubic cost.

@@ -388,13 +388,13 @@ constexpr int kMaxHalfTurnRoots = 4;
 
 struct HalfTurnRoot {
   Axis axis;
-  EndAngles angles;
+  EndAngles angles{};
 };
 
 struct HalfTurnValue {
   Axis axis;
-  EndAngles angles;
-  double r2;
+  EndAngles angles{};
+  double r2 = 0.0;
 };
 
 HalfTurnValue half_turn_value(const Problem& p, const Vec3& e, const Vec3& p1, const Vec3& p2, double psi) noexcept {

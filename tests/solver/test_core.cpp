@@ -304,7 +304,7 @@ TEST(Verification, RandomPrecessionsVerifyAndConserveUnitNorm) {
     const auto bc = regular_precession_case(random_unit(rng), random_unit(rng), u(rng), u(rng));
     const auto r = solve(to_spec(bc, 100.0), SolveOptions{.method = Method::regular_precession});
     ASSERT_TRUE(r.ok()) << i << ": " << r.error().message();
-    for (double t = 0.0; t <= 100.0; t += 12.5) EXPECT_NEAR(r->at(t).q.norm(), 1.0, 1e-13);
+    for (int k = 0; k <= 8; ++k) EXPECT_NEAR(r->at(12.5 * k).q.norm(), 1.0, 1e-13);
   }
 }
 
