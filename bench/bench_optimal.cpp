@@ -90,8 +90,7 @@ void per_case_summary() {
   constexpr int kRepeats = 21;
   std::vector<double> opt_all, quasi_all, ratios;
   int quasi_solved = 0, opt_solved = 0;
-  std::printf("\n%-10s %14s %10s %14s %10s %8s\n", "case", "quasi J_nd", "quasi us", "optimal J_nd", "opt us",
-              "ratio");
+  std::printf("\n%-10s %14s %10s %14s %10s %8s\n", "case", "quasi J_nd", "quasi us", "optimal J_nd", "opt us", "ratio");
   for (std::size_t i = 0; i < cases().size(); ++i) {
     const solver::ManeuverSpec spec = poinsot::test::to_spec(cases()[i], kT_s);
     double med[2] = {0, 0}, J[2] = {0, 0};
@@ -119,8 +118,8 @@ void per_case_summary() {
   }
   std::printf("\nsolved: quasi_optimal %d/%zu, optimal %d/%zu\n", quasi_solved, cases().size(), opt_solved,
               cases().size());
-  std::printf("median whole-call CPU time: quasi_optimal %.1f us (solved cases), optimal %.1f us\n",
-              median(quasi_all), median(opt_all));
+  std::printf("median whole-call CPU time: quasi_optimal %.1f us (solved cases), optimal %.1f us\n", median(quasi_all),
+              median(opt_all));
   std::printf("median per-case ratio optimal / quasi_optimal: %.1fx\n", median(ratios));
 }
 

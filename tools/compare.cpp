@@ -6,9 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -28,7 +28,8 @@ using solver::Method;
 using solver::Quat;
 using solver::Vec3;
 
-constexpr const char* kCompareHelp = R"(Manoeuvres come from --input (JSON Lines, the `poinsot solve` request format; "method" and
+constexpr const char* kCompareHelp =
+    R"(Manoeuvres come from --input (JSON Lines, the `poinsot solve` request format; "method" and
 "sample_times_s" are ignored) or from a generated sweep: q0 uniform, end attitude a rotation about a uniform
 random body axis by an angle uniform in [--angle-min-deg, --angle-max-deg], ω0 and ωT of uniform random
 direction and magnitude uniform in [0, --rate-max] rad per manoeuvre time, T = --T-s. Same --seed, same sweep.
@@ -195,9 +196,9 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     f << i << ',' << r.angle_deg << ',' << r.rate_nd << ',' << (r.quasi.ok ? "ok" : r.quasi.code) << ','
-      << (r.quasi.ok ? r.quasi.J_nd : std::nan("")) << ',' << r.quasi.time_us << ','
-      << (r.opt.ok ? "ok" : r.opt.code) << ',' << (r.opt.ok ? r.opt.J_nd : std::nan("")) << ',' << r.opt.time_us
-      << ',' << (r.both() ? r.gap() : std::nan("")) << '\n';
+      << (r.quasi.ok ? r.quasi.J_nd : std::nan("")) << ',' << r.quasi.time_us << ',' << (r.opt.ok ? "ok" : r.opt.code)
+      << ',' << (r.opt.ok ? r.opt.J_nd : std::nan("")) << ',' << r.opt.time_us << ','
+      << (r.both() ? r.gap() : std::nan("")) << '\n';
   }
 }
 
@@ -238,15 +239,15 @@ void summarise(std::ostream& out, const std::vector<Row>& rows, int rejected) {
   out << "### Overall\n\n";
   out << "- Manoeuvres: " << rows.size() << (rejected ? " (" + std::to_string(rejected) + " input lines rejected)" : "")
       << "\n";
-  out << "- Converged (verified): quasi_optimal " << q << " (" << pct(q / n) << "), optimal " << o << " ("
-      << pct(o / n) << ")\n";
+  out << "- Converged (verified): quasi_optimal " << q << " (" << pct(q / n) << "), optimal " << o << " (" << pct(o / n)
+      << ")\n";
   out << "- Failures: quasi_optimal: " << codes(quasi_codes) << "; optimal: " << codes(opt_codes) << "\n";
   out << "- Gap (J_quasi − J_opt)/J_opt over the " << both << " manoeuvres both solve: median "
       << pct(quantile(gaps, 0.5)) << ", p95 " << pct(quantile(gaps, 0.95)) << ", max "
-      << pct(gaps.empty() ? std::nan("") : *std::max_element(gaps.begin(), gaps.end())) << "; within 1%: "
-      << pct(gaps.empty() ? std::nan("") : within1 / static_cast<double>(gaps.size())) << "\n";
-  out << "- Cases where quasi_optimal is below optimal by more than 1e-9 (optimal on a non-global extremal): "
-      << below << "\n";
+      << pct(gaps.empty() ? std::nan("") : *std::max_element(gaps.begin(), gaps.end()))
+      << "; within 1%: " << pct(gaps.empty() ? std::nan("") : within1 / static_cast<double>(gaps.size())) << "\n";
+  out << "- Cases where quasi_optimal is below optimal by more than 1e-9 (optimal on a non-global extremal): " << below
+      << "\n";
   const double mq = quantile(tq, 0.5), mo = quantile(to, 0.5);
   out << "- Solve time per call (thread CPU, solved cases), median / p95: quasi_optimal " << num(mq, "%.1f") << " / "
       << num(quantile(tq, 0.95), "%.1f") << " µs, optimal " << num(mo, "%.1f") << " / "
@@ -311,17 +312,21 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("-i,--input", a->input, "JSON Lines file of manoeuvres (default: a generated sweep)");
   cmd->add_option("--csv", a->csv, "Write one row per manoeuvre to this CSV file");
   cmd->add_option("--seed", a->seed, "Seed of the generated sweep")->capture_default_str();
-  cmd->add_option("--count", a->count, "Manoeuvres in the generated sweep")->capture_default_str()->check(
-      CLI::Range(1, 10000000));
-  cmd->add_option("--angle-min-deg", a->angle_min_deg, "Smallest rotation angle [deg]")->capture_default_str()->check(
-      CLI::Range(0.0, 180.0));
-  cmd->add_option("--angle-max-deg", a->angle_max_deg, "Largest rotation angle [deg]")->capture_default_str()->check(
-      CLI::Range(0.0, 180.0));
+  cmd->add_option("--count", a->count, "Manoeuvres in the generated sweep")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  cmd->add_option("--angle-min-deg", a->angle_min_deg, "Smallest rotation angle [deg]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  cmd->add_option("--angle-max-deg", a->angle_max_deg, "Largest rotation angle [deg]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
   cmd->add_option("--rate-max", a->rate_max, "Largest |ω0|, |ωT| in rad per manoeuvre time")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 50.0));
-  cmd->add_option("--T-s", a->T_s, "Manoeuvre duration of the sweep [s]")->capture_default_str()->check(
-      CLI::PositiveNumber);
+  cmd->add_option("--T-s", a->T_s, "Manoeuvre duration of the sweep [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->final_callback([a]() { throw CLI::RuntimeError(run_compare(*a)); });
 }
 

@@ -8,9 +8,9 @@
 namespace poinsot::tools {
 namespace {
 
+using nlohmann::json;
 using solver::Error;
 using solver::ErrorCode;
-using nlohmann::json;
 
 // JSON has no NaN or infinity, but harnesses send them anyway: Python's json module writes bare NaN and Infinity,
 // and a literal like 1e999 overflows. Such lines are rewritten with the non-finite values as marker strings, which
@@ -45,8 +45,8 @@ std::string mark_non_finite(std::string_view line) {
       continue;
     }
     std::size_t j = i + 1;
-    while (j < line.size() && (std::isalnum(static_cast<unsigned char>(line[j])) || line[j] == '.' ||
-                               line[j] == '+' || line[j] == '-')) {
+    while (j < line.size() &&
+           (std::isalnum(static_cast<unsigned char>(line[j])) || line[j] == '.' || line[j] == '+' || line[j] == '-')) {
       ++j;
     }
     const std::string token(line.substr(i, j - i));
@@ -106,8 +106,12 @@ bool read_array(const json& j, const char* key, std::array<double, N>& out, Erro
   return true;
 }
 
-json vec_json(const solver::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-json quat_json(const solver::Quat& q) { return json::array({q.w(), q.x(), q.y(), q.z()}); }
+json vec_json(const solver::Vec3& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+json quat_json(const solver::Quat& q) {
+  return json::array({q.w(), q.x(), q.y(), q.z()});
+}
 
 }  // namespace
 
@@ -164,9 +168,9 @@ solver::Result<SolveRequest> request_from_json(const json& j) {
 }
 
 json request_to_json(const SolveRequest& r) {
-  json j{{"q0", quat_json(r.spec.q0)},       {"w0_rad_s", vec_json(r.spec.w0_rad_s)},
-         {"qT", quat_json(r.spec.qT)},       {"wT_rad_s", vec_json(r.spec.wT_rad_s)},
-         {"T_s", r.spec.T_s},                {"method", std::string(solver::to_string(r.method))}};
+  json j{{"q0", quat_json(r.spec.q0)}, {"w0_rad_s", vec_json(r.spec.w0_rad_s)},
+         {"qT", quat_json(r.spec.qT)}, {"wT_rad_s", vec_json(r.spec.wT_rad_s)},
+         {"T_s", r.spec.T_s},          {"method", std::string(solver::to_string(r.method))}};
   if (!r.sample_times_s.empty()) j["sample_times_s"] = r.sample_times_s;
   if (r.id) j["id"] = *r.id;
   return j;
@@ -200,7 +204,8 @@ json profile_to_json(const solver::Profile& p, const std::vector<double>& sample
     json samples = json::array();
     for (double t : sample_times_s) {
       const solver::KinematicState s = p.at(t);
-      samples.push_back({{"t_s", t}, {"q", quat_json(s.q)}, {"w_rad_s", vec_json(s.w)}, {"eps_rad_s2", vec_json(s.eps)}});
+      samples.push_back(
+          {{"t_s", t}, {"q", quat_json(s.q)}, {"w_rad_s", vec_json(s.w)}, {"eps_rad_s2", vec_json(s.eps)}});
     }
     j["samples"] = std::move(samples);
   }

@@ -17,7 +17,8 @@ namespace {
 using solver::ManeuverSpec;
 using solver::Method;
 
-constexpr const char* kPlotHelp = R"(The manoeuvre is the first request line of --input (the `poinsot solve` format; "method" is ignored), or
+constexpr const char* kPlotHelp =
+    R"(The manoeuvre is the first request line of --input (the `poinsot solve` format; "method" is ignored), or
 by default the paper's case (6.6)–(6.7) with ΛT = Λ0 ∘ exp{e·27.5°/2}, e the axis (9.1), T = 1.
 Both methods go through solver::solve (verified); a method that fails leaves its column with the error code.
 Output type from the extension: .png (pngcairo) or .svg. Needs gnuplot on PATH.
@@ -70,8 +71,8 @@ Column sample(const ManeuverSpec& spec, Method m, int n) {
   for (int i = 0; i < n; ++i) {
     const double t = spec.T_s * i / (n - 1);
     const solver::KinematicState s = r->at(t);
-    d << t << ' ' << s.w.x() << ' ' << s.w.y() << ' ' << s.w.z() << ' ' << s.q.w() << ' ' << s.q.x() << ' '
-      << s.q.y() << ' ' << s.q.z() << ' ' << s.eps.x() << ' ' << s.eps.y() << ' ' << s.eps.z() << '\n';
+    d << t << ' ' << s.w.x() << ' ' << s.w.y() << ' ' << s.w.z() << ' ' << s.q.w() << ' ' << s.q.x() << ' ' << s.q.y()
+      << ' ' << s.q.z() << ' ' << s.eps.x() << ' ' << s.eps.y() << ' ' << s.eps.z() << '\n';
   }
   c.data = d.str();
   return c;
@@ -96,8 +97,8 @@ std::string escaped(const std::string& s) {
 std::string script(const PlotArgs& a, const ManeuverSpec& spec, const Column (&cols)[2]) {
   std::ostringstream g;
   const bool svg = ends_with_lower(a.output, 4) == ".svg";
-  g << "set terminal " << (svg ? "svg dynamic enhanced" : "pngcairo enhanced") << " size " << a.width << ','
-    << a.height << " font 'DejaVu Sans,11'\n";
+  g << "set terminal " << (svg ? "svg dynamic enhanced" : "pngcairo enhanced") << " size " << a.width << ',' << a.height
+    << " font 'DejaVu Sans,11'\n";
   g << "set output '" << a.output << "'\n";
   for (int i = 0; i < 2; ++i) g << "$d" << i << " << EOD\n" << cols[i].data << "EOD\n";
   g << "set multiplot layout 3,2 columnsfirst title 'Manoeuvre of T = " << spec.T_s
@@ -109,8 +110,8 @@ std::string script(const PlotArgs& a, const ManeuverSpec& spec, const Column (&c
     const Column& c = cols[i];
     const std::string d = "$d" + std::to_string(i);
     auto panel = [&](const std::string& title, const std::string& ylabel, const std::string& plots) {
-      g << "set title \"" << escaped(title) << "\"\nset ylabel \"" << ylabel << "\"\nset xlabel 't" << (spec.T_s == 1.0 ? "" : " [s]")
-        << "'\n";
+      g << "set title \"" << escaped(title) << "\"\nset ylabel \"" << ylabel << "\"\nset xlabel 't"
+        << (spec.T_s == 1.0 ? "" : " [s]") << "'\n";
       if (c.ok) {
         g << "plot " << plots << "\n";
       } else {

@@ -12,7 +12,8 @@
 namespace poinsot::tools {
 namespace {
 
-constexpr const char* kSolveHelp = R"(Solve manoeuvres given as JSON Lines (one object per line) and print one JSON answer per line, in order.
+constexpr const char* kSolveHelp =
+    R"(Solve manoeuvres given as JSON Lines (one object per line) and print one JSON answer per line, in order.
 
 Input line:
   {"q0":[w,x,y,z], "w0_rad_s":[x,y,z], "qT":[w,x,y,z], "wT_rad_s":[x,y,z], "T_s":60,
@@ -58,7 +59,8 @@ int run_solve(const SolveArgs& args) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto profile = solver::solve(request->spec, options);
       const auto t1 = std::chrono::steady_clock::now();
-      answer = profile.ok() ? profile_to_json(profile.value(), request->sample_times_s) : error_to_json(profile.error());
+      answer =
+          profile.ok() ? profile_to_json(profile.value(), request->sample_times_s) : error_to_json(profile.error());
       answer["solve_time_us"] = std::chrono::duration<double, std::micro>(t1 - t0).count();
       if (request->id) answer["id"] = *request->id;
     }

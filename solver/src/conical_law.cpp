@@ -34,11 +34,13 @@ std::array<double, 8> conical_coefficients(double B_end, double B1_0, double B1_
   const double YB = B1_end - B1_0;
   const double XG = G_end - G_0 - G1_0;
   const double YG = G1_end - G1_0;
-  return {24.0 * XB - 12.0 * YB, 24.0 * XG - 12.0 * YG, 12.0 * XB - 4.0 * YB, 12.0 * XG - 4.0 * YG,
-          B1_0,                  0.0,                   G1_0,                 G_0};
+  return {
+      24.0 * XB - 12.0 * YB, 24.0 * XG - 12.0 * YG, 12.0 * XB - 4.0 * YB, 12.0 * XG - 4.0 * YG, B1_0, 0.0, G1_0, G_0};
 }
 
-Quat ConicalLaw::cone_frame() const noexcept { return exp_axis(1, alpha2) * exp_axis(0, alpha1); }
+Quat ConicalLaw::cone_frame() const noexcept {
+  return exp_axis(1, alpha2) * exp_axis(0, alpha1);
+}
 
 KinematicState ConicalLaw::at(double t) const noexcept {
   const ConicalAngles a = conical_angles(c, t);

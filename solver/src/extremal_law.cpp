@@ -16,7 +16,9 @@ constexpr double kTolerance = 1e-16;
 constexpr int kMaxStepsPerKnot = 256;
 constexpr double kKnotSpacing = 1.0 / (ExtremalLaw::kKnots - 1);
 
-Vec3 body_costate(const Quat& q, const Vec3& c) noexcept { return (q.conjugate() * pure(c) * q).vec(); }
+Vec3 body_costate(const Quat& q, const Vec3& c) noexcept {
+  return (q.conjugate() * pure(c) * q).vec();
+}
 
 taylor::State<double> pack(const Quat& q, const Vec3& w, const Vec3& eps, const Vec3& c) noexcept {
   const Vec3 p = body_costate(q, c);

@@ -5,7 +5,9 @@
 namespace poinsot::solver {
 namespace {
 
-bool finite(const Quat& q) { return std::isfinite(q.w()) && q.vec().allFinite(); }
+bool finite(const Quat& q) {
+  return std::isfinite(q.w()) && q.vec().allFinite();
+}
 
 }  // namespace
 

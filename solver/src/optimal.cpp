@@ -55,7 +55,8 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z) noexcept {
   e.F.head<3>() = attitude(x[kQ], Vec3{x[kQ + 1], x[kQ + 2], x[kQ + 3]});
   e.F.tail<3>() = Vec3{x[kW], x[kW + 1], x[kW + 2]} - bc.wT;
   for (std::size_t m = 0; m < kDirs; ++m) {
-    e.dF.col(static_cast<Eigen::Index>(m)).head<3>() = attitude(dx[kQ][m], Vec3{dx[kQ + 1][m], dx[kQ + 2][m], dx[kQ + 3][m]});
+    e.dF.col(static_cast<Eigen::Index>(m)).head<3>() =
+        attitude(dx[kQ][m], Vec3{dx[kQ + 1][m], dx[kQ + 2][m], dx[kQ + 3][m]});
     e.dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{dx[kW][m], dx[kW + 1][m], dx[kW + 2][m]};
   }
   e.ok = e.ok && e.F.allFinite() && e.dF.allFinite();
@@ -201,7 +202,9 @@ struct Candidate {
   double drift = 0.0;
 };
 
-Vec3 costate_inertial(const Quat& q0, const Vec3& p0) noexcept { return sandwich(q0, p0); }
+Vec3 costate_inertial(const Quat& q0, const Vec3& p0) noexcept {
+  return sandwich(q0, p0);
+}
 
 // Builds the law and checks it independently of Newton's own residual: terminal state from the knots (a different
 // step pattern), and the first integral p/4 + ε × ω with p recomputed from Λ at every knot.

@@ -72,18 +72,18 @@ void Profile::compute_peaks() noexcept {
   peak_w_nd_ = 0.0;
   eps_sq_bound_nd_ = 0.0;
   visit_law(law_, Overloaded{[this](const ConicalLaw& law) {
-                    // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
-                    auto w_sq = [&law](double t) {
-                      const ConicalAngles a = conical_angles(law.c, t);
-                      return a.B1 * a.B1 + a.G1 * a.G1;
-                    };
-                    auto eps_sq = [&law](double t) { return law.eps_sq(t); };
-                    auto bound = [&law](double t) { return law.eps_sq_bound(t); };
-                    peak_w_nd_ = std::sqrt(sampled_max(w_sq));
-                    peak_eps_nd_ = std::sqrt(sampled_max(eps_sq));
-                    eps_sq_bound_nd_ = sampled_max(bound);
-                  },
-                        [this](const ExtremalLaw& law) {
+                               // |ω|² = B'² + Γ'² and |ε|² (8.7) are polynomials in t: no trigonometry needed.
+                               auto w_sq = [&law](double t) {
+                                 const ConicalAngles a = conical_angles(law.c, t);
+                                 return a.B1 * a.B1 + a.G1 * a.G1;
+                               };
+                               auto eps_sq = [&law](double t) { return law.eps_sq(t); };
+                               auto bound = [&law](double t) { return law.eps_sq_bound(t); };
+                               peak_w_nd_ = std::sqrt(sampled_max(w_sq));
+                               peak_eps_nd_ = std::sqrt(sampled_max(eps_sq));
+                               eps_sq_bound_nd_ = sampled_max(bound);
+                             },
+                             [this](const ExtremalLaw& law) {
                                for (std::size_t k = 0; k < law.knots.size(); ++k) {
                                  const double tau = static_cast<double>(k) / (ExtremalLaw::kKnots - 1);
                                  peak_w_nd_ = std::max(peak_w_nd_, law.knots[k].w.norm());

@@ -277,7 +277,6 @@ Root newton(const Problem& p, const Axis& seed, int max_iterations, double toler
   return root;
 }
 
-
 // Seeds: directions the boundary data single out, then a fixed spread over the hemisphere of axes.
 constexpr int kGridSeeds = 24;
 constexpr int kMaxSeeds = 16 + kGridSeeds;

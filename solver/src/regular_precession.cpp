@@ -11,7 +11,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kScanPoints = 256;
 constexpr int kBisections = 80;
 
-double wrap_pi(double x) noexcept { return std::remainder(x, 2.0 * kPi); }
+double wrap_pi(double x) noexcept {
+  return std::remainder(x, 2.0 * kPi);
+}
 
 // In a precession the rate turns about the fixed body axis k (the cone axis Q̃∘i3∘Q) by −γ over the manoeuvre,
 // with γ = ω·k constant: ωT = Rot(k, −γ) ω0. With |ω0| = |ωT|, every such k is orthogonal to d = ωT − ω0, so the
@@ -48,8 +50,8 @@ Result<ConicalLaw> solve_regular_precession(const BoundaryConditions& bc,
                                             const RegularPrecessionOptions& opt) noexcept {
   const double tol = opt.tolerance;
   if (std::abs(bc.w0.norm() - bc.wT.norm()) > tol * (1.0 + bc.w0.norm())) {
-    return Error(ErrorCode::not_applicable, "regular precession needs |w0| = |wT| (got %.6g and %.6g)",
-                 bc.w0.norm(), bc.wT.norm());
+    return Error(ErrorCode::not_applicable, "regular precession needs |w0| = |wT| (got %.6g and %.6g)", bc.w0.norm(),
+                 bc.wT.norm());
   }
   const Vec3 d = bc.wT - bc.w0;
   if (d.norm() <= tol) {

@@ -27,12 +27,16 @@ Result<Profile> solve_with(Method method, const ManeuverSpec& spec, const Bounda
                            const SolveOptions& o) noexcept {
   const double tol = o.verify_tolerance;
   switch (method) {
-    case Method::eigenaxis: return finish(method, solve_eigenaxis(bc, o.eigenaxis), spec, bc, tol);
+    case Method::eigenaxis:
+      return finish(method, solve_eigenaxis(bc, o.eigenaxis), spec, bc, tol);
     case Method::regular_precession:
       return finish(method, solve_regular_precession(bc, o.regular_precession), spec, bc, tol);
-    case Method::quasi_optimal: return finish(method, solve_quasi_optimal(bc, o.quasi_optimal), spec, bc, tol);
-    case Method::optimal: return finish(method, solve_optimal(bc, o.optimal), spec, bc, tol);
-    case Method::auto_select: break;
+    case Method::quasi_optimal:
+      return finish(method, solve_quasi_optimal(bc, o.quasi_optimal), spec, bc, tol);
+    case Method::optimal:
+      return finish(method, solve_optimal(bc, o.optimal), spec, bc, tol);
+    case Method::auto_select:
+      break;
   }
   return Error(ErrorCode::unknown_method, "auto is not a concrete method");
 }

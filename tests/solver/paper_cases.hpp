@@ -13,17 +13,31 @@ using solver::BoundaryConditions;
 using solver::Quat;
 using solver::Vec3;
 
-inline Quat paper_q0() { return Quat{0.7951, 0.2981, -0.3975, 0.3478}.normalized(); }          // (6.6)
-inline Vec3 paper_w0() { return {0.2739, -0.2388, -0.3}; }                                      // (6.6)
-inline Vec3 paper_wT() { return {0.0, 0.0, -0.59}; }                                            // (6.7)
-inline Vec3 paper_axis() { return Vec3{0.04500, -0.07519, -0.99615}.normalized(); }             // (9.1)
-inline double deg(double d) { return d * std::numbers::pi / 180.0; }
+inline Quat paper_q0() {
+  return Quat{0.7951, 0.2981, -0.3975, 0.3478}.normalized();
+}  // (6.6)
+inline Vec3 paper_w0() {
+  return {0.2739, -0.2388, -0.3};
+}  // (6.6)
+inline Vec3 paper_wT() {
+  return {0.0, 0.0, -0.59};
+}  // (6.7)
+inline Vec3 paper_axis() {
+  return Vec3{0.04500, -0.07519, -0.99615}.normalized();
+}  // (9.1)
+inline double deg(double d) {
+  return d * std::numbers::pi / 180.0;
+}
 
 /// Λ0 ∘ exp{e φ/2}: a rotation by φ about the body axis (9.1).
-inline Quat paper_end_attitude(double phi_deg) { return paper_q0() * solver::exp_unit(paper_axis(), deg(phi_deg)); }
+inline Quat paper_end_attitude(double phi_deg) {
+  return paper_q0() * solver::exp_unit(paper_axis(), deg(phi_deg));
+}
 
 /// (6.6)–(6.7): the end attitude is the 27.5° rotation of which the printed ΛT is the 4-digit rounding.
-inline BoundaryConditions paper_case() { return {paper_q0(), paper_w0(), paper_end_attitude(27.5), paper_wT()}; }
+inline BoundaryConditions paper_case() {
+  return {paper_q0(), paper_w0(), paper_end_attitude(27.5), paper_wT()};
+}
 
 /// (6.6)–(6.7) with the printed ΛT normalised (J_classical 0.47787, NOTES.md §2).
 inline BoundaryConditions paper_case_printed() {

@@ -104,7 +104,9 @@ TEST(ConicalLaw, AccelerationIsTheDerivativeOfTheRateAndCostIsExact) {
 
 // --- Validation: every rejection code --------------------------------------------------------------------------
 
-ManeuverSpec good_spec() { return to_spec(test::paper_case(), 60.0); }
+ManeuverSpec good_spec() {
+  return to_spec(test::paper_case(), 60.0);
+}
 
 TEST(Validation, AcceptsAndNormalisesNearlyUnitQuaternions) {
   ManeuverSpec s = good_spec();
@@ -125,12 +127,24 @@ TEST(Validation, RejectionCodes) {
       {"Inf in wT", [](ManeuverSpec& s) { s.wT_rad_s.y() = INFINITY; }, ErrorCode::non_finite},
       {"NaN T", [](ManeuverSpec& s) { s.T_s = std::nan(""); }, ErrorCode::non_finite},
       {"non-unit qT", [](ManeuverSpec& s) { s.qT.coeffs() *= 1.01; }, ErrorCode::non_unit_quaternion},
-      {"zero quaternion", [](ManeuverSpec& s) { s.q0 = Quat{0, 0, 0, 0}; }, ErrorCode::non_unit_quaternion},
+      {"zero quaternion",
+       [](ManeuverSpec& s) {
+         s.q0 = Quat{0, 0, 0, 0};
+       },
+       ErrorCode::non_unit_quaternion},
       {"T = 0", [](ManeuverSpec& s) { s.T_s = 0.0; }, ErrorCode::bad_duration},
       {"T < 0", [](ManeuverSpec& s) { s.T_s = -5.0; }, ErrorCode::bad_duration},
       {"T huge", [](ManeuverSpec& s) { s.T_s = 1e9; }, ErrorCode::bad_duration},
-      {"rate too high", [](ManeuverSpec& s) { s.w0_rad_s = {20.0, 0, 0}; }, ErrorCode::rate_out_of_bounds},
-      {"rate x T too high", [](ManeuverSpec& s) { s.wT_rad_s = {0, 0, 1.0}; }, ErrorCode::rate_out_of_bounds},
+      {"rate too high",
+       [](ManeuverSpec& s) {
+         s.w0_rad_s = {20.0, 0, 0};
+       },
+       ErrorCode::rate_out_of_bounds},
+      {"rate x T too high",
+       [](ManeuverSpec& s) {
+         s.wT_rad_s = {0, 0, 1.0};
+       },
+       ErrorCode::rate_out_of_bounds},
   };
   for (const Case& c : cases) {
     ManeuverSpec s = good_spec();
@@ -147,8 +161,8 @@ TEST(Validation, RejectionCodes) {
 }
 
 TEST(Validation, MethodNamesRoundTrip) {
-  for (Method m : {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal,
-                   Method::optimal}) {
+  for (Method m :
+       {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal, Method::optimal}) {
     EXPECT_EQ(method_from_string(to_string(m)), m);
   }
   EXPECT_FALSE(method_from_string("newton").has_value());
@@ -282,7 +296,7 @@ TEST(Verification, DetectsAWrongLaw) {
   wrong.c = conical_coefficients(0.0, 0.0, 0.0, 0.0, 1.0 + 1e-6, 0.1, 0.1);
   const BoundaryCheck good = check_boundary(Profile(Method::eigenaxis, 1.0, law.value()), bc);
   const BoundaryCheck bad = check_boundary(Profile(Method::eigenaxis, 1.0, wrong), bc);
-  EXPECT_LT(good.max(), 1e-10);  // the RK4 check itself: ~1e-12 here
+  EXPECT_LT(good.max(), 1e-10);   // the RK4 check itself: ~1e-12 here
   EXPECT_GT(bad.attitude, 4e-7);  // sin(1e-6/2)
 }
 

@@ -18,11 +18,21 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* operator new[](std::size_t n) {
+  return operator new(n);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace poinsot::solver {
 namespace {
@@ -44,19 +54,18 @@ TEST(NoAllocation, CounterSeesAllocations) {
 
 TEST(NoAllocation, EveryMethodSolveAndEvaluate) {
   const ManeuverSpec paper = test::to_spec(test::paper_case(), 60.0);
-  const ManeuverSpec precession = test::to_spec(
-      regular_precession_case(test::paper_q0(), Quat{0.3, 0.2, 0.9, 0.1}.normalized(), 1.0, 2.0), 60.0);
-  const ManeuverSpec plane = test::to_spec({test::paper_q0(), Vec3{0, 0, 0.2}, test::paper_q0() * exp_axis(2, 1.0),
-                                            Vec3{0, 0, -0.1}},
-                                           60.0);
+  const ManeuverSpec precession =
+      test::to_spec(regular_precession_case(test::paper_q0(), Quat{0.3, 0.2, 0.9, 0.1}.normalized(), 1.0, 2.0), 60.0);
+  const ManeuverSpec plane =
+      test::to_spec({test::paper_q0(), Vec3{0, 0, 0.2}, test::paper_q0() * exp_axis(2, 1.0), Vec3{0, 0, -0.1}}, 60.0);
   const ManeuverSpec bad = [&] {
     ManeuverSpec s = paper;
     s.T_s = -1.0;
     return s;
   }();
   for (const ManeuverSpec* spec : {&paper, &precession, &plane, &bad}) {
-    for (Method m : {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal,
-                     Method::optimal}) {
+    for (Method m :
+         {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal, Method::optimal}) {
       double sink = 0.0;
       const long n = allocations_during([&] {
         const Result<Profile> r = solve(*spec, SolveOptions{.method = m});

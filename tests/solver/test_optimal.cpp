@@ -51,8 +51,8 @@ void expect_near_vec(const Vec3& v, const Vec3& want, double tol, const char* wh
 TEST(Optimal, PaperCaseCost) {
   OptimalReport rep;
   const ExtremalLaw law = solved(test::paper_case(), &rep);
-  EXPECT_NEAR(law.J, 0.4782, 1e-4);   // §9, printed 0.4782 (NOTES.md: matches the reconstructed ΛT, 0.47813)
-  EXPECT_NEAR(law.J, 0.47813, 5e-6);  // NOTES.md §2, ΛT reconstructed from the axis (9.1)
+  EXPECT_NEAR(law.J, 0.4782, 1e-4);     // §9, printed 0.4782 (NOTES.md: matches the reconstructed ΛT, 0.47813)
+  EXPECT_NEAR(law.J, 0.47813, 5e-6);    // NOTES.md §2, ΛT reconstructed from the axis (9.1)
   EXPECT_LE(rep.newton_iterations, 4);  // NOTES.md: 3 Newton steps from the eigen-axis guess
   EXPECT_LE(rep.residual, 1e-12);
   EXPECT_LE(rep.first_integral_drift, 1e-12);
@@ -293,8 +293,8 @@ TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
       ADD_FAILURE() << "case " << i << ": optimal J " << opt->J_nd() << " above quasi_optimal " << quasi->J_nd();
     }
   }
-  std::printf("optimal converged in %d/%d random cases; compared with quasi_optimal on %d, worse on %d\n", converged,
-              n, compared, worse);
+  std::printf("optimal converged in %d/%d random cases; compared with quasi_optimal on %d, worse on %d\n", converged, n,
+              compared, worse);
   EXPECT_EQ(converged, n);
 }
 

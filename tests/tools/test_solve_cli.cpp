@@ -55,8 +55,13 @@ std::string demo_line() {
 
 json plane_request() {
   // A rest-to-rest 90° turn about z in 60 s: eigen-axis, J·T³ = 12 (π/2)² (NOTES.md §3).
-  return {{"q0", {1, 0, 0, 0}}, {"w0_rad_s", {0, 0, 0}}, {"qT", {0.7071067811865476, 0, 0, 0.7071067811865476}},
-          {"wT_rad_s", {0, 0, 0}}, {"T_s", 60}, {"sample_times_s", {0, 30, 60}}, {"id", "plane"}};
+  return {{"q0", {1, 0, 0, 0}},
+          {"w0_rad_s", {0, 0, 0}},
+          {"qT", {0.7071067811865476, 0, 0, 0.7071067811865476}},
+          {"wT_rad_s", {0, 0, 0}},
+          {"T_s", 60},
+          {"sample_times_s", {0, 30, 60}},
+          {"id", "plane"}};
 }
 
 TEST(SolveCli, PlaneRotationAnswerWithSamples) {

@@ -17,7 +17,8 @@ struct EigenaxisOptions {
 };
 
 /// The eigen-axis law, or not_applicable. Allocation-free.
-[[nodiscard]] Result<ConicalLaw> solve_eigenaxis(const BoundaryConditions& bc, const EigenaxisOptions& opt = {}) noexcept;
+[[nodiscard]] Result<ConicalLaw> solve_eigenaxis(const BoundaryConditions& bc,
+                                                 const EigenaxisOptions& opt = {}) noexcept;
 
 /// J of the eigen-axis cubic for rates a, b along the axis and angle Φ (T = 1).
 [[nodiscard]] double eigenaxis_cost(double a, double b, double phi) noexcept;

@@ -14,21 +14,21 @@ namespace poinsot::solver {
 
 enum class ErrorCode {
   // Bad input (answer "rejected").
-  non_finite,          ///< a NaN or infinite number in the boundary conditions or T
-  non_unit_quaternion, ///< |‖q‖ − 1| > 1e-6
-  bad_duration,        ///< T ≤ 0 or above the documented maximum
-  rate_out_of_bounds,  ///< |ω| or |ω|·T above the documented sanity bound
-  unknown_method,      ///< method name not recognised
-  bad_sample_time,     ///< a requested sample time outside [0, T]
-  bad_request,         ///< malformed request (unparseable, missing field, wrong shape)
+  non_finite,           ///< a NaN or infinite number in the boundary conditions or T
+  non_unit_quaternion,  ///< |‖q‖ − 1| > 1e-6
+  bad_duration,         ///< T ≤ 0 or above the documented maximum
+  rate_out_of_bounds,   ///< |ω| or |ω|·T above the documented sanity bound
+  unknown_method,       ///< method name not recognised
+  bad_sample_time,      ///< a requested sample time outside [0, T]
+  bad_request,          ///< malformed request (unparseable, missing field, wrong shape)
   // Valid input the method cannot solve (answer "failed").
-  not_applicable,      ///< an exact special case whose conditions the boundary values do not meet
-  no_root,             ///< the closed-form equations have no root for these boundary conditions
-  no_convergence,      ///< the iteration did not converge
-  iteration_limit,     ///< the iteration cap was reached
-  time_budget,         ///< the caller's time budget was exhausted
-  verification_failed, ///< a profile was found but failed the independent boundary check
-  unsupported,         ///< the method is not available in this build
+  not_applicable,       ///< an exact special case whose conditions the boundary values do not meet
+  no_root,              ///< the closed-form equations have no root for these boundary conditions
+  no_convergence,       ///< the iteration did not converge
+  iteration_limit,      ///< the iteration cap was reached
+  time_budget,          ///< the caller's time budget was exhausted
+  verification_failed,  ///< a profile was found but failed the independent boundary check
+  unsupported,          ///< the method is not available in this build
 };
 
 /// Stable machine-readable name ("non_finite", "no_root", ...), used on every interface.
@@ -57,8 +57,8 @@ class Error {
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : v_(std::move(value)) {}          // NOLINT(google-explicit-constructor)
-  Result(Error error) : v_(error) {}                 // NOLINT(google-explicit-constructor)
+  Result(T value) : v_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(Error error) : v_(error) {}         // NOLINT(google-explicit-constructor)
 
   [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(v_); }
   explicit operator bool() const noexcept { return ok(); }

@@ -32,7 +32,7 @@ struct ExtremalLaw {
   Vec3 c{0.0, 0.0, 0.0};     ///< constant costate vector (inertial)
 
   std::array<ExtremalState, kKnots> knots{};  ///< filled by build()
-  double J = 0.0;                              ///< ∫0^1 |ε|² dt, filled by build()
+  double J = 0.0;                             ///< ∫0^1 |ε|² dt, filled by build()
 
   /// Integrates from t = 0 to 1, fills the knots and J (J exactly from the series of |ε|², not by quadrature).
   /// False if the trajectory could not be integrated (non-finite, or rates beyond any sane bound).

@@ -9,20 +9,20 @@ namespace poinsot::solver {
 /// Boundary conditions and duration in physical units. Quaternions scalar-first, body relative to inertial;
 /// rates in body axes.
 struct ManeuverSpec {
-  Quat q0{1.0, 0.0, 0.0, 0.0};  ///< attitude at t = 0
-  Vec3 w0_rad_s{0.0, 0.0, 0.0}; ///< body rate at t = 0 [rad/s]
-  Quat qT{1.0, 0.0, 0.0, 0.0};  ///< attitude at t = T (qT and −qT are the same attitude)
-  Vec3 wT_rad_s{0.0, 0.0, 0.0}; ///< body rate at t = T [rad/s]
-  double T_s = 1.0;             ///< manoeuvre duration [s]
+  Quat q0{1.0, 0.0, 0.0, 0.0};   ///< attitude at t = 0
+  Vec3 w0_rad_s{0.0, 0.0, 0.0};  ///< body rate at t = 0 [rad/s]
+  Quat qT{1.0, 0.0, 0.0, 0.0};   ///< attitude at t = T (qT and −qT are the same attitude)
+  Vec3 wT_rad_s{0.0, 0.0, 0.0};  ///< body rate at t = T [rad/s]
+  double T_s = 1.0;              ///< manoeuvre duration [s]
 };
 
 /// Sanity bounds applied by validate(). They reject requests no spacecraft can fly and keep every iteration
 /// count in the solver bounded; they are not a statement about any particular vehicle.
 struct SpecLimits {
-  double quaternion_norm_tolerance = 1e-6; ///< |‖q‖ − 1| above this is rejected; below it q is normalised
-  double max_T_s = 1.0e6;                  ///< longest manoeuvre [s]
-  double max_rate_rad_s = 10.0;            ///< largest boundary rate |ω| [rad/s]
-  double max_rate_times_T_rad = 50.0;      ///< largest |ω|·T [rad], i.e. the dimensionless boundary rate
+  double quaternion_norm_tolerance = 1e-6;  ///< |‖q‖ − 1| above this is rejected; below it q is normalised
+  double max_T_s = 1.0e6;                   ///< longest manoeuvre [s]
+  double max_rate_rad_s = 10.0;             ///< largest boundary rate |ω| [rad/s]
+  double max_rate_times_T_rad = 50.0;       ///< largest |ω|·T [rad], i.e. the dimensionless boundary rate
 };
 
 /// The same problem with T = 1: t' = t/T, ω' = ωT (NOTES.md §1).

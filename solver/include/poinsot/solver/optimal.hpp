@@ -4,8 +4,9 @@
 // vect(Λ(1) ∘ Λ̃T) = 0 (either sign of ΛT) and ω(1) = ωT. Newton with line search; the Jacobian comes from the
 // variational equations, integrated with the trajectory on the same Taylor steps (dual numbers). Seeds, in order:
 // the rotation-vector cubic about the eigen-axis with θ(1) = (Φ + 2πk) e (k = 0 the short way, −1 the long way,
-// others extra turns), the quasi-optimal law's ε(0) and implied c, and continuation in the boundary conditions from rest-to-rest at the same attitude. Every extremal found
-// is verified (terminal residuals, first integral p/4 + ε × ω along the path) and the lowest J is returned.
+// others extra turns), the quasi-optimal law's ε(0) and implied c, and continuation in the boundary conditions from
+// rest-to-rest at the same attitude. Every extremal found is verified (terminal residuals, first integral p/4 + ε × ω
+// along the path) and the lowest J is returned.
 #pragma once
 
 #include "poinsot/solver/error.hpp"
@@ -15,9 +16,9 @@
 namespace poinsot::solver {
 
 struct OptimalOptions {
-  int max_newton_iterations = 40;   ///< per seed (and per continuation step)
-  int max_continuation_steps = 64;  ///< per continuation path
-  double time_budget_s = 0.5;       ///< wall-clock budget for the whole call; exceeded → time_budget
+  int max_newton_iterations = 40;     ///< per seed (and per continuation step)
+  int max_continuation_steps = 64;    ///< per continuation path
+  double time_budget_s = 0.5;         ///< wall-clock budget for the whole call; exceeded → time_budget
   double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
   double verify_tolerance = 1e-9;     ///< terminal residuals and first-integral drift accepted on the built law
   /// The long way round (Φ − 2π) is tried when its cubic-seed cost is within this factor of the short way's,
@@ -36,8 +37,8 @@ struct OptimalReport {
   int seeds_tried = 0;
   int extremals_found = 0;
   int continuation_steps = 0;
-  double residual = 0.0;             ///< terminal residual of the returned extremal (max-norm)
-  double first_integral_drift = 0.0; ///< max |I(t) − I(0)| over the knots, relative to max(1, |I(0)|)
+  double residual = 0.0;              ///< terminal residual of the returned extremal (max-norm)
+  double first_integral_drift = 0.0;  ///< max |I(t) − I(0)| over the knots, relative to max(1, |I(0)|)
 };
 
 /// The lowest-J extremal found, or a coded failure. Allocation-free.
@@ -51,6 +52,7 @@ struct ShootingResidual {
   Eigen::Matrix<double, 6, 1> F = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 6> dF = Eigen::Matrix<double, 6, 6>::Zero();  ///< ∂F/∂(ε(0), c)
 };
-[[nodiscard]] ShootingResidual shooting_residual(const BoundaryConditions& bc, const Vec3& eps0, const Vec3& c) noexcept;
+[[nodiscard]] ShootingResidual shooting_residual(const BoundaryConditions& bc, const Vec3& eps0,
+                                                 const Vec3& c) noexcept;
 
 }  // namespace poinsot::solver

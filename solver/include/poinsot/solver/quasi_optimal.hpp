@@ -15,20 +15,20 @@
 namespace poinsot::solver {
 
 struct QuasiOptimalOptions {
-  int max_newton_iterations = 30;  ///< per seed
-  int max_seeds = 12;              ///< Newton starts before giving up (no_root); at most 32 are available
-  int roots_wanted = 2;            ///< stop seeding once this many distinct roots are found (≤ 0: use every seed)
-  int min_seeds = 8;               ///< ... but not before this many seeds were tried (a few cases have 4 roots)
+  int max_newton_iterations = 30;     ///< per seed
+  int max_seeds = 12;                 ///< Newton starts before giving up (no_root); at most 32 are available
+  int roots_wanted = 2;               ///< stop seeding once this many distinct roots are found (≤ 0: use every seed)
+  int min_seeds = 8;                  ///< ... but not before this many seeds were tried (a few cases have 4 roots)
   double residual_tolerance = 1e-12;  ///< on the consistency residuals, relative to 1 + |ω0| + |ωT|
   int family_starts = 3;              ///< degenerate case: roots from which J is minimised along the family
 };
 
 struct QuasiOptimalReport {
-  int roots_found = 0;       ///< distinct (α1, α2) roots
+  int roots_found = 0;  ///< distinct (α1, α2) roots
   int residual_evaluations = 0;
   int newton_iterations = 0;  ///< summed over seeds (each costs a Jacobian and a line search)
   int seeds_tried = 0;
-  bool family = false;       ///< degenerate case: J minimised over a family of roots
+  bool family = false;  ///< degenerate case: J minimised over a family of roots
 };
 
 /// The lowest-J root, or no_root. Allocation-free.

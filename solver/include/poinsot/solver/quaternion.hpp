@@ -17,13 +17,19 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 
 /// Pure quaternion (0, v).
-[[nodiscard]] inline Quat pure(const Vec3& v) noexcept { return {0.0, v.x(), v.y(), v.z()}; }
+[[nodiscard]] inline Quat pure(const Vec3& v) noexcept {
+  return {0.0, v.x(), v.y(), v.z()};
+}
 
 /// Vector part of a quaternion.
-[[nodiscard]] inline Vec3 vect(const Quat& q) noexcept { return q.vec(); }
+[[nodiscard]] inline Vec3 vect(const Quat& q) noexcept {
+  return q.vec();
+}
 
 /// Scalar part of a quaternion.
-[[nodiscard]] inline double scal(const Quat& q) noexcept { return q.w(); }
+[[nodiscard]] inline double scal(const Quat& q) noexcept {
+  return q.w();
+}
 
 /// exp{i_k θ/2} = cos(θ/2) + i_k sin(θ/2), k ∈ {0,1,2} for the paper's i1, i2, i3.
 [[nodiscard]] Quat exp_axis(int k, double theta_rad) noexcept;
@@ -41,10 +47,14 @@ using Quat = Eigen::Quaterniond;
 [[nodiscard]] Eigen::Vector4d kinematics_rate(const Quat& q, const Vec3& w) noexcept;
 
 /// Quaternion from scalar-first components; no normalisation.
-[[nodiscard]] inline Quat from_wxyz(const std::array<double, 4>& a) noexcept { return {a[0], a[1], a[2], a[3]}; }
+[[nodiscard]] inline Quat from_wxyz(const std::array<double, 4>& a) noexcept {
+  return {a[0], a[1], a[2], a[3]};
+}
 
 /// Scalar-first components of a quaternion.
-[[nodiscard]] inline std::array<double, 4> to_wxyz(const Quat& q) noexcept { return {q.w(), q.x(), q.y(), q.z()}; }
+[[nodiscard]] inline std::array<double, 4> to_wxyz(const Quat& q) noexcept {
+  return {q.w(), q.x(), q.y(), q.z()};
+}
 
 /// Sign-free attitude distance: |vect(a ∘ b̃)| = sin(angle/2) of the rotation between a and b (a, b unit).
 /// Zero for a = ±b, which is the terminal condition (6.5).

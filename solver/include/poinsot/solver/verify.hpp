@@ -11,12 +11,12 @@
 namespace poinsot::solver {
 
 struct BoundaryCheck {
-  double attitude = 0.0;  ///< |vect(Λ(1) ∘ Λ̃T)|, sign-free (sin of half the terminal angle error)
-  double w0 = 0.0;        ///< |ω(0) − ω0|
-  double wT = 0.0;        ///< |ω(1) − ωT|
-  double norm = 0.0;      ///< | ‖Λ_law(1)‖ − 1 |
+  double attitude = 0.0;           ///< |vect(Λ(1) ∘ Λ̃T)|, sign-free (sin of half the terminal angle error)
+  double w0 = 0.0;                 ///< |ω(0) − ω0|
+  double wT = 0.0;                 ///< |ω(1) − ωT|
+  double norm = 0.0;               ///< | ‖Λ_law(1)‖ − 1 |
   double law_vs_integrated = 0.0;  ///< |vect(Λ_law(1) ∘ Λ̃_integrated(1))|
-  int steps = 0;          ///< RK4 steps used
+  int steps = 0;                   ///< RK4 steps used
   [[nodiscard]] double max() const noexcept;
 };
 
