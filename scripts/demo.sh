@@ -13,6 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 if [ -z "${POINSOT_DEMO_BIN:-}" ]; then
+  echo "demo: building (build/; the first build takes several minutes on 2 cores)"
   cmake --preset default >/dev/null
   cmake --build --preset default -j 2 >/dev/null
 fi
