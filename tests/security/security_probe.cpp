@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -14,6 +15,15 @@
 #include "poinsot/transport/transport.hpp"
 
 namespace tp = poinsot::transport;
+
+namespace {
+// SIGTERM (a failing test's Process destructor) ends the listening early but still deletes the participant, so
+// Fast DDS leaves nothing in /dev/shm.
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_signal(int) {
+  g_stop = 1;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("security probe");
@@ -62,7 +72,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::fprintf(stderr, "probe: listening\n");
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (g_stop == 0 && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::string out = "{";
   for (const auto& t : tp::all_topics()) {
     if (out.size() > 1) out += ",";
