@@ -17,8 +17,21 @@ namespace {
 
 using test::deg;
 
+// The wall-clock budget is a product safeguard; a test's answer must not depend on how fast or loaded the machine
+// is (sanitizer builds run ~10x slower), so tests give it a minute and let the iteration caps bound the work.
+OptimalOptions untimed() {
+  OptimalOptions o;
+  o.time_budget_s = 60.0;
+  return o;
+}
+SolveOptions optimal_untimed() {
+  SolveOptions o{.method = Method::optimal};
+  o.optimal = untimed();
+  return o;
+}
+
 ExtremalLaw solved(const BoundaryConditions& bc, OptimalReport* rep = nullptr) {
-  const Result<ExtremalLaw> r = solve_optimal(bc, {}, rep);
+  const Result<ExtremalLaw> r = solve_optimal(bc, untimed(), rep);
   EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message());
   return r.ok() ? r.value() : ExtremalLaw{};
 }
@@ -214,7 +227,7 @@ TEST(Optimal, FirstIntegralAndIndependentIntegration) {
 
 TEST(Optimal, ProfileRoundTripAndSolveVerifies) {
   const ManeuverSpec spec = test::to_spec(test::paper_case(), 60.0);
-  const Result<Profile> p = solve(spec, SolveOptions{.method = Method::optimal});
+  const Result<Profile> p = solve(spec, optimal_untimed());
   ASSERT_TRUE(p.ok()) << p.error().message();
   EXPECT_EQ(p->method(), Method::optimal);
   EXPECT_NEAR(p->J_nd(), 0.47813, 5e-6);
@@ -235,7 +248,7 @@ TEST(Optimal, BoundedWorkIsACodedFailure) {
   ASSERT_FALSE(late.ok());
   EXPECT_EQ(late.error().code(), ErrorCode::time_budget);
 
-  OptimalOptions capped;
+  OptimalOptions capped = untimed();
   capped.max_newton_iterations = 1;
   capped.max_continuation_steps = 2;
   capped.quasi_optimal_seed = false;
@@ -267,7 +280,7 @@ TEST(Optimal, FuzzFinding180DegreesAboutZ) {
   // peer finds J_nd = 129.1258.
   const ManeuverSpec spec{Quat{-1, 0, 0, 0}, Vec3{-0.11214680435390384, -0.23031000783835054, 0}, Quat{0, 0, 0, -1},
                           Vec3::Zero(), 8.6839474270859967};
-  const Result<Profile> p = solve(spec, SolveOptions{.method = Method::optimal});
+  const Result<Profile> p = solve(spec, optimal_untimed());
   ASSERT_TRUE(p.ok()) << p.error().message();
   EXPECT_NEAR(p->J_nd(), 129.1258, 1e-4);
 }
@@ -279,7 +292,7 @@ TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
   for (int i = 0; i < n; ++i) {
     const BoundaryConditions bc = random_case(rng);
     const ManeuverSpec spec = test::to_spec(bc, 1.0);
-    const Result<Profile> opt = solve(spec, SolveOptions{.method = Method::optimal});
+    const Result<Profile> opt = solve(spec, optimal_untimed());
     if (!opt.ok()) {
       ADD_FAILURE() << "case " << i << ": " << opt.error().message();
       continue;
