@@ -72,8 +72,13 @@ foreach(pair IN LISTS _pairs)
   poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
   poinsot_wire_test(burst ${pair} maneuver_request 1000)
 endforeach()
-# After every DDS test of the run: no Fast DDS file may be left in /dev/shm.
-add_test(NAME transport.no_shm_leftovers COMMAND poinsot_transport_wire_check --scenario shm_clean)
+# After every DDS test of the run: no Fast DDS file that the run created may be left in /dev/shm (the setup
+# snapshot tells the run's files from older ones).
+set(_shm_snapshot ${CMAKE_CURRENT_BINARY_DIR}/shm_before_dds_tests.txt)
+add_test(NAME transport.shm_snapshot COMMAND poinsot_transport_wire_check --scenario shm_snapshot --snapshot ${_shm_snapshot})
+set_tests_properties(transport.shm_snapshot PROPERTIES LABELS "transport;interop" FIXTURES_SETUP transport_dds)
+add_test(NAME transport.no_shm_leftovers
+         COMMAND poinsot_transport_wire_check --scenario shm_clean --snapshot ${_shm_snapshot})
 set_tests_properties(transport.no_shm_leftovers PROPERTIES LABELS "transport;interop" FIXTURES_CLEANUP transport_dds)
 set_tests_properties(transport.fastdds_profiles_match_table PROPERTIES FIXTURES_REQUIRED transport_dds)
 

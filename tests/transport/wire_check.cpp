@@ -234,7 +234,7 @@ bool saw_event(const Child& c, const std::string& kind, const std::string& detai
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string probe, scenario, writer, reader, topic_name, domain;
+  std::string probe, scenario, writer, reader, topic_name, domain, snapshot;
   int count = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -252,10 +252,24 @@ int main(int argc, char** argv) {
       domain = v;
     else if (k == "--count")
       count = std::stoi(v);
+    else if (k == "--snapshot")
+      snapshot = v;
+  }
+  if (scenario == "shm_snapshot") {
+    // Run before all DDS tests (a ctest fixture setup): files already there belong to nobody in this run.
+    std::ofstream out(snapshot);
+    for (const auto& f : shm_files()) out << f << '\n';
+    return out ? 0 : 1;
   }
   if (scenario == "shm_clean") {
-    // Run after all DDS tests (a ctest fixture cleanup): nothing of Fast DDS may remain that no process uses.
-    for (const auto& f : leftovers({}, std::nullopt)) {
+    // Run after all DDS tests (a ctest fixture cleanup): nothing of Fast DDS that this run created may remain that
+    // no process uses. Files listed by the setup snapshot were there before the run (another run's crash, say).
+    std::set<std::string> before;
+    if (!snapshot.empty()) {
+      std::ifstream in(snapshot);
+      for (std::string line; std::getline(in, line);) before.insert(line);
+    }
+    for (const auto& f : leftovers(before, std::nullopt)) {
       if (f.find("fastrtps") != std::string::npos || f.find("fastdds") != std::string::npos) {
         check(false, "left in /dev/shm: " + f);
       }
