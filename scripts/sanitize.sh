@@ -15,7 +15,10 @@ run_asan() {
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   ctest --test-dir build-asan -L unit -j 2 --output-on-failure --timeout 900
-  ctest --test-dir build-asan -L integration -j 1 --output-on-failure --timeout 900 --no-tests=ignore
+  # Debian's libfastrtps 2.9 frees its statistics writers/readers with a mismatched sized delete (reported inside
+  # StatisticsWriterImpl/StatisticsReaderImpl, not in our code): that one check is off for the DDS processes.
+  ASAN_OPTIONS="$ASAN_OPTIONS:new_delete_type_mismatch=0" \
+    ctest --test-dir build-asan -L integration -j 1 --output-on-failure --timeout 900 --no-tests=ignore
 }
 
 run_tsan() {
