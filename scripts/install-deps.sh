@@ -12,7 +12,7 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   gnuplot-nox
-  clang-format clang-tidy
+  clang-format clang-tidy clang libclang-rt-14-dev
   openssl iproute2 procps
 )
 
