@@ -1,5 +1,5 @@
 # Multi-process tests: real planner, sim, monitor and `poinsot request` processes on localhost.
-# Each test has its own DDS domain id (181..188 here) so that ctest -j runs them in parallel; all use the project's
+# Each test has its own DDS domain id (181..188 here, 190..199 for test_faults) so that ctest -j runs them in parallel; all use the project's
 # loopback-only configuration. Labels: integration; interop where vendors are mixed.
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -28,3 +28,18 @@ add_test(NAME install.find_package
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/install-check)
 set_tests_properties(install.find_package PROPERTIES LABELS "install" TIMEOUT 300)
+
+# Hardening (issue 6): bad input over the bus and component faults, against real processes (domains 190..199).
+# The test process is itself a DDS requester (Cyclone, loopback-only config), hence the transport link.
+add_executable(test_faults test_faults.cpp process.cpp)
+target_link_libraries(test_faults PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                      poinsot::transport poinsot::warnings)
+target_compile_definitions(test_faults PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(test_faults poinsot poinsot-planner poinsot-sim poinsot-monitor)
+function(poinsot_fault_test name labels)
+  add_test(NAME integration.${name} COMMAND test_faults --gtest_filter=Faults.${name})
+  set_tests_properties(integration.${name} PROPERTIES LABELS "${labels}" TIMEOUT 180)
+endfunction()
+poinsot_fault_test(BadInputMatrixOverTheBus "integration")
+poinsot_fault_test(SimKilledMidManeuverFliesProfileAgain "integration")

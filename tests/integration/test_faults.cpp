@@ -1,0 +1,398 @@
+// Hardening tests (issue 6, items 5 and 6) against real component processes on localhost, each test on its own DDS
+// domain (190..199 are reserved here), all with the project's loopback-only configuration (the transport loads
+// config/cyclonedds.xml; nothing here overrides it). Cyclone DDS everywhere: a SIGKILLed Cyclone process leaves
+// nothing in /dev/shm.
+//
+//  - BadInputMatrixOverTheBus: this test process is itself a DDS requester (poinsot::transport, Cyclone), so that it
+//    can publish what `poinsot request` refuses locally (unknown method, empty id, non-finite epoch) and observe the
+//    writer's own refusal of over-long strings (bound_exceeded: nothing is sent). Expected codes: docs/planner.md.
+//  - SimKilledMidManeuverFliesProfileAgain: docs/sim.md (transient-local profile, idle sim restarts the clock at
+//    the profile's epoch) and docs/monitor.md (lost liveliness / alive again, deadline missed).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <thread>
+
+#include "poinsot/transport/transport.hpp"
+#include "process.hpp"
+
+namespace poinsot::itest {
+namespace {
+
+namespace tp = poinsot::transport;
+using nlohmann::json;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::map<std::string, std::string> on(const std::string& backend) { return {{"POINSOT_TRANSPORT", backend}}; }
+std::vector<std::string> with_domain(int domain, std::vector<std::string> args) {
+  args.insert(args.end(), {"--domain", std::to_string(domain)});
+  return args;
+}
+std::vector<json> json_lines(const std::string& text) {
+  std::vector<json> out;
+  for (const auto& l : lines(text)) {
+    json j = json::parse(l, nullptr, false);
+    if (!j.is_discarded()) out.push_back(j);
+  }
+  return out;
+}
+
+// Same /dev/shm check as the Components tests.
+class Faults : public ::testing::Test {
+ protected:
+  void SetUp() override { shm_before_ = orphaned_shm_files(); }
+  void TearDown() override {
+    std::set<std::string> leaked;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      leaked.clear();
+      for (const auto& f : orphaned_shm_files()) {
+        if (!shm_before_.contains(f)) leaked.insert(f);
+      }
+      if (leaked.empty()) break;
+      std::this_thread::sleep_for(200ms);
+    }
+    std::string names;
+    for (const auto& f : leaked) names += f + " ";
+    EXPECT_TRUE(leaked.empty()) << "left in /dev/shm: " << names;
+  }
+  std::set<std::string> shm_before_;
+};
+
+tp::ManeuverRequest good_request(const std::string& id, const std::string& spacecraft = "sc-1") {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = spacecraft;
+  r.request_id = id;
+  r.requester = "test_faults";
+  r.q0 = {1.0, 0.0, 0.0, 0.0};
+  r.qT = {0.7071067811865476, 0.0, 0.0, 0.7071067811865476};
+  r.T_s = 20.0;
+  r.method = "auto";
+  return r;
+}
+
+struct Case {
+  std::string name;
+  tp::ManeuverRequest request;
+  std::string expected_status;  // "rejected", "ok", or "" for "no status at all"
+  std::string expected_code;    // the status' error_code
+};
+
+// A DDS requester in this process: writes requests, collects statuses and the planner's heartbeats.
+struct Requester {
+  explicit Requester(int domain) {
+    tp::ParticipantOptions po;
+    po.domain_id = domain;
+    po.name = "test_faults";
+    auto p = tp::make_participant(tp::Backend::cyclonedds, po);
+    if (!p) throw std::runtime_error(p.error().message());
+    participant = std::move(*p);
+    auto sr = participant->create_reader<tp::ManeuverStatus>([this](const tp::ManeuverStatus& s) {
+      std::lock_guard lock(m);
+      statuses[s.request_id].push_back(s);
+    });
+    auto hr = participant->create_reader<tp::Heartbeat>([this](const tp::Heartbeat& h) {
+      if (h.component_name != "planner") return;
+      std::lock_guard lock(m);
+      heartbeat = h;
+      ++heartbeats;
+    });
+    auto w = participant->create_writer<tp::ManeuverRequest>();
+    if (!sr || !hr || !w) throw std::runtime_error("cannot create endpoints");
+    status_reader.emplace(std::move(*sr));
+    heartbeat_reader.emplace(std::move(*hr));
+    writer.emplace(std::move(*w));
+  }
+  template <class Pred>
+  bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    while (Clock::now() < end) {
+      {
+        std::lock_guard lock(m);
+        if (pred()) return true;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    std::lock_guard lock(m);
+    return pred();
+  }
+  std::unique_ptr<tp::Participant> participant;
+  std::optional<tp::Reader<tp::ManeuverStatus>> status_reader;
+  std::optional<tp::Reader<tp::Heartbeat>> heartbeat_reader;
+  std::optional<tp::Writer<tp::ManeuverRequest>> writer;
+  std::mutex m;
+  std::map<std::string, std::vector<tp::ManeuverStatus>> statuses;
+  std::optional<tp::Heartbeat> heartbeat;
+  int heartbeats = 0;
+};
+
+TEST_F(Faults, BadInputMatrixOverTheBus) {
+  const std::string dir = test_dir("BadInputMatrixOverTheBus");
+  const int domain = 190;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // The planner serves sc-1 and sc-2 only (docs/planner.md: requests for other spacecraft are not answered).
+  Process planner("planner", bin("poinsot-planner"),
+                  with_domain(domain, {"--spacecraft", "sc-1", "--spacecraft", "sc-2", "--log-level", "debug"}), dir,
+                  on("cyclonedds"));
+  Requester req(domain);
+  ASSERT_TRUE(req.writer->wait_for_matched(1, 20s)) << planner.stderr_text();
+  ASSERT_TRUE(req.status_reader->wait_for_matched(1, 20s));
+  ASSERT_TRUE(req.wait_for([&] { return req.heartbeat.has_value(); }, 10s)) << "no planner heartbeat";
+
+  // Discovery warm-up, as `poinsot request` does: re-send one good request until it is answered (the planner
+  // answers an id once, so the re-sends are duplicates; counted below).
+  int warmup_sends = 0;
+  {
+    const auto end = Clock::now() + 20s;
+    while (Clock::now() < end) {
+      ASSERT_TRUE(req.writer->write(good_request("warm-up")));
+      ++warmup_sends;
+      if (req.wait_for([&] { return req.statuses.contains("warm-up"); }, 500ms)) break;
+    }
+    ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("warm-up"); }, 1s));
+  }
+
+  std::vector<Case> cases;
+  const auto add = [&](std::string name, auto mutate, std::string status, std::string code) {
+    tp::ManeuverRequest r = good_request("bad-" + name);
+    mutate(r);
+    cases.push_back({std::move(name), std::move(r), std::move(status), std::move(code)});
+  };
+  add("nan-q0", [&](tp::ManeuverRequest& r) { r.q0[1] = nan; }, "rejected", "non_finite");
+  add("nan-qT", [&](tp::ManeuverRequest& r) { r.qT = {nan, nan, nan, nan}; }, "rejected", "non_finite");
+  add("inf-w0", [&](tp::ManeuverRequest& r) { r.w0_rad_s[2] = inf; }, "rejected", "non_finite");
+  add("minus-inf-wT", [&](tp::ManeuverRequest& r) { r.wT_rad_s[0] = -inf; }, "rejected", "non_finite");
+  add("nan-T", [&](tp::ManeuverRequest& r) { r.T_s = nan; }, "rejected", "non_finite");
+  add("inf-T", [&](tp::ManeuverRequest& r) { r.T_s = inf; }, "rejected", "non_finite");
+  add("norm-2", [&](tp::ManeuverRequest& r) { r.q0 = {2.0, 0.0, 0.0, 0.0}; }, "rejected", "non_unit_quaternion");
+  add("norm-0", [&](tp::ManeuverRequest& r) { r.qT = {0.0, 0.0, 0.0, 0.0}; }, "rejected", "non_unit_quaternion");
+  add("norm-1e-3-off", [&](tp::ManeuverRequest& r) { r.q0 = {1.001, 0.0, 0.0, 0.0}; }, "rejected",
+      "non_unit_quaternion");
+  add("T-zero", [&](tp::ManeuverRequest& r) { r.T_s = 0.0; }, "rejected", "bad_duration");
+  add("T-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1.0; }, "rejected", "bad_duration");
+  add("T-tiny-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1e-300; }, "rejected", "bad_duration");
+  add("rate-100", [&](tp::ManeuverRequest& r) { r.w0_rad_s = {100.0, 0.0, 0.0}; }, "rejected", "rate_out_of_bounds");
+  add("rate-1e300", [&](tp::ManeuverRequest& r) { r.wT_rad_s = {0.0, 1e300, 0.0}; }, "rejected",
+      "rate_out_of_bounds");
+  add("method-unknown", [&](tp::ManeuverRequest& r) { r.method = "bang_bang"; }, "rejected", "unknown_method");
+  add("method-max-length", [&](tp::ManeuverRequest& r) { r.method = std::string(tp::kMaxMethodLength, 'x'); },
+      "rejected", "unknown_method");
+  add("epoch-nan", [&](tp::ManeuverRequest& r) { r.epoch_s = nan; }, "rejected", "bad_request");
+  add("epoch-inf", [&](tp::ManeuverRequest& r) { r.epoch_s = inf; }, "rejected", "bad_request");
+  add("period-negative", [&](tp::ManeuverRequest& r) { r.sample_period_s = -0.1; }, "rejected", "bad_request");
+  add("period-nan", [&](tp::ManeuverRequest& r) { r.sample_period_s = nan; }, "rejected", "bad_request");
+  add("period-too-fine", [&](tp::ManeuverRequest& r) { r.sample_period_s = 1e-3; }, "rejected", "bad_sample_time");
+  add("empty-id", [&](tp::ManeuverRequest& r) { r.request_id.clear(); }, "rejected", "bad_request");
+  add("id-max-length", [&](tp::ManeuverRequest& r) { r.request_id = std::string(tp::kMaxIdLength, 'k'); }, "ok", "");
+  add("unknown-spacecraft", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-99"; }, "", "");
+  add("good-sc-2", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-2"; }, "ok", "");
+
+  // Over-long strings: refused by the writer itself (bound_exceeded), nothing is sent.
+  std::vector<std::pair<std::string, tp::ManeuverRequest>> too_long;
+  {
+    tp::ManeuverRequest r = good_request(std::string(tp::kMaxIdLength + 1, 'L'));
+    too_long.emplace_back("request_id", r);
+    r = good_request("bad-long-spacecraft", std::string(tp::kMaxIdLength + 1, 's'));
+    too_long.emplace_back("spacecraft_id", r);
+    r = good_request("bad-long-requester");
+    r.requester = std::string(10000, 'r');
+    too_long.emplace_back("requester", r);
+    r = good_request("bad-long-method");
+    r.method = std::string(tp::kMaxMethodLength + 1, 'm');
+    too_long.emplace_back("method", r);
+    r = good_request(std::string("bad-nul\0inside", 14));
+    too_long.emplace_back("embedded NUL", r);
+  }
+  for (const auto& [what, r] : too_long) {
+    const tp::Status s = req.writer->write(r);
+    ASSERT_FALSE(s) << what << " was written";
+    EXPECT_EQ(s.error().code(), tp::ErrorCode::bound_exceeded) << what << ": " << s.error().message();
+  }
+
+  for (const Case& c : cases) ASSERT_TRUE(req.writer->write(c.request)) << c.name;
+  // Duplicates: the same ids again (one rejected, one ok); each must stay answered exactly once.
+  ASSERT_TRUE(req.writer->write(cases.front().request));
+  ASSERT_TRUE(req.writer->write(good_request("warm-up")));
+  // Sentinel: written last, answered last (one worker, arrival order): once it is answered, all are.
+  ASSERT_TRUE(req.writer->write(good_request("after-bad")));
+  ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("after-bad"); }, 30s)) << planner.stderr_text();
+  std::this_thread::sleep_for(500ms);  // any (wrong) second status or late answer would show up now
+
+  int expected_rejected = 0, expected_answered = 2;  // warm-up and after-bad
+  {
+    std::lock_guard lock(req.m);
+    for (const Case& c : cases) {
+      const auto it = req.statuses.find(c.request.request_id);
+      if (c.expected_status.empty()) {
+        EXPECT_TRUE(it == req.statuses.end()) << c.name << " was answered: " << it->second.front().error_code;
+        continue;
+      }
+      ++expected_answered;
+      if (c.expected_status == "rejected") ++expected_rejected;
+      ASSERT_TRUE(it != req.statuses.end()) << c.name << " not answered";
+      EXPECT_EQ(it->second.size(), 1U) << c.name << " answered more than once";
+      EXPECT_EQ(std::string(tp::to_string(it->second.front().code)), c.expected_status) << c.name;
+      EXPECT_EQ(it->second.front().error_code, c.expected_code) << c.name << ": " << it->second.front().error_message;
+    }
+    EXPECT_EQ(req.statuses["warm-up"].size(), 1U);
+    EXPECT_EQ(req.statuses["after-bad"].size(), 1U);
+    EXPECT_EQ(std::string(tp::to_string(req.statuses["after-bad"].front().code)), "ok");
+    for (const auto& [what, r] : too_long) EXPECT_FALSE(req.statuses.contains(r.request_id)) << what;
+  }
+  EXPECT_TRUE(planner.running());
+
+  // The heartbeat counts them: every sample received (duplicates and the unknown spacecraft included, the refused
+  // over-long writes not), every distinct served id answered once.
+  const auto expected_received = static_cast<std::uint64_t>(warmup_sends) + cases.size() + 3;
+  const bool counted = req.wait_for(
+      [&] {
+        return req.heartbeat && req.heartbeat->received == expected_received &&
+               req.heartbeat->answered == static_cast<std::uint64_t>(expected_answered) &&
+               req.heartbeat->rejected == static_cast<std::uint64_t>(expected_rejected);
+      },
+      5s);
+  {
+    std::lock_guard lock(req.m);
+    ASSERT_TRUE(req.heartbeat);
+    EXPECT_TRUE(counted) << "heartbeat received " << req.heartbeat->received << " (expected " << expected_received
+                         << "), answered " << req.heartbeat->answered << " (" << expected_answered << "), rejected "
+                         << req.heartbeat->rejected << " (" << expected_rejected << ")";
+    EXPECT_EQ(req.heartbeat->failed, 0U);
+    EXPECT_EQ(req.heartbeat->lifecycle_state, "active");
+  }
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0) << pl.code;
+  const std::string log = planner.stderr_text();
+  const std::string duplicates = std::to_string(warmup_sends - 1 + 2);
+  EXPECT_NE(log.find("received " + std::to_string(expected_received) + ", answered " +
+                     std::to_string(expected_answered) + " (rejected " + std::to_string(expected_rejected) +
+                     ", failed 0), duplicates " + duplicates),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("request bad-unknown-spacecraft for spacecraft sc-99 not served here"), std::string::npos);
+  std::printf("bad input: %zu malformed/odd requests + %zu refused at the writer; planner received %llu, answered "
+              "%d (rejected %d), %s duplicates ignored, alive throughout\n",
+              cases.size(), too_long.size(), static_cast<unsigned long long>(expected_received), expected_answered,
+              expected_rejected, duplicates.c_str());
+}
+
+
+const std::string kPaperRequest =
+    R"({"id":"paper-6.6-6.7","q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],)"
+    R"("w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],)"
+    R"("qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],)"
+    R"("wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"})";
+
+bool wait_for_text(Process& p, const std::string& text, std::chrono::milliseconds timeout, bool in_stdout) {
+  const auto end = Clock::now() + timeout;
+  while (Clock::now() < end) {
+    if ((in_stdout ? p.stdout_text() : p.stderr_text()).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+// Waits until `text` occurs at least `n` times in the process' stdout.
+bool wait_for_count(Process& p, const std::string& text, int n, std::chrono::milliseconds timeout) {
+  const auto end = Clock::now() + timeout;
+  while (Clock::now() < end) {
+    const std::string out = p.stdout_text();
+    int count = 0;
+    for (auto pos = out.find(text); pos != std::string::npos; pos = out.find(text, pos + 1)) ++count;
+    if (count >= n) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The sim is SIGKILLed a quarter into the paper manoeuvre (scaled time, 4x: 60 s in 15 s wall) and started again:
+// the new sim gets the current profile (transient-local), flies it to completion (from its epoch: an idle sim sets
+// its clock there, docs/sim.md) and reports the terminal error; the monitor raises "lost liveliness" for the dead
+// sim, "alive again" for the new one, counts the deadline misses, and still passes the flight.
+TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
+  const std::string dir = test_dir("SimKilledMidManeuverFliesProfileAgain");
+  const int domain = 191;
+  constexpr double kTerminalBoundArcsec = 1e-3;  // as in test_components.cpp
+  // Scaled time, 4x: 60 s in 15 s wall, so that the kill at a quarter (~4 s wall) leaves ~11 s of margin on a loaded
+  // machine (at 10x, a test process starved for a few seconds once killed a sim that had already finished).
+  const std::vector<std::string> sim_args = {"--time-mode", "scaled", "--time-scale", "4", "--exit-after", "1"};
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {}), dir, on("cyclonedds"));
+  Process monitor("monitor", bin("poinsot-monitor"),
+                  with_domain(domain, {"--exit-after", "1", "--timeout", "90", "--output-dir", dir, "--summary",
+                                       dir + "/monitor-summary.json", "--bound", "0.001"}),
+                  dir, on("cyclonedds"));
+  auto sim_a = std::make_unique<Process>("sim-a", bin("poinsot-sim"), with_domain(domain, sim_args), dir,
+                                         on("cyclonedds"));
+  {
+    Process request("request", bin("poinsot"),
+                    with_domain(domain, {"request", "--json", kPaperRequest, "--timeout", "30", "--summary",
+                                         dir + "/request-summary.json"}),
+                    dir, on("cyclonedds"));
+    const auto ex = request.wait(40s);
+    ASSERT_TRUE(ex && ex->exited);
+    ASSERT_EQ(ex->code, 0) << request.stdout_text() << request.stderr_text();
+  }
+  const json rs = json::parse(read_file(dir + "/request-summary.json"));
+  // Mid-manoeuvre: the monitor has seen a quarter of the flight (its second progress line, 25 %: t = 15 s of 60).
+  ASSERT_TRUE(wait_for_count(monitor, "paper-6.6-6.7 flying: t =", 2, 20s)) << monitor.stdout_text() << sim_a->stderr_text();
+  ASSERT_TRUE(sim_a->running());
+  const ExitStatus killed = sim_a->kill9();
+  const auto t_kill = Clock::now();
+  EXPECT_FALSE(killed.exited);
+  EXPECT_EQ(killed.code, SIGKILL);
+  ASSERT_EQ(sim_a->stderr_text().find("complete at t"), std::string::npos) << "sim A finished before it was killed";
+
+  ASSERT_TRUE(wait_for_text(monitor, "ALARM: lost liveliness: sim/", 15s, true)) << monitor.stdout_text();
+  const double detect_s = since_s(t_kill);
+  const auto t_restart = Clock::now();
+  Process sim_b("sim-b", bin("poinsot-sim"), with_domain(domain, sim_args), dir, on("cyclonedds"));
+  ASSERT_TRUE(wait_for_text(sim_b, "flying paper-6.6-6.7", 15s, false)) << sim_b.stderr_text();
+  const double pickup_s = since_s(t_restart);
+
+  const auto sim_exit = sim_b.wait(60s);
+  ASSERT_TRUE(sim_exit && sim_exit->exited);
+  EXPECT_EQ(sim_exit->code, 0) << sim_b.stderr_text();
+  const double recover_s = since_s(t_kill);
+  const auto reports = json_lines(sim_b.stdout_text());
+  ASSERT_EQ(reports.size(), 1U) << sim_b.stderr_text();
+  EXPECT_EQ(reports[0]["request_id"], "paper-6.6-6.7");
+  EXPECT_LT(reports[0]["terminal_attitude_error_arcsec"].get<double>(), kTerminalBoundArcsec);
+  EXPECT_LT(reports[0]["terminal_rate_error_rad_s"].get<double>(), 1e-9);
+  EXPECT_EQ(reports[0]["steps"].get<int>(), 6000);  // the whole 60 s at 100 Hz, from the epoch
+
+  const auto mon_exit = monitor.wait(60s);
+  ASSERT_TRUE(mon_exit && mon_exit->exited) << monitor.stdout_text();
+  EXPECT_EQ(mon_exit->code, 0) << monitor.stdout_text();
+  const json ms = json::parse(read_file(dir + "/monitor-summary.json"), nullptr, false);
+  ASSERT_FALSE(ms.is_discarded());
+  EXPECT_EQ(ms["counts"]["liveliness_lost"].get<int>(), 1);
+  EXPECT_GE(ms["counts"]["deadline_missed"].get<int>(), 1);  // telemetry 1 s / heartbeat 2 s silent during the gap
+  EXPECT_EQ(ms["counts"]["missing_status"].get<int>(), 0);
+  ASSERT_EQ(ms["verdicts"].size(), 1U) << ms.dump();
+  const json& v = ms["verdicts"][0];
+  EXPECT_TRUE(v["pass"].get<bool>()) << v.dump();
+  EXPECT_LT(v["terminal_attitude_error_arcsec"].get<double>(), kTerminalBoundArcsec);
+  // Checked only at the end: the monitor does not flush stdout after "alive again" (it shows up with its next line).
+  EXPECT_NE(monitor.stdout_text().find("sim/sim-1 alive again"), std::string::npos) << monitor.stdout_text();
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0);
+  EXPECT_NE(planner.stderr_text().find("received 1, answered 1 (rejected 0, failed 0)"), std::string::npos)
+      << planner.stderr_text();
+  std::printf("sim fault: requests sent %d answered %d lost %d; kill -> monitor alarm %.2f s; restart -> profile "
+              "picked up %.2f s; kill -> flight complete %.2f s; terminal error "
+              "%.3g arcsec (sim), %.3g arcsec (monitor); monitor deadline misses %d\n",
+              rs["sent"].get<int>(), rs["ok"].get<int>(), rs["timeout"].get<int>(), detect_s, pickup_s,
+              recover_s, reports[0]["terminal_attitude_error_arcsec"].get<double>(),
+              v["terminal_attitude_error_arcsec"].get<double>(), ms["counts"]["deadline_missed"].get<int>());
+}
+
+}  // namespace
+}  // namespace poinsot::itest
