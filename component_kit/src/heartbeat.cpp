@@ -1,8 +1,29 @@
 #include "poinsot/component/heartbeat.hpp"
 
+#include <string>
+#include <utility>
+
 #include <spdlog/spdlog.h>
 
 namespace poinsot::component {
+
+transport::Heartbeat base_heartbeat(const char* component_name, const CommonOptions& common,
+                                    std::string lifecycle_state, std::chrono::steady_clock::time_point started,
+                                    const transport::Participant* participant) {
+  transport::Heartbeat hb;
+  hb.component_name = component_name;
+  hb.instance_name = common.instance;
+  hb.lifecycle_state = std::move(lifecycle_state);
+  hb.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (participant != nullptr) {
+    hb.incompatible_qos = participant->events().incompatible_qos();
+    hb.deadline_missed = participant->events().deadline_missed();
+    hb.liveliness_changed = participant->events().count(transport::EventKind::liveliness_changed);
+  }
+  hb.transport = common.transport;
+  hb.security_enabled = security_enabled(common);
+  return hb;
+}
 
 HeartbeatPublisher::HeartbeatPublisher(transport::Writer<transport::Heartbeat> writer, Fill fill,
                                        std::chrono::milliseconds period)

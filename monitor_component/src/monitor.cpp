@@ -346,11 +346,7 @@ int Monitor::exit_code() const {
 }
 
 tp::Heartbeat Monitor::heartbeat() const {
-  tp::Heartbeat hb;
-  hb.component_name = "monitor";
-  hb.instance_name = common_.instance;
-  hb.lifecycle_state = state_.load();
-  hb.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
+  tp::Heartbeat hb = component::base_heartbeat("monitor", common_, state_.load(), started_, participant_.get());
   {
     std::lock_guard lock(m_);
     hb.received = n_requests_;
@@ -358,13 +354,6 @@ tp::Heartbeat Monitor::heartbeat() const {
     hb.failed = static_cast<std::uint64_t>(failed_verdicts_);
     hb.rejected = missing_status_;
   }
-  if (participant_) {
-    hb.incompatible_qos = participant_->events().incompatible_qos();
-    hb.deadline_missed = participant_->events().deadline_missed();
-    hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
-  }
-  hb.transport = common_.transport;
-  hb.security_enabled = component::security_enabled(common_);
   return hb;
 }
 

@@ -237,22 +237,11 @@ void Planner::answer(const tp::ManeuverRequest& r, tp::StatusCode code, std::str
 }
 
 tp::Heartbeat Planner::heartbeat() const {
-  tp::Heartbeat hb;
-  hb.component_name = "planner";
-  hb.instance_name = common_.instance;
-  hb.lifecycle_state = state_.load();
-  hb.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
+  tp::Heartbeat hb = component::base_heartbeat("planner", common_, state_.load(), started_, participant_.get());
   hb.received = received_.load();
   hb.answered = answered_.load();
   hb.rejected = rejected_.load();
   hb.failed = failed_.load();
-  if (participant_) {
-    hb.incompatible_qos = participant_->events().incompatible_qos();
-    hb.deadline_missed = participant_->events().deadline_missed();
-    hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
-  }
-  hb.transport = common_.transport;
-  hb.security_enabled = component::security_enabled(common_);
   const auto n = solves_.load();
   hb.solves = n;
   hb.solve_time_mean_us = n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n);

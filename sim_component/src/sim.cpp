@@ -302,21 +302,10 @@ int Sim::run(component::Shutdown& shutdown) {
 }
 
 tp::Heartbeat Sim::heartbeat() const {
-  tp::Heartbeat hb;
-  hb.component_name = "sim";
-  hb.instance_name = common_.instance;
-  hb.lifecycle_state = state_.load();
-  hb.uptime_s = std::chrono::duration<double>(Clock::now() - started_).count();
+  tp::Heartbeat hb = component::base_heartbeat("sim", common_, state_.load(), started_, participant_.get());
   hb.received = profiles_received_.load();
   hb.answered = completed_.load();
   hb.rejected = profiles_rejected_.load();
-  if (participant_) {
-    hb.incompatible_qos = participant_->events().incompatible_qos();
-    hb.deadline_missed = participant_->events().deadline_missed();
-    hb.liveliness_changed = participant_->events().count(tp::EventKind::liveliness_changed);
-  }
-  hb.transport = common_.transport;
-  hb.security_enabled = component::security_enabled(common_);
   return hb;
 }
 

@@ -11,9 +11,17 @@
 #include <optional>
 #include <thread>
 
+#include "poinsot/component/common_options.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::component {
+
+/// The part of a heartbeat every component fills alike: identity, lifecycle state, uptime, the participant's
+/// event counts (participant may be null before configure), transport and security. The caller adds its counters.
+[[nodiscard]] transport::Heartbeat base_heartbeat(const char* component_name, const CommonOptions& common,
+                                                  std::string lifecycle_state,
+                                                  std::chrono::steady_clock::time_point started,
+                                                  const transport::Participant* participant);
 
 class HeartbeatPublisher {
  public:
