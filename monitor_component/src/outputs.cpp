@@ -83,9 +83,10 @@ void Monitor::write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const {
     panels[3].series[0].y.push_back(r.error_rad * kArcsecPerRad);
   }
   const std::string svg = base.string() + ".svg";
-  const std::string title = m.request_id + " (" + m.profile_msg->method +
-                            ", T = " + std::to_string(m.profile_msg->T_s) + " s): terminal attitude error " +
-                            std::to_string(verdict["terminal_attitude_error_arcsec"].get<double>()) + " arcsec";
+  // fmt's {:g}, not std::to_string: an error of 7e-9 arcsec must not print as 0.000000.
+  const std::string title =
+      fmt::format("{} ({}, T = {:g} s): terminal attitude error {:.3g} arcsec", m.request_id, m.profile_msg->method,
+                  m.profile_msg->T_s, verdict["terminal_attitude_error_arcsec"].get<double>());
   if (write_svg(svg, title, "t [s] since the profile's epoch", panels)) {
     verdict["plot"] = svg;
   } else {
