@@ -177,7 +177,11 @@ void Monitor::on_heartbeat(const tp::Heartbeat& h) {
   auto [it, inserted] = peers_.try_emplace(key);
   Peer& peer = it->second;
   if (inserted) spdlog::info("{} seen ({}, {})", key, h.lifecycle_state, h.transport);
-  if (peer.lost) std::printf("%s alive again (%s)\n", key.c_str(), h.lifecycle_state.c_str());
+  if (peer.lost) {
+    // Flushed at once: a harness watching stdout must see the recovery when it happens, not with the next line.
+    std::printf("%s alive again (%s)\n", key.c_str(), h.lifecycle_state.c_str());
+    std::fflush(stdout);
+  }
   if (h.incompatible_qos > peer.last.incompatible_qos) {
     ++incompatible_qos_;
     alarm(key + " reports " + std::to_string(h.incompatible_qos) + " incompatible-QoS event(s)");
