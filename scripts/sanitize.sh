@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sanitizer builds for CI (issue 6):
-#   asan  ASan + UBSan (preset asan, build-asan/): the unit tests, then the integration tests where there are any.
+#   asan  ASan + UBSan (preset asan, build-asan/): the unit tests, then the integration tests where there are any
+#         (ASAN_INTEGRATION=0 skips those).
 #   tsan  TSan (preset tsan, build-tsan/): the components' tests (labels in TSAN_LABELS, a ctest -L regex).
 # usage: scripts/sanitize.sh [asan|tsan|all]   (default all). 2 cores: -j 2 throughout.
 set -euo pipefail
@@ -17,8 +18,10 @@ run_asan() {
   ctest --test-dir build-asan -L unit -j 2 --output-on-failure --timeout 900
   # Debian's libfastrtps 2.9 frees its statistics writers/readers with a mismatched sized delete (reported inside
   # StatisticsWriterImpl/StatisticsReaderImpl, not in our code): that one check is off for the DDS processes.
-  ASAN_OPTIONS="$ASAN_OPTIONS:new_delete_type_mismatch=0" \
-    ctest --test-dir build-asan -L integration -j 1 --output-on-failure --timeout 900 --no-tests=ignore
+  if [ "${ASAN_INTEGRATION:-1}" = 1 ]; then
+    ASAN_OPTIONS="$ASAN_OPTIONS:new_delete_type_mismatch=0" \
+      ctest --test-dir build-asan -L integration -j 1 --output-on-failure --timeout 900 --no-tests=ignore
+  fi
 }
 
 run_tsan() {
