@@ -14,6 +14,7 @@
 #include <set>
 #include <thread>
 
+#include "dds_test.hpp"
 #include "process.hpp"
 
 namespace poinsot::itest {
@@ -30,45 +31,7 @@ const std::string kPaperRequest =
     R"("qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],)"
     R"("wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"})";
 
-std::map<std::string, std::string> on(const std::string& backend) {
-  return {{"POINSOT_TRANSPORT", backend}};
-}
-std::vector<std::string> with_domain(int domain, std::vector<std::string> args) {
-  // At the end: `poinsot` takes its options after the subcommand.
-  args.insert(args.end(), {"--domain", std::to_string(domain)});
-  return args;
-}
-
-std::vector<json> json_lines(const std::string& text) {
-  std::vector<json> out;
-  for (const auto& l : lines(text)) {
-    json j = json::parse(l, nullptr, false);
-    if (!j.is_discarded()) out.push_back(j);
-  }
-  return out;
-}
-
-// Every test checks that its processes left nothing in /dev/shm (only files orphaned during the test count, so
-// other DDS tests running in parallel do not disturb the check).
-class Components : public ::testing::Test {
- protected:
-  void SetUp() override { shm_before_ = orphaned_shm_files(); }
-  void TearDown() override {
-    std::set<std::string> leaked;
-    for (int attempt = 0; attempt < 10; ++attempt) {
-      leaked.clear();
-      for (const auto& f : orphaned_shm_files()) {
-        if (!shm_before_.contains(f)) leaked.insert(f);
-      }
-      if (leaked.empty()) break;
-      std::this_thread::sleep_for(200ms);
-    }
-    std::string names;
-    for (const auto& f : leaked) names += f + " ";
-    EXPECT_TRUE(leaked.empty()) << "left in /dev/shm: " << names;
-  }
-  std::set<std::string> shm_before_;
-};
+class Components : public DdsTest {};
 
 struct FlightResult {
   json request_answer, sim_report, monitor_summary;

@@ -20,6 +20,7 @@
 #include <set>
 #include <thread>
 
+#include "dds_test.hpp"
 #include "poinsot/transport/transport.hpp"
 #include "process.hpp"
 
@@ -31,40 +32,7 @@ using nlohmann::json;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::map<std::string, std::string> on(const std::string& backend) { return {{"POINSOT_TRANSPORT", backend}}; }
-std::vector<std::string> with_domain(int domain, std::vector<std::string> args) {
-  args.insert(args.end(), {"--domain", std::to_string(domain)});
-  return args;
-}
-std::vector<json> json_lines(const std::string& text) {
-  std::vector<json> out;
-  for (const auto& l : lines(text)) {
-    json j = json::parse(l, nullptr, false);
-    if (!j.is_discarded()) out.push_back(j);
-  }
-  return out;
-}
-
-// Same /dev/shm check as the Components tests.
-class Faults : public ::testing::Test {
- protected:
-  void SetUp() override { shm_before_ = orphaned_shm_files(); }
-  void TearDown() override {
-    std::set<std::string> leaked;
-    for (int attempt = 0; attempt < 10; ++attempt) {
-      leaked.clear();
-      for (const auto& f : orphaned_shm_files()) {
-        if (!shm_before_.contains(f)) leaked.insert(f);
-      }
-      if (leaked.empty()) break;
-      std::this_thread::sleep_for(200ms);
-    }
-    std::string names;
-    for (const auto& f : leaked) names += f + " ";
-    EXPECT_TRUE(leaked.empty()) << "left in /dev/shm: " << names;
-  }
-  std::set<std::string> shm_before_;
-};
+class Faults : public DdsTest {};
 
 tp::ManeuverRequest good_request(const std::string& id, const std::string& spacecraft = "sc-1") {
   tp::ManeuverRequest r;
@@ -166,34 +134,81 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
     mutate(r);
     cases.push_back({std::move(name), std::move(r), std::move(status), std::move(code)});
   };
-  add("nan-q0", [&](tp::ManeuverRequest& r) { r.q0[1] = nan; }, "rejected", "non_finite");
-  add("nan-qT", [&](tp::ManeuverRequest& r) { r.qT = {nan, nan, nan, nan}; }, "rejected", "non_finite");
-  add("inf-w0", [&](tp::ManeuverRequest& r) { r.w0_rad_s[2] = inf; }, "rejected", "non_finite");
-  add("minus-inf-wT", [&](tp::ManeuverRequest& r) { r.wT_rad_s[0] = -inf; }, "rejected", "non_finite");
-  add("nan-T", [&](tp::ManeuverRequest& r) { r.T_s = nan; }, "rejected", "non_finite");
-  add("inf-T", [&](tp::ManeuverRequest& r) { r.T_s = inf; }, "rejected", "non_finite");
-  add("norm-2", [&](tp::ManeuverRequest& r) { r.q0 = {2.0, 0.0, 0.0, 0.0}; }, "rejected", "non_unit_quaternion");
-  add("norm-0", [&](tp::ManeuverRequest& r) { r.qT = {0.0, 0.0, 0.0, 0.0}; }, "rejected", "non_unit_quaternion");
-  add("norm-1e-3-off", [&](tp::ManeuverRequest& r) { r.q0 = {1.001, 0.0, 0.0, 0.0}; }, "rejected",
-      "non_unit_quaternion");
-  add("T-zero", [&](tp::ManeuverRequest& r) { r.T_s = 0.0; }, "rejected", "bad_duration");
-  add("T-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1.0; }, "rejected", "bad_duration");
-  add("T-tiny-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1e-300; }, "rejected", "bad_duration");
-  add("rate-100", [&](tp::ManeuverRequest& r) { r.w0_rad_s = {100.0, 0.0, 0.0}; }, "rejected", "rate_out_of_bounds");
-  add("rate-1e300", [&](tp::ManeuverRequest& r) { r.wT_rad_s = {0.0, 1e300, 0.0}; }, "rejected",
-      "rate_out_of_bounds");
-  add("method-unknown", [&](tp::ManeuverRequest& r) { r.method = "bang_bang"; }, "rejected", "unknown_method");
-  add("method-max-length", [&](tp::ManeuverRequest& r) { r.method = std::string(tp::kMaxMethodLength, 'x'); },
+  add(
+      "nan-q0", [&](tp::ManeuverRequest& r) { r.q0[1] = nan; }, "rejected", "non_finite");
+  add(
+      "nan-qT",
+      [&](tp::ManeuverRequest& r) {
+        r.qT = {nan, nan, nan, nan};
+      },
+      "rejected", "non_finite");
+  add(
+      "inf-w0", [&](tp::ManeuverRequest& r) { r.w0_rad_s[2] = inf; }, "rejected", "non_finite");
+  add(
+      "minus-inf-wT", [&](tp::ManeuverRequest& r) { r.wT_rad_s[0] = -inf; }, "rejected", "non_finite");
+  add(
+      "nan-T", [&](tp::ManeuverRequest& r) { r.T_s = nan; }, "rejected", "non_finite");
+  add(
+      "inf-T", [&](tp::ManeuverRequest& r) { r.T_s = inf; }, "rejected", "non_finite");
+  add(
+      "norm-2",
+      [&](tp::ManeuverRequest& r) {
+        r.q0 = {2.0, 0.0, 0.0, 0.0};
+      },
+      "rejected", "non_unit_quaternion");
+  add(
+      "norm-0",
+      [&](tp::ManeuverRequest& r) {
+        r.qT = {0.0, 0.0, 0.0, 0.0};
+      },
+      "rejected", "non_unit_quaternion");
+  add(
+      "norm-1e-3-off",
+      [&](tp::ManeuverRequest& r) {
+        r.q0 = {1.001, 0.0, 0.0, 0.0};
+      },
+      "rejected", "non_unit_quaternion");
+  add(
+      "T-zero", [&](tp::ManeuverRequest& r) { r.T_s = 0.0; }, "rejected", "bad_duration");
+  add(
+      "T-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1.0; }, "rejected", "bad_duration");
+  add(
+      "T-tiny-negative", [&](tp::ManeuverRequest& r) { r.T_s = -1e-300; }, "rejected", "bad_duration");
+  add(
+      "rate-100",
+      [&](tp::ManeuverRequest& r) {
+        r.w0_rad_s = {100.0, 0.0, 0.0};
+      },
+      "rejected", "rate_out_of_bounds");
+  add(
+      "rate-1e300",
+      [&](tp::ManeuverRequest& r) {
+        r.wT_rad_s = {0.0, 1e300, 0.0};
+      },
+      "rejected", "rate_out_of_bounds");
+  add(
+      "method-unknown", [&](tp::ManeuverRequest& r) { r.method = "bang_bang"; }, "rejected", "unknown_method");
+  add(
+      "method-max-length", [&](tp::ManeuverRequest& r) { r.method = std::string(tp::kMaxMethodLength, 'x'); },
       "rejected", "unknown_method");
-  add("epoch-nan", [&](tp::ManeuverRequest& r) { r.epoch_s = nan; }, "rejected", "bad_request");
-  add("epoch-inf", [&](tp::ManeuverRequest& r) { r.epoch_s = inf; }, "rejected", "bad_request");
-  add("period-negative", [&](tp::ManeuverRequest& r) { r.sample_period_s = -0.1; }, "rejected", "bad_request");
-  add("period-nan", [&](tp::ManeuverRequest& r) { r.sample_period_s = nan; }, "rejected", "bad_request");
-  add("period-too-fine", [&](tp::ManeuverRequest& r) { r.sample_period_s = 1e-3; }, "rejected", "bad_sample_time");
-  add("empty-id", [&](tp::ManeuverRequest& r) { r.request_id.clear(); }, "rejected", "bad_request");
-  add("id-max-length", [&](tp::ManeuverRequest& r) { r.request_id = std::string(tp::kMaxIdLength, 'k'); }, "ok", "");
-  add("unknown-spacecraft", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-99"; }, "", "");
-  add("good-sc-2", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-2"; }, "ok", "");
+  add(
+      "epoch-nan", [&](tp::ManeuverRequest& r) { r.epoch_s = nan; }, "rejected", "bad_request");
+  add(
+      "epoch-inf", [&](tp::ManeuverRequest& r) { r.epoch_s = inf; }, "rejected", "bad_request");
+  add(
+      "period-negative", [&](tp::ManeuverRequest& r) { r.sample_period_s = -0.1; }, "rejected", "bad_request");
+  add(
+      "period-nan", [&](tp::ManeuverRequest& r) { r.sample_period_s = nan; }, "rejected", "bad_request");
+  add(
+      "period-too-fine", [&](tp::ManeuverRequest& r) { r.sample_period_s = 1e-3; }, "rejected", "bad_sample_time");
+  add(
+      "empty-id", [&](tp::ManeuverRequest& r) { r.request_id.clear(); }, "rejected", "bad_request");
+  add(
+      "id-max-length", [&](tp::ManeuverRequest& r) { r.request_id = std::string(tp::kMaxIdLength, 'k'); }, "ok", "");
+  add(
+      "unknown-spacecraft", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-99"; }, "", "");
+  add(
+      "good-sc-2", [&](tp::ManeuverRequest& r) { r.spacecraft_id = "sc-2"; }, "ok", "");
 
   // Over-long strings: refused by the writer itself (bound_exceeded), nothing is sent.
   std::vector<std::pair<std::string, tp::ManeuverRequest>> too_long;
@@ -272,18 +287,18 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
   EXPECT_TRUE(pl.exited && pl.code == 0) << pl.code;
   const std::string log = planner.stderr_text();
   const std::string duplicates = std::to_string(warmup_sends - 1 + 2);
-  EXPECT_NE(log.find("received " + std::to_string(expected_received) + ", answered " +
-                     std::to_string(expected_answered) + " (rejected " + std::to_string(expected_rejected) +
-                     ", failed 0), duplicates " + duplicates),
-            std::string::npos)
+  EXPECT_NE(
+      log.find("received " + std::to_string(expected_received) + ", answered " + std::to_string(expected_answered) +
+               " (rejected " + std::to_string(expected_rejected) + ", failed 0), duplicates " + duplicates),
+      std::string::npos)
       << log;
   EXPECT_NE(log.find("request bad-unknown-spacecraft for spacecraft sc-99 not served here"), std::string::npos);
-  std::printf("bad input: %zu malformed/odd requests + %zu refused at the writer; planner received %llu, answered "
-              "%d (rejected %d), %s duplicates ignored, alive throughout\n",
-              cases.size(), too_long.size(), static_cast<unsigned long long>(expected_received), expected_answered,
-              expected_rejected, duplicates.c_str());
+  std::printf(
+      "bad input: %zu malformed/odd requests + %zu refused at the writer; planner received %llu, answered "
+      "%d (rejected %d), %s duplicates ignored, alive throughout\n",
+      cases.size(), too_long.size(), static_cast<unsigned long long>(expected_received), expected_answered,
+      expected_rejected, duplicates.c_str());
 }
-
 
 const std::string kPaperRequest =
     R"({"id":"paper-6.6-6.7","q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],)"
@@ -311,7 +326,9 @@ bool wait_for_count(Process& p, const std::string& text, int n, std::chrono::mil
   }
   return false;
 }
-double since_s(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since_s(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The sim is SIGKILLed a quarter into the paper manoeuvre (scaled time, 4x: 60 s in 15 s wall) and started again:
 // the new sim gets the current profile (transient-local), flies it to completion (from its epoch: an idle sim sets
@@ -329,8 +346,8 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
                   with_domain(domain, {"--exit-after", "1", "--timeout", "90", "--output-dir", dir, "--summary",
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on("cyclonedds"));
-  auto sim_a = std::make_unique<Process>("sim-a", bin("poinsot-sim"), with_domain(domain, sim_args), dir,
-                                         on("cyclonedds"));
+  auto sim_a =
+      std::make_unique<Process>("sim-a", bin("poinsot-sim"), with_domain(domain, sim_args), dir, on("cyclonedds"));
   {
     Process request("request", bin("poinsot"),
                     with_domain(domain, {"request", "--json", kPaperRequest, "--timeout", "30", "--summary",
@@ -342,7 +359,8 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   }
   const json rs = json::parse(read_file(dir + "/request-summary.json"));
   // Mid-manoeuvre: the monitor has seen a quarter of the flight (its second progress line, 25 %: t = 15 s of 60).
-  ASSERT_TRUE(wait_for_count(monitor, "paper-6.6-6.7 flying: t =", 2, 20s)) << monitor.stdout_text() << sim_a->stderr_text();
+  ASSERT_TRUE(wait_for_count(monitor, "paper-6.6-6.7 flying: t =", 2, 20s))
+      << monitor.stdout_text() << sim_a->stderr_text();
   ASSERT_TRUE(sim_a->running());
   const ExitStatus killed = sim_a->kill9();
   const auto t_kill = Clock::now();
@@ -386,12 +404,13 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   EXPECT_TRUE(pl.exited && pl.code == 0);
   EXPECT_NE(planner.stderr_text().find("received 1, answered 1 (rejected 0, failed 0)"), std::string::npos)
       << planner.stderr_text();
-  std::printf("sim fault: requests sent %d answered %d lost %d; kill -> monitor alarm %.2f s; restart -> profile "
-              "picked up %.2f s; kill -> flight complete %.2f s; terminal error "
-              "%.3g arcsec (sim), %.3g arcsec (monitor); monitor deadline misses %d\n",
-              rs["sent"].get<int>(), rs["ok"].get<int>(), rs["timeout"].get<int>(), detect_s, pickup_s,
-              recover_s, reports[0]["terminal_attitude_error_arcsec"].get<double>(),
-              v["terminal_attitude_error_arcsec"].get<double>(), ms["counts"]["deadline_missed"].get<int>());
+  std::printf(
+      "sim fault: requests sent %d answered %d lost %d; kill -> monitor alarm %.2f s; restart -> profile "
+      "picked up %.2f s; kill -> flight complete %.2f s; terminal error "
+      "%.3g arcsec (sim), %.3g arcsec (monitor); monitor deadline misses %d\n",
+      rs["sent"].get<int>(), rs["ok"].get<int>(), rs["timeout"].get<int>(), detect_s, pickup_s, recover_s,
+      reports[0]["terminal_attitude_error_arcsec"].get<double>(), v["terminal_attitude_error_arcsec"].get<double>(),
+      ms["counts"]["deadline_missed"].get<int>());
 }
 
 }  // namespace
