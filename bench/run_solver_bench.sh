@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the "Solver vs IPOPT" section of bench/RESULTS.md: machine, versions, command, figures.
-# Own Release build (BUILD_DIR, default build-bench) with the transports off: the solver benchmark needs no DDS.
+# Own Release build (BUILD_DIR, default build-bench), configured here with the transports off (the solver benchmark
+# needs no DDS) unless BUILD_DIR is already configured (bench/run_benchmarks.sh configures one tree for all).
 # Other sections of RESULTS.md are left as they are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +11,7 @@ MIN_TIME=${MIN_TIME:-0.5}
 OUT=$ROOT/bench/RESULTS.md
 
 scripts/install-deps.sh
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOINSOT_WERROR=ON -DPOINSOT_BUILD_TRANSPORT=OFF \
+[ -f "$BUILD_DIR/CMakeCache.txt" ] || cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOINSOT_WERROR=ON -DPOINSOT_BUILD_TRANSPORT=OFF \
   -DPOINSOT_BUILD_BENCH=ON -DPOINSOT_BUILD_TESTS=ON >/dev/null
 cmake --build "$BUILD_DIR" -j 2 --target bench_peer test_ipopt_peer
 "$BUILD_DIR/bin/test_ipopt_peer" --gtest_brief=1
@@ -36,7 +37,7 @@ SECTION=$(mktemp)
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the start"
   echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- solver || echo ' (solver/ with uncommitted changes)'), $(g++ --version | head -1), IPOPT $(pkg-config --modversion ipopt) (coinor-libipopt-dev $(ver coinor-libipopt-dev)), MUMPS $(ver libmumps-seq-dev), Google Benchmark $(ver libbenchmark-dev), Eigen $(ver libeigen3-dev)"
-  echo "- Command: \`bench/run_solver_bench.sh\` (runs \`$CMD\` from a Release build)"
+  echo "- Command: \`${SOLVER_BENCH_COMMAND:-bench/run_solver_bench.sh}\` (runs \`$CMD\` from a Release build)"
   echo "- Date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo
   echo "### Per case (median CPU time per solve)"
