@@ -42,9 +42,11 @@ Answer line:
    "solve_time_us":..., "latency_ms":<first send to status>, "sends":<1 + re-sends>, "statuses_received":<n>,
    "profile":{"method","J","J_nd","peak_eps_rad_s2","peak_w_rad_s","bc_residual","epoch_s","T_s"} | "superseded" | null}
   Lines that do not parse are answered locally ("status":"rejected", "local":true) and never sent.
-Delivery: a request without a status is re-sent with the same request_id when no status at all arrived for
-  --resend-period seconds (or after ten periods regardless, and once after 0.25 s when nothing was answered yet);
-  the planner answers each id once. --repeat N sends every input request N times under distinct ids (<id>-<k>).
+Delivery: the first request is a probe, re-sent every 20, 40, 80 ms ... (up to --resend-period) until the
+  planner answers it, and only then are the others sent (a fresh writer's first samples can be lost while the
+  planner's reader is still discovering it). Then a request without a status is re-sent with the same request_id
+  when no status at all arrived for --resend-period seconds, or after ten periods regardless; the planner
+  answers each id once. --repeat N sends every input request N times under distinct ids (<id>-<k>).
 Exit status: 0 when every answer is ok, 1 when any is rejected or failed, 3 when any timed out, 2 on a
   command-line, I/O or transport error. A summary JSON line goes to stderr (or --summary FILE).)";
 
@@ -268,8 +270,43 @@ int run_request(const RequestArgs& a) {
       std::cerr << "poinsot request: write " << p.request->request_id << ": " << s.error().message() << "\n";
     }
   };
+  // A writer can report "matched" before the planner's reader has matched it back; samples written in that window
+  // are historical to the planner's volatile reader and are dropped (Fast DDS drops them all, Cyclone mostly not).
+  // Nothing we can observe closes that window, so the first request is a probe: re-sent with a doubling period
+  // (20 ms up to the resend period, same id: the planner answers it once) until any status of ours arrives, and
+  // only then are the others written. A burst is then never written into the void, and a single request costs
+  // tens of milliseconds instead of a re-send period when its first write is lost.
+  const auto probe_it = std::find_if(pending.begin(), pending.end(), [](const Pending& p) { return p.request; });
+  Pending* const probe = probe_it == pending.end() ? nullptr : &*probe_it;
+  bool interrupted = false;
+  std::uint64_t probe_resends = 0;
+  if (probe != nullptr) {
+    send(*probe);
+    auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(20));
+    auto next = Clock::now() + period;
+    for (;;) {
+      {
+        std::lock_guard lock(m);
+        if (status_samples > 0) break;
+      }
+      const auto now = Clock::now();
+      if (now >= deadline) break;
+      if (now >= next) {
+        send(*probe);
+        ++probe_resends;
+        period = std::min(2 * period, resend);
+        next = now + period;
+      }
+      const timespec poll{0, 2'000'000};
+      if (sigtimedwait(&signals, nullptr, &poll) > 0) {
+        interrupted = true;
+        break;
+      }
+    }
+  }
+  resends += probe_resends;
   for (Pending& p : pending) {
-    if (p.request) send(p);
+    if (p.request && &p != probe && !interrupted) send(p);
   }
 
   const auto complete = [&](const Pending& p) {
@@ -281,14 +318,10 @@ int run_request(const RequestArgs& a) {
   };
   // Re-send policy. While statuses keep arriving the planner is alive and busy: re-sending then only adds load.
   // So an unanswered request is re-sent when no status at all arrived for a resend period (planner dead,
-  // restarting, or the request lost), or when it has waited ten periods regardless. Once, early: when nothing at
-  // all was answered 0.25 s after the first send, the first writes most likely raced discovery (a writer can
-  // report "matched" before the remote reader has matched it back, and volatile samples are then dropped).
-  bool interrupted = false;
-  bool early_retry_done = false;
+  // restarting, or the request lost), or when it has waited ten periods regardless.
   std::uint64_t seen_status_samples = 0;
-  auto last_status_progress = start;
-  for (;;) {
+  auto last_status_progress = Clock::now();
+  while (!interrupted) {
     bool all_done = true;
     const auto now = Clock::now();
     {
@@ -298,10 +331,6 @@ int run_request(const RequestArgs& a) {
         last_status_progress = now;
       }
       const bool quiet = now - last_status_progress >= resend;
-      const bool early =
-          !early_retry_done && status_samples == 0 &&
-          now - start >= std::min(resend, std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(250)));
-      if (early) early_retry_done = true;
       for (Pending& p : pending) {
         if (!p.request || complete(p)) continue;
         all_done = false;
@@ -309,7 +338,7 @@ int run_request(const RequestArgs& a) {
         const bool has_status = it != received.end() && it->second.status;
         if (has_status) continue;
         const auto waited = now - p.last_sent;
-        if (early || (quiet && waited >= resend) || waited >= 10 * resend) {
+        if ((quiet && waited >= resend) || waited >= 10 * resend) {
           send(p);
           ++resends;
         }
