@@ -10,3 +10,10 @@ target_link_libraries(bench_quasi_optimal PRIVATE poinsot::solver benchmark::ben
 add_executable(bench_optimal bench_optimal.cpp)
 target_include_directories(bench_optimal PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
 target_link_libraries(bench_optimal PRIVATE poinsot::solver benchmark::benchmark poinsot::warnings)
+
+# Bus benchmarks (bench/run_bus_bench.sh): raw DDS ping-pong per vendor pairing, and the 100-spacecraft load
+# generator. Both need the DDS vendors, so only with the transport.
+if(POINSOT_BUILD_TRANSPORT AND TARGET poinsot::transport)
+  add_subdirectory(raw_pingpong)
+  add_subdirectory(fleet_load)
+endif()

@@ -1,15 +1,33 @@
 #!/usr/bin/env bash
 # Regenerates the "Bus" section of bench/RESULTS.md (issue 6, item 2): request -> status latency through the real
-# planner for each vendor pairing, a raw Cyclone ping-pong (ddsperf) of a similar payload in the same run,
-# sustained requests per second with zero loss, and resident memory of each component. Other sections are kept.
+# planner for each vendor pairing, next to a raw ping-pong of the same pairing and sample size in the same run
+# (bench_raw_pingpong; Cyclone's ddsperf as a cross-check), sustained requests per second with zero loss, resident
+# memory of each component, 100 spacecraft at 1 Hz each against one planner per vendor (bench_fleet_load, planner
+# CPU and RSS), and "Faults under load": the planner SIGKILLed and restarted while the fleet load runs. Other
+# sections of RESULTS.md are kept.
 #
 # Uses an existing build (BUILD_DIR, default build/; needs bin/poinsot, poinsot-planner, poinsot-sim,
-# poinsot-monitor). Every DDS process uses the project's loopback-only configuration: the components load
-# config/fastdds_profiles.xml / config/cyclonedds.xml by default (the user's FASTRTPS_DEFAULT_PROFILES_FILE /
-# CYCLONEDDS_URI are unset here), ddsperf gets CYCLONEDDS_URI=file://config/cyclonedds.xml. Domains 196..199.
-# Every process started here is stopped by its pid (SIGTERM, so that Fast DDS cleans /dev/shm).
+# poinsot-monitor, bench_raw_pingpong, bench_fleet_load). Every DDS process uses the project's loopback-only
+# configuration: the components and bench_fleet_load load config/fastdds_profiles.xml / config/cyclonedds.xml by
+# default (the user's FASTRTPS_DEFAULT_PROFILES_FILE / CYCLONEDDS_URI are unset here), bench_raw_pingpong loads the
+# same files itself before its participant, ddsperf gets CYCLONEDDS_URI=file://config/cyclonedds.xml. Domains
+# 196..199 only. Every process started here is stopped by its pid (SIGTERM, so that Fast DDS cleans /dev/shm);
+# the only SIGKILL is the fault run's planner, on Cyclone DDS by default (no /dev/shm files).
 #
-#   BUILD_DIR=... N_SEQ=30 N_BURST=2000 bench/run_bus_bench.sh
+# Knobs (environment; the defaults take about 8-9 minutes on the shared 2-core machine):
+#   BUILD_DIR=build      build tree to use
+#   N_SEQ=30             sequential single requests per pairing (one `poinsot request` process each)
+#   N_BURST=2000         requests of the burst (one requester, all at once)
+#   N_RAW=10000          measured raw ping-pong round trips per pairing (after RAW_WARMUP=1000)
+#   FLEET_SPACECRAFT=100 FLEET_RATE_HZ=1 FLEET_DURATION_S=30   the fleet load (requests per second per spacecraft)
+#   FLEET_VENDORS="fastdds cyclonedds"                           planner (and generator, monitor) vendor per fleet run
+#   FAULT_VENDORS=cyclonedds  planners to SIGKILL under load; adding fastdds runs `fastdds shm clean` afterwards (a
+#                        killed Fast DDS process leaves /dev/shm files, and that also removes other processes' orphans)
+#   FAULT_DURATION_S=20 FAULT_KILL_AT_S=8 FAULT_RESTART_DELAY_S=2   fault run: load length, kill time after the
+#                        load started, and the pause before the new planner starts
+#   OUT=bench/RESULTS.md
+#
+#   BUILD_DIR=build-busbench bench/run_bus_bench.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -17,9 +35,19 @@ BUILD_DIR=${BUILD_DIR:-$ROOT/build}
 BIN=$BUILD_DIR/bin
 N_SEQ=${N_SEQ:-30}        # sequential single requests (one `poinsot request` process each): unloaded latency
 N_BURST=${N_BURST:-2000}  # one requester, all at once: throughput and latency under load
+N_RAW=${N_RAW:-10000}
+RAW_WARMUP=${RAW_WARMUP:-1000}
+FLEET_SPACECRAFT=${FLEET_SPACECRAFT:-100}
+FLEET_RATE_HZ=${FLEET_RATE_HZ:-1}
+FLEET_DURATION_S=${FLEET_DURATION_S:-30}
+FLEET_VENDORS=${FLEET_VENDORS:-fastdds cyclonedds}
+FAULT_VENDORS=${FAULT_VENDORS:-cyclonedds}
+FAULT_DURATION_S=${FAULT_DURATION_S:-20}
+FAULT_KILL_AT_S=${FAULT_KILL_AT_S:-8}
+FAULT_RESTART_DELAY_S=${FAULT_RESTART_DELAY_S:-2}
 OUT=${OUT:-$ROOT/bench/RESULTS.md}
 unset FASTRTPS_DEFAULT_PROFILES_FILE CYCLONEDDS_URI
-for exe in poinsot poinsot-planner poinsot-sim poinsot-monitor; do
+for exe in poinsot poinsot-planner poinsot-sim poinsot-monitor bench_raw_pingpong bench_fleet_load; do
   [ -x "$BIN/$exe" ] || { echo "missing $BIN/$exe (build first)" >&2; exit 2; }
 done
 command -v jq >/dev/null || { echo "jq is needed" >&2; exit 2; }
@@ -40,9 +68,15 @@ trap cleanup EXIT
 REQ_BASE='"q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],"w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],"qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],"wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"'
 
 rss_kb() { awk '/^VmRSS/ {print $2}' "/proc/$1/status" 2>/dev/null || echo "?"; }
+forget() {  # drop a pid that has exited from PIDS, so that cleanup never signals a reused pid
+  local keep=() p
+  for p in "${PIDS[@]:-}"; do [ -n "$p" ] && [ "$p" != "$1" ] && keep+=("$p"); done
+  PIDS=("${keep[@]:-}")
+}
 stop() {  # stop one pid (SIGTERM, bounded wait)
   kill -TERM "$1" 2>/dev/null || true
   timeout 15 tail --pid="$1" -f /dev/null 2>/dev/null || kill -KILL "$1" 2>/dev/null || true
+  forget "$1"
 }
 # median / p99 / max of numbers on stdin, one per line
 stats() { sort -g | awk '{v[NR]=$1} END {if (NR==0) {print "- - -"; exit} m=v[int((NR+1)/2)]; i=int(0.99*(NR-1)+0.5)+1; printf "%.2f %.2f %.2f\n", m, v[i], v[NR]}'; }
@@ -61,18 +95,21 @@ run_pair() {  # name planner_backend requester_backend domain
   local mon=$!; PIDS+=("$mon")
   sleep 3
   local rss_idle_pl; rss_idle_pl=$(rss_kb "$pl")
-  : >"$dir/seq.lat"; : >"$dir/seq1.lat"
+  : >"$dir/seq.lat"; : >"$dir/seq1.lat"; : >"$dir/seq.solve"
   local multi=0
   for i in $(seq 1 "$N_SEQ"); do
     POINSOT_TRANSPORT=$rb timeout 60 "$BIN/poinsot" request --domain "$dom" --timeout 20 \
       --json "{\"id\":\"seq-$i\",$REQ_BASE}" >"$dir/seq.out" 2>/dev/null || true
     jq -r 'select(.status=="ok") | .latency_ms' "$dir/seq.out" >>"$dir/seq.lat"
     jq -r 'select(.status=="ok" and .sends==1) | .latency_ms' "$dir/seq.out" >>"$dir/seq1.lat"
+    jq -r 'select(.status=="ok") | .solve_time_us' "$dir/seq.out" >>"$dir/seq.solve"
     [ "$(jq -r '.sends' "$dir/seq.out")" = 1 ] || multi=$((multi + 1))
   done
   local seq_ok; seq_ok=$(wc -l <"$dir/seq.lat")
   read -r s50 s99 smax < <(stats <"$dir/seq.lat")
   read -r o50 _ omax < <(stats <"$dir/seq1.lat")
+  echo "$o50" >"$dir/once_median_ms"  # for the raw comparison below
+  stats <"$dir/seq.solve" | cut -d' ' -f1 >"$dir/solve_median_us"
   POINSOT_TRANSPORT=$rb timeout 300 "$BIN/poinsot" request --domain "$dom" --timeout 120 --no-profile \
     --repeat "$N_BURST" --json "{\"id\":\"burst\",$REQ_BASE}" --summary "$dir/burst.json" >"$dir/burst.out" 2>&1 || true
   local b; b=$dir/burst.json
@@ -94,33 +131,205 @@ run_pair cyclonedds cyclonedds cyclonedds 197
 run_pair mixed-C-planner cyclonedds fastdds 198
 run_pair mixed-F-planner fastdds cyclonedds 199
 
-# Raw Cyclone ping-pong, same machine, same run: 200-byte KS samples (a ManeuverRequest is ~200 bytes on the wire).
+# Raw ping-pong per pairing, same run: the requester's vendor pings, the planner's vendor pongs. Samples exactly as
+# large on the wire as a ManeuverRequest (bench_raw_pingpong sizes them with the project's Fast DDS type).
+RAW_ROWS=$WORK/raw.md
+: >"$RAW_ROWS"
+RAW_BYTES=""
+run_raw() {  # pair_name ping_vendor pong_vendor domain
+  local name=$1 pv=$2 qv=$3 dom=$4 dir=$WORK/raw-$1
+  mkdir -p "$dir"
+  "$BIN/bench_raw_pingpong" --vendor "$qv" --role pong --domain "$dom" --max-seconds 240 \
+    >"$dir/pong.out" 2>"$dir/pong.err" &
+  local pong=$!; PIDS+=("$pong")
+  timeout 240 "$BIN/bench_raw_pingpong" --vendor "$pv" --role ping --domain "$dom" --round-trips "$N_RAW" \
+    --warmup "$RAW_WARMUP" >"$dir/ping.json" 2>"$dir/ping.err" || echo "raw ping-pong $name failed: $(cat "$dir/ping.err")" >&2
+  # the pong leaves on the ping's stop sample; stop() only if it did not
+  timeout 10 tail --pid="$pong" -f /dev/null 2>/dev/null || true
+  stop "$pong"
+  [ -s "$dir/ping.json" ] && RAW_BYTES=$(jq .sample_bytes "$dir/ping.json")
+  echo "$pv $qv" >"$dir/vendors"
+}
+# One row per pairing, written after the fleet runs: the planner's figures are the sequential sent-once median
+# and, for one-vendor pairs, the median of the 100-spacecraft load (thousands of requests, no discovery race).
+raw_row() {  # pair_name fleet_vendor|-
+  local name=$1 fv=$2 dir=$WORK/raw-$1 pv qv
+  read -r pv qv <"$dir/vendors"
+  local j=$dir/ping.json planner_ms solve_us fleet_ms="–"
+  planner_ms=$(cat "$WORK/$name/once_median_ms" 2>/dev/null || echo "-")
+  solve_us=$(cat "$WORK/$name/solve_median_us" 2>/dev/null || echo "-")
+  [ "$fv" != - ] && [ -s "$WORK/fleet-$fv/load.json" ] && fleet_ms=$(jq '.latency_ms_p50*100|round/100' "$WORK/fleet-$fv/load.json")
+  if [ ! -s "$j" ]; then
+    echo "| $name | $pv → $qv | – | failed | – | $planner_ms | $fleet_ms | $solve_us | – |" >>"$RAW_ROWS"
+    return
+  fi
+  local n tmo rb sb m99 mx md ratio ratio_fleet
+  n=$(jq .round_trips "$j"); tmo=$(jq .timeouts "$j"); rb=$(jq .request_bytes "$j"); sb=$(jq .sample_bytes "$j")
+  md=$(jq '.rtt_us_median*10|round/10' "$j"); m99=$(jq '.rtt_us_p99*10|round/10' "$j"); mx=$(jq '.rtt_us_max*10|round/10' "$j")
+  ratio_of() { awk -v p="$1" -v r="$md" 'BEGIN {if (p+0 > 0 && r+0 > 0) printf "%.0f×", p*1000/r; else print "–"}'; }
+  ratio=$(ratio_of "$planner_ms"); ratio_fleet=$(ratio_of "$fleet_ms")
+  echo "| $name | $pv → $qv | $rb / $sb | $md / $m99 / $mx | $n ($tmo timeouts) | $planner_ms | $fleet_ms | $solve_us | $ratio / $ratio_fleet |" >>"$RAW_ROWS"
+}
+run_raw fastdds fastdds fastdds 196
+run_raw cyclonedds cyclonedds cyclonedds 197
+run_raw mixed-C-planner fastdds cyclonedds 198
+run_raw mixed-F-planner cyclonedds fastdds 199
+
+# Cross-check: Cyclone's own ddsperf ping-pong, same machine, same run, KS samples of the same size.
 RAW=$WORK/ddsperf
 mkdir -p "$RAW"
+DDSPERF_SIZE=${RAW_BYTES:-200}
 PING_SUMMARY="not run (ddsperf not installed)"
 if command -v ddsperf >/dev/null; then
   export CYCLONEDDS_URI=file://$ROOT/config/cyclonedds.xml
   timeout 20 ddsperf -i 197 -D 12 pong >"$RAW/pong.out" 2>&1 &
   PONG=$!; PIDS+=("$PONG")
-  timeout 20 ddsperf -i 197 -D 10 -Qminmatch:1 -Qinitwait:5 ping size 200 >"$RAW/ping.out" 2>&1 || true
+  timeout 20 ddsperf -i 197 -D 10 -Qminmatch:1 -Qinitwait:5 ping size "$DDSPERF_SIZE" >"$RAW/ping.out" 2>&1 || true
   stop "$PONG"
   unset CYCLONEDDS_URI
-  # per-second lines: "... size 200 mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N"
+  # per-second lines: "... size N mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N"
   PING_SUMMARY=$(python3 - "$RAW/ping.out" <<'PY'
 import re, statistics, sys
 p50, p99, mx, cnt = [], [], [], 0
 for line in open(sys.argv[1]):
-    m = re.search(r' size 200 mean \S+ min \S+ 50% ([\d.]+)us 90% \S+ 99% ([\d.]+)us max ([\d.]+)us cnt (\d+)', line)
+    m = re.search(r' size \d+ mean \S+ min \S+ 50% ([\d.]+)us 90% \S+ 99% ([\d.]+)us max ([\d.]+)us cnt (\d+)', line)
     if m:
         p50.append(float(m[1])); p99.append(float(m[2])); mx.append(float(m[3])); cnt += int(m[4])
 if not p50:
     print("no ping-pong result")
 else:
     print(f"round trip median of per-second medians {statistics.median(p50):.1f} us, worst per-second p99 "
-          f"{max(p99):.1f} us, max {max(mx):.1f} us, {cnt} round trips in {len(p50)} s (one-way about half)")
+          f"{max(p99):.1f} us, max {max(mx):.1f} us, {cnt} round trips in {len(p50)} s")
 PY
 )
 fi
+
+# /proc/<pid>/stat: utime + stime in clock ticks (fields 14, 15; counted after the ")" that ends the name).
+cpu_ticks() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | awk '{print $12 + $13}' || echo 0; }
+CLK_TCK=$(getconf CLK_TCK)
+start_planner() {  # vendor domain dir tag -> pid in $PLANNER
+  POINSOT_TRANSPORT=$1 "$BIN/poinsot-planner" --domain "$2" --log-level warn >"$3/planner-$4.out" 2>"$3/planner-$4.err" &
+  PLANNER=$!; PIDS+=("$PLANNER")
+}
+start_monitor() {  # vendor domain dir -> pid in $MONITOR; its stdout lines get a unix-time prefix (gap report)
+  POINSOT_TRANSPORT=$1 "$BIN/poinsot-monitor" --domain "$2" --output-dir "" --log-level warn \
+    > >(while IFS= read -r l; do printf '%s %s\n' "$EPOCHREALTIME" "$l"; done >"$3/monitor.out") 2>"$3/monitor.err" &
+  MONITOR=$!; PIDS+=("$MONITOR")
+}
+
+# 100 spacecraft at 1 Hz each against one planner per vendor (planner + monitor only: the sim flies one spacecraft).
+FLEET_ROWS=$WORK/fleet.md
+: >"$FLEET_ROWS"
+run_fleet() {  # vendor domain
+  local v=$1 dom=$2 dir=$WORK/fleet-$1
+  mkdir -p "$dir"
+  start_planner "$v" "$dom" "$dir" a; local pl=$PLANNER
+  start_monitor "$v" "$dom" "$dir"; local mon=$MONITOR
+  sleep 3
+  local rss0 t0 c0 t1 c1 rss1 cpu
+  rss0=$(rss_kb "$pl"); c0=$(cpu_ticks "$pl"); t0=$EPOCHREALTIME
+  POINSOT_TRANSPORT=$v timeout $((FLEET_DURATION_S + 120)) "$BIN/bench_fleet_load" --domain "$dom" \
+    --spacecraft "$FLEET_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FLEET_DURATION_S" \
+    >"$dir/load.json" 2>"$dir/load.err" || echo "fleet load on $v: exit $? ($(tail -1 "$dir/load.err"))" >&2
+  c1=$(cpu_ticks "$pl"); t1=$EPOCHREALTIME; rss1=$(rss_kb "$pl")
+  cpu=$(awk -v a="$c0" -v b="$c1" -v x="$t0" -v y="$t1" -v hz="$CLK_TCK" 'BEGIN {printf "%.1f", (b-a)/hz/(y-x)*100}')
+  local alarms; alarms=$(grep -c 'ALARM' "$dir/monitor.out" || true)
+  stop "$mon"; stop "$pl"
+  sleep 0.2
+  local j=$dir/load.json
+  if [ ! -s "$j" ]; then
+    echo "| $v | failed: $(tail -1 "$dir/load.err") | | | | | | | | | |" >>"$FLEET_ROWS"
+    return
+  fi
+  echo "| $v | $FLEET_SPACECRAFT × $FLEET_RATE_HZ Hz, $FLEET_DURATION_S s | $(jq .sent "$j") | $(jq .answered "$j") | $(jq .lost "$j") | $(jq .duplicates "$j") | $(jq '"\(.resent_requests) (\(.resends))"' -r "$j") | $(jq .profiles "$j") | $(jq -r '"\(.latency_ms_p50*100|round/100) / \(.latency_ms_p99*100|round/100) / \(.latency_ms_max*100|round/100)"' "$j") | $(jq -r '"\(.send_rate_hz*10|round/10) / \(.answer_rate_hz*10|round/10)"' "$j") | $cpu | $rss0 → $rss1 | $alarms |" >>"$FLEET_ROWS"
+}
+for v in $FLEET_VENDORS; do
+  case $v in
+    fastdds) run_fleet fastdds 196 ;;
+    cyclonedds) run_fleet cyclonedds 197 ;;
+    *) echo "FLEET_VENDORS: unknown vendor $v" >&2; exit 2 ;;
+  esac
+done
+
+raw_row fastdds fastdds
+raw_row cyclonedds cyclonedds
+raw_row mixed-C-planner -
+raw_row mixed-F-planner -
+
+# Faults under load: the fleet load runs, the planner is SIGKILLed, a new one starts FAULT_RESTART_DELAY_S later.
+FAULT_ROWS=$WORK/faults.md
+FAULT_NOTES=$WORK/fault_notes.md
+: >"$FAULT_ROWS"; : >"$FAULT_NOTES"
+SHM_CLEANED=""
+run_fault() {  # vendor domain
+  local v=$1 dom=$2 dir=$WORK/fault-$1
+  mkdir -p "$dir"
+  start_planner "$v" "$dom" "$dir" a; local pa=$PLANNER
+  start_monitor "$v" "$dom" "$dir"; local mon=$MONITOR
+  sleep 3
+  POINSOT_TRANSPORT=$v timeout $((FAULT_DURATION_S + 120)) "$BIN/bench_fleet_load" --domain "$dom" \
+    --spacecraft "$FLEET_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FAULT_DURATION_S" \
+    --answers-log "$dir/answers.log" >"$dir/load.json" 2>"$dir/load.err" &
+  local load=$!; PIDS+=("$load")
+  local load_t=$EPOCHREALTIME
+  sleep "$FAULT_KILL_AT_S"
+  local kill_t=$EPOCHREALTIME
+  kill -KILL "$pa" 2>/dev/null || true
+  { wait "$pa"; } 2>/dev/null || true  # reaped here, so bash prints no "Killed" job notice
+  forget "$pa"
+  sleep "$FAULT_RESTART_DELAY_S"
+  local restart_t=$EPOCHREALTIME
+  start_planner "$v" "$dom" "$dir" b; local pb=$PLANNER
+  local rc=0
+  wait "$load" || rc=$?
+  forget "$load"
+  sleep 4  # let the monitor print what it has
+  stop "$mon"; stop "$pb"
+  sleep 0.2  # the monitor's time-stamping reader finishes its file
+  if [ "$v" = fastdds ] && command -v fastdds >/dev/null; then
+    fastdds shm clean >/dev/null 2>&1 || true
+    SHM_CLEANED=yes
+  fi
+  local j=$dir/load.json
+  if [ ! -s "$j" ]; then
+    echo "| $v | failed (exit $rc): $(tail -1 "$dir/load.err") | | | | | | | | |" >>"$FAULT_ROWS"
+    return
+  fi
+  # First answer after the restart (the old planner is dead by then), last one before the kill.
+  local first_after last_before
+  first_after=$(awk -v t="$restart_t" '$1 > t {print $1; exit}' "$dir/answers.log")
+  last_before=$(awk -v t="$kill_t" '$1 <= t {x=$1} END {print x}' "$dir/answers.log")
+  local r2a k2a l2a
+  r2a=$(awk -v a="$restart_t" -v b="$first_after" 'BEGIN {if (b == "") print "none"; else printf "%.2f", b-a}')
+  k2a=$(awk -v a="$kill_t" -v b="$first_after" 'BEGIN {if (b == "") print "none"; else printf "%.2f", b-a}')
+  l2a=$(awk -v a="$last_before" -v b="$first_after" 'BEGIN {if (a == "" || b == "") print "–"; else printf "%.2f", b-a}')
+  # The monitor's gap report: its liveliness alarm and recovery for the planner, in seconds after the kill.
+  local lost_line alive_line missing mon_txt
+  lost_line=$(grep -m1 'lost liveliness: planner' "$dir/monitor.out" || true)
+  alive_line=$(grep -m1 'planner/.* alive again' "$dir/monitor.out" || true)
+  missing=$(grep -c 'missing answer' "$dir/monitor.out" || true)
+  if [ -n "$lost_line" ]; then
+    mon_txt="ALARM lost liveliness at +$(awk -v a="$kill_t" -v b="${lost_line%% *}" 'BEGIN {printf "%.2f", b-a}') s"
+  else
+    mon_txt="no liveliness alarm"
+  fi
+  if [ -n "$alive_line" ]; then
+    mon_txt="$mon_txt, alive again at +$(awk -v a="$kill_t" -v b="${alive_line%% *}" 'BEGIN {printf "%.2f", b-a}') s"
+  fi
+  mon_txt="$mon_txt; $missing 'missing answer' alarms"
+  echo "| $v | $FLEET_SPACECRAFT × $FLEET_RATE_HZ Hz, $FAULT_DURATION_S s; kill at +$(awk -v a="$load_t" -v b="$kill_t" 'BEGIN {printf "%.1f", b-a}') s, restart +$FAULT_RESTART_DELAY_S s | $(jq .sent "$j") | $(jq .answered "$j") | $(jq .lost "$j") | $(jq .duplicates "$j") | $(jq -r '"\(.resent_requests) (\(.resends))"' "$j") | $k2a / $r2a | $l2a | $(jq -r '.latency_ms_max|round' "$j") | $mon_txt |" >>"$FAULT_ROWS"
+  {
+    echo "- $v monitor lines about the planner (seconds after the kill):"
+    grep -E 'planner/' "$dir/monitor.out" | awk -v a="$kill_t" '{t=$1; $1=""; printf "  `%+.2f s%s`\n", t-a, $0}' | head -6
+  } >>"$FAULT_NOTES"
+}
+for v in $FAULT_VENDORS; do
+  case $v in
+    cyclonedds) run_fault cyclonedds 198 ;;
+    fastdds) run_fault fastdds 199 ;;
+    *) echo "FAULT_VENDORS: unknown vendor $v" >&2; exit 2 ;;
+  esac
+done
 
 ver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }
 SECTION=$WORK/section.md
@@ -143,17 +352,34 @@ SECTION=$WORK/section.md
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
   echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- planner_component sim_component monitor_component component_kit transport tools solver || echo " (working tree with uncommitted changes)"), Fast DDS $(ver libfastrtps-dev) (fastrtps), Cyclone DDS $(ver cyclonedds-dev) (ddsperf $(ver cyclonedds-tools)), $(g++ --version | head -1)"
-  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST bench/run_bus_bench.sh\`"
+  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FAULT_VENDORS=\"$FAULT_VENDORS\" bench/run_bus_bench.sh\`"
   echo "- Date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo
   echo "| run | planner (+sim, monitor) | requester | sequential answered | sequential median / p99 / max | sent once: median / max | burst answered | burst median / p99 / max | burst requests/s | lost |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
   cat "$ROWS"
   echo
-  echo "Raw DDS on the same machine in the same run, Cyclone \`ddsperf -i 197 ping size 200\` ↔ \`ddsperf pong\`"
-  echo "(reliable, keep-last 1, loopback config): $PING_SUMMARY."
-  echo "No raw Fast DDS ping-pong tool is installed here (Fast DDS ships none in the Debian package), so the Fast DDS"
-  echo "rows have no raw counterpart in this run."
+  echo "### Raw DDS next to the planner"
+  echo
+  echo "Raw round trips on the same machine in the same run, by \`bench_raw_pingpong\` (vendor APIs directly, no"
+  echo "\`poinsot::transport\`, no planner): two processes, ping writes a sample on one topic and waits for the pong's"
+  echo "echo on another, $N_RAW round trips after $RAW_WARMUP warm-up; reliable, volatile, keep-last 100, keyless"
+  echo "samples exactly as large on the wire as the bench's ManeuverRequest (bytes: request / raw sample, XCDR1 with"
+  echo "its 4-byte header; the echo is as large); the project's loopback-only configs (Fast DDS: the"
+  echo "\`poinsot_participant\` and \`poinsot.maneuver_request.*\` profiles, SHM + UDP on 127.0.0.1, so Fast ↔ Fast"
+  echo "goes over shared memory as the components do; Cyclone: \`dds_create_domain\` with config/cyclonedds.xml)."
+  echo "The ping side is the requester's vendor, the pong side the planner's. \"Through the planner\" is the"
+  echo "sequential requests' sent-once median above, and for one-vendor pairs the median of the 100-spacecraft load"
+  echo "below (request → planner → status is also a round trip, plus \`poinsot::transport\`, the planner's queue and"
+  echo "worker thread, the solve and the profile written before the status); the solve-time median is the planner's"
+  echo "own figure (\`solve_time_us\`) for the sequential requests."
+  echo
+  echo "| run | raw ping → pong | bytes | raw round trip median / p99 / max (µs) | raw round trips | planner, sequential sent once: median (ms) | planner, fleet load: median (ms) | solve median (µs) | planner / raw, medians (sequential / fleet) |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+  cat "$RAW_ROWS"
+  echo
+  echo "Cross-check, Cyclone \`ddsperf -i 197 ping size $DDSPERF_SIZE\` ↔ \`ddsperf pong\` (reliable, keep-last 1,"
+  echo "loopback config): $PING_SUMMARY."
   echo
   echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the sequential and"
   echo "burst requests (statuses are never disposed: ~300 B per request, docs/planner.md), sim and monitor at the end."
@@ -162,7 +388,37 @@ SECTION=$WORK/section.md
   echo "|---|---|---|---|---|"
   cat "$RSS_ROWS"
   echo
-  echo "Not measured here: 100 spacecraft served by one planner at 1 Hz each."
+  echo "### Many spacecraft, one planner"
+  echo
+  echo "\`bench_fleet_load\` (over \`poinsot::transport\`, the components' own library) simulates $FLEET_SPACECRAFT"
+  echo "spacecraft ids, each sending the paper-case request at $FLEET_RATE_HZ Hz with phases staggered evenly across"
+  echo "the period, for $FLEET_DURATION_S s, after the planner matched and 1 s of settling; every status and profile"
+  echo "is tracked, a request without a status for 1 s is re-sent with the same id, stragglers are awaited up to"
+  echo "15 s. One planner per vendor (\`planner.spacecraft: []\`: it serves every id; one worker thread) and a"
+  echo "monitor on the same domain, the generator on the planner's vendor; no sim (it flies one spacecraft)."
+  echo "Latency: first send → first status. Rates from the spans between the first and the last send / answer."
+  echo "Planner CPU: utime + stime from /proc/<pid>/stat over the generator's run (100 % = one core); RSS 3 s after"
+  echo "start and at the end (statuses are never disposed). Monitor alarms: its ALARM lines during the run."
+  echo
+  echo "| planner | load | sent | answered | lost | duplicates | re-sent requests (re-sends) | with profile | latency median / p99 / max (ms) | send / answer rate (Hz) | planner CPU % | planner RSS kB before → after | monitor alarms |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  cat "$FLEET_ROWS"
+  echo
+  echo "### Faults under load"
+  echo
+  echo "The same fleet load for $FAULT_DURATION_S s against a planner and a monitor; $FAULT_KILL_AT_S s after the"
+  echo "generator started, the planner is SIGKILLed (its queue and de-duplication memory die with it), and a new"
+  echo "planner starts $FAULT_RESTART_DELAY_S s later. The generator re-sends every unanswered request with the same"
+  echo "id each second; lost must be 0. \"Kill / restart → first answer\": from the SIGKILL or the new planner's start"
+  echo "to the first status after the restart (the generator's answer log); \"status gap\": the last answer before the"
+  echo "kill to the first after the restart. The monitor's liveliness timeout is 3 s after the last heartbeat (1 Hz),"
+  echo "and it raises \"missing answer\" for a request without a status after 3 s. Cyclone DDS$( [ -n "$SHM_CLEANED" ] && echo "; Fast DDS too, followed by \`fastdds shm clean\` (a SIGKILLed Fast DDS process leaves /dev/shm files)" || echo " only by default: a SIGKILLed Fast DDS process leaves /dev/shm files (FAULT_VENDORS)")."
+  echo
+  echo "| planner | load, fault | sent | answered | lost | duplicates | re-sent requests (re-sends) | kill / restart → first answer (s) | status gap (s) | latency max (ms) | monitor |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  cat "$FAULT_ROWS"
+  echo
+  cat "$FAULT_NOTES"
   echo "<!-- bus:end -->"
 } >"$SECTION"
 
