@@ -14,7 +14,7 @@
 # 196..199 only. Every process started here is stopped by its pid (SIGTERM, so that Fast DDS cleans /dev/shm);
 # the only SIGKILL is the fault run's planner, on Cyclone DDS by default (no /dev/shm files).
 #
-# Knobs (environment; the defaults take about 8-9 minutes on the shared 2-core machine):
+# Knobs (environment; the defaults took 4.5 minutes on the shared 2-core machine at load average ~5):
 #   BUILD_DIR=build      build tree to use
 #   N_SEQ=30             sequential single requests per pairing (one `poinsot request` process each)
 #   N_BURST=2000         requests of the burst (one requester, all at once)

@@ -20,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -84,7 +85,7 @@ tp::ManeuverRequest paper_request() {
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
   return v[std::min(i, v.size() - 1)];
 }
 
@@ -109,7 +110,7 @@ int run(const Args& a) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  const auto rounds = static_cast<long>(a.duration_s * a.rate_hz + 0.5);
+  const long rounds = std::lround(a.duration_s * a.rate_hz);
   const long total = rounds * a.spacecraft;
   if (rounds < 1 || total > 2'000'000) {
     std::cerr << "bench_fleet_load: " << total << " requests (" << rounds << " rounds): need 1..2000000\n";
@@ -194,9 +195,10 @@ int run(const Args& a) {
   const double start_unix_s = unix_now_s();
   const double period_s = 1.0 / a.rate_hz;
   for (std::size_t i = 0; i < requests.size(); ++i) {
-    const auto k = static_cast<double>(i / static_cast<std::size_t>(a.spacecraft));
-    const auto s = static_cast<double>(i % static_cast<std::size_t>(a.spacecraft));
-    requests[i].due = start + seconds((k + s / a.spacecraft) * period_s);
+    const std::size_t round = i / static_cast<std::size_t>(a.spacecraft);  // whole periods
+    const std::size_t slot = i % static_cast<std::size_t>(a.spacecraft);   // this spacecraft's phase
+    requests[i].due =
+        start + seconds((static_cast<double>(round) + static_cast<double>(slot) / a.spacecraft) * period_s);
   }
   const auto resend = seconds(a.resend_period_s);
   const auto hard_deadline = requests.back().due + seconds(a.drain_s);
@@ -342,7 +344,7 @@ int run(const Args& a) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   Args a;
   CLI::App app{"Many spacecraft, one request per period each, against a running poinsot-planner (bench/README.md)"};
   app.add_option("--domain", a.domain_id, "DDS domain id")->required()->check(CLI::Range(0, 232));
@@ -376,4 +378,16 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   return run(a);
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run_main(argc, argv);
+  } catch (const std::exception& e) {
+    // Nothing may end the process without a word (bad_alloc, a CLI11 or vendor exception): say what, exit 2.
+    std::cerr << "bench_fleet_load: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "bench_fleet_load: unknown error\n";
+  }
+  return 2;
 }

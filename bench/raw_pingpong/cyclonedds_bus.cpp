@@ -27,8 +27,9 @@ class CycloneBus final : public RawBus {
     domain_ = dds_create_domain(static_cast<dds_domainid_t>(o.domain_id), uri.c_str());
     if (domain_ < 0) return fail("Cyclone DDS rejected configuration " + uri + ": " + dds_strretcode(domain_));
     participant_ = dds_create_participant(static_cast<dds_domainid_t>(o.domain_id), nullptr, nullptr);
-    if (participant_ < 0)
+    if (participant_ < 0) {
       return fail(std::string("Cyclone DDS refused a participant: ") + dds_strretcode(participant_));
+    }
     const dds_entity_t wt =
         dds_create_topic(participant_, &poinsot_bench_RawSample_desc, o.write_topic.c_str(), nullptr, nullptr);
     const dds_entity_t rt =

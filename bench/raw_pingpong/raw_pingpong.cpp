@@ -10,12 +10,16 @@
 //
 // ping prints one JSON line: round-trip time median / p90 / p99 / max / mean in microseconds, from just before
 // write() to the echo's arrival in the reader listener (a middleware thread), after a warm-up.
+// Exit status: 0 when every round trip was measured (ping) or the stop sample came (pong); 1 on a DDS error, no
+// match, a failed warm-up or more lost round trips than --max-timeouts; 2 on a command-line error or an exception;
+// 130 when interrupted (SIGINT/SIGTERM; the participant is still deleted).
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdlib>
@@ -71,7 +75,7 @@ std::unique_ptr<RawBus> make_bus(const std::string& vendor, const BusOptions& o)
 
 double percentile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0.0;
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5);
+  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(sorted.size() - 1)));
   return sorted[std::min(i, sorted.size() - 1)];
 }
 
@@ -257,7 +261,7 @@ int run_ping(const Args& a) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run_main(int argc, char** argv) {
   // Signals are taken synchronously (polled) so that the participant is always deleted: a killed Fast DDS process
   // leaves files in /dev/shm. Blocked before any middleware thread exists, so every thread inherits the mask.
   sigset_t signals;
@@ -307,4 +311,16 @@ int main(int argc, char** argv) {
     }
   }
   return a.role == "ping" ? run_ping(a) : run_pong(a);
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run_main(argc, argv);
+  } catch (const std::exception& e) {
+    // Nothing may end the process without a word (bad_alloc, a CLI11 or vendor exception): say what, exit 2.
+    std::cerr << "bench_raw_pingpong: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "bench_raw_pingpong: unknown error\n";
+  }
+  return 2;
 }
