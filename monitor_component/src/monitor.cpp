@@ -137,13 +137,18 @@ void Monitor::on_status(const tp::ManeuverStatus& s) {
   m.status_at = Clock::now();
   if (m.missing_flagged)
     std::printf("late status for %s: %s\n", s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str());
+  // One line per answer, also when this monitor never saw the request (it joined after it was sent, or the request
+  // did not reach it): whoever reads the output can count answers by lines.
+  std::printf("[%s] %s: %s%s%s%s (solve %.0f us", s.spacecraft_id.c_str(), s.request_id.c_str(),
+              std::string(tp::to_string(s.code)).c_str(), s.error_code.empty() ? "" : " ", s.error_code.c_str(),
+              s.error_message.empty() ? "" : (": " + s.error_message).c_str(), s.solve_time_us);
   if (m.request) {
-    std::printf("[%s] %s: %s%s%s%s (solve %.0f us, answered in %.1f ms)\n", s.spacecraft_id.c_str(),
-                s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str(), s.error_code.empty() ? "" : " ",
-                s.error_code.c_str(), s.error_message.empty() ? "" : (": " + s.error_message).c_str(), s.solve_time_us,
+    std::printf(", answered in %.1f ms)\n",
                 std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count());
-    std::fflush(stdout);
+  } else {
+    std::printf(", request not seen)\n");
   }
+  std::fflush(stdout);
 }
 
 void Monitor::on_profile(const tp::ReferenceProfile& p) {

@@ -37,6 +37,27 @@ inline std::vector<nlohmann::json> json_lines(const std::string& text) {
   return out;
 }
 
+/// Waits until `text` occurs at least `n` times in the process' stdout (or stderr); false at the deadline. Tests wait
+/// on what they need to see rather than for a fixed time: the processes are several times slower under sanitizers
+/// and on a loaded machine, so a deadline is an upper bound only, chosen generously.
+inline bool wait_for_count(const Process& p, const std::string& text, int n, std::chrono::milliseconds timeout,
+                           bool in_stdout = true) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const std::string out = in_stdout ? p.stdout_text() : p.stderr_text();
+    int count = 0;
+    for (auto pos = out.find(text); pos != std::string::npos && count < n; pos = out.find(text, pos + 1)) ++count;
+    if (count >= n) return true;
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+inline bool wait_for_text(const Process& p, const std::string& text, std::chrono::milliseconds timeout,
+                          bool in_stdout) {
+  return wait_for_count(p, text, 1, timeout, in_stdout);
+}
+
 /// Fails a test whose processes left files in /dev/shm. Only files orphaned during the test count, so DDS tests
 /// running in parallel do not disturb the check; a short grace period lets exiting processes finish their cleanup.
 class DdsTest : public ::testing::Test {

@@ -178,11 +178,7 @@ TEST_F(Components, PlannerKilledAndRestartedAnswersEveryRequest) {
                            "--resend-period", "0.5", "--timeout", "60", "--summary", dir + "/request-summary.json"}),
       dir, on("cyclonedds"));
   // Wait until planner A has answered a few (100 ms each), then kill it mid-batch.
-  const auto t0 = std::chrono::steady_clock::now();
-  while (planner_a->stderr_text().find("request paper-6.6-6.7-2 ") == std::string::npos &&
-         std::chrono::steady_clock::now() - t0 < 20s) {
-    std::this_thread::sleep_for(20ms);
-  }
+  ASSERT_TRUE(wait_for_text(*planner_a, "request paper-6.6-6.7-2 ", 60s, false)) << planner_a->stderr_text();
   const ExitStatus killed = planner_a->kill9();
   EXPECT_FALSE(killed.exited);
   EXPECT_EQ(killed.code, SIGKILL);
@@ -222,9 +218,12 @@ TEST_F(Components, BurstOfThousandRequests) {
   const int domain = 187;
   constexpr int kRequests = 1000;
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {}), dir, on("fastdds"));
-  Process monitor("monitor", bin("poinsot-monitor"),
-                  with_domain(domain, {"--output-dir", "", "--summary", dir + "/monitor-summary.json"}), dir,
-                  on("fastdds"));
+  // The monitor's "missing answer" deadline is the requester's: this test is about loss, and under a sanitizer the
+  // 1,000th status comes several seconds after its request (the default 3 s alarmed on 278 of them under ASan).
+  Process monitor(
+      "monitor", bin("poinsot-monitor"),
+      with_domain(domain, {"--output-dir", "", "--summary", dir + "/monitor-summary.json", "--status-timeout", "60"}),
+      dir, on("fastdds"));
   Process request("request", bin("poinsot"),
                   with_domain(domain, {"request", "--json", kPaperRequest, "--repeat", std::to_string(kRequests),
                                        "--no-profile", "--timeout", "60", "--summary", dir + "/request-summary.json"}),
@@ -246,7 +245,9 @@ TEST_F(Components, BurstOfThousandRequests) {
   EXPECT_EQ(s["status_samples"].get<int>(), kRequests);
   EXPECT_EQ(s["duplicate_statuses"].get<int>(), 0);
   EXPECT_EQ(s["timeout"].get<int>(), 0);
-  std::this_thread::sleep_for(500ms);  // let the monitor's reader catch the last statuses
+  // Stop the monitor once it has printed a line for every answer (one per first status of an id), not after a
+  // fixed pause: at ASan speed its reader may still be catching up here.
+  EXPECT_TRUE(wait_for_count(monitor, " (solve ", kRequests, 60s));
   const ExitStatus mon = monitor.terminate();
   EXPECT_TRUE(mon.exited && mon.code == 0) << monitor.stdout_text();
   const ExitStatus pl = planner.terminate();
@@ -274,7 +275,8 @@ TEST_F(Components, LateStartingSimFliesCurrentProfile) {
     ASSERT_TRUE(ex && ex->exited);
     ASSERT_EQ(ex->code, 0) << request.stdout_text() << request.stderr_text();
   }
-  std::this_thread::sleep_for(1s);
+  // No pause needed: the planner writes the profile before the ok status that `poinsot request` exited 0 on, so it
+  // is in the planner's transient-local history already; the sim is late by construction.
   Process sim("sim", bin("poinsot-sim"), with_domain(domain, {"--time-mode", "afap", "--exit-after", "1"}), dir,
               on("fastdds"));
   const auto ex = sim.wait(30s);

@@ -238,10 +238,27 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
   ASSERT_TRUE(req.writer->write(good_request("warm-up")));
   // Sentinel: written last, answered last (one worker, arrival order): once it is answered, all are.
   ASSERT_TRUE(req.writer->write(good_request("after-bad")));
-  ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("after-bad"); }, 30s)) << planner.stderr_text();
-  std::this_thread::sleep_for(500ms);  // any (wrong) second status or late answer would show up now
+  ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("after-bad"); }, 60s)) << planner.stderr_text();
 
+  // The heartbeat counts them: every sample received (duplicates and the unknown spacecraft included, the refused
+  // over-long writes not), every distinct served id answered once. No fixed pause before the checks below: a wrong
+  // second status would have been written before the sentinel's (one worker, arrival order), so delivered before it
+  // (one reliable writer), and would also show in the heartbeat's answered count.
   int expected_rejected = 0, expected_answered = 2;  // warm-up and after-bad
+  for (const Case& c : cases) {
+    if (c.expected_status.empty()) continue;
+    ++expected_answered;
+    if (c.expected_status == "rejected") ++expected_rejected;
+  }
+  const auto expected_received = static_cast<std::uint64_t>(warmup_sends) + cases.size() + 3;
+  const bool counted = req.wait_for(
+      [&] {
+        return req.heartbeat && req.heartbeat->received == expected_received &&
+               req.heartbeat->answered == static_cast<std::uint64_t>(expected_answered) &&
+               req.heartbeat->rejected == static_cast<std::uint64_t>(expected_rejected);
+      },
+      30s);
+
   {
     std::lock_guard lock(req.m);
     for (const Case& c : cases) {
@@ -250,8 +267,6 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
         EXPECT_TRUE(it == req.statuses.end()) << c.name << " was answered: " << it->second.front().error_code;
         continue;
       }
-      ++expected_answered;
-      if (c.expected_status == "rejected") ++expected_rejected;
       ASSERT_TRUE(it != req.statuses.end()) << c.name << " not answered";
       EXPECT_EQ(it->second.size(), 1U) << c.name << " answered more than once";
       EXPECT_EQ(std::string(tp::to_string(it->second.front().code)), c.expected_status) << c.name;
@@ -263,17 +278,6 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
     for (const auto& [what, r] : too_long) EXPECT_FALSE(req.statuses.contains(r.request_id)) << what;
   }
   EXPECT_TRUE(planner.running());
-
-  // The heartbeat counts them: every sample received (duplicates and the unknown spacecraft included, the refused
-  // over-long writes not), every distinct served id answered once.
-  const auto expected_received = static_cast<std::uint64_t>(warmup_sends) + cases.size() + 3;
-  const bool counted = req.wait_for(
-      [&] {
-        return req.heartbeat && req.heartbeat->received == expected_received &&
-               req.heartbeat->answered == static_cast<std::uint64_t>(expected_answered) &&
-               req.heartbeat->rejected == static_cast<std::uint64_t>(expected_rejected);
-      },
-      5s);
   {
     std::lock_guard lock(req.m);
     ASSERT_TRUE(req.heartbeat);
@@ -306,26 +310,6 @@ const std::string kPaperRequest =
     R"("qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],)"
     R"("wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"})";
 
-bool wait_for_text(Process& p, const std::string& text, std::chrono::milliseconds timeout, bool in_stdout) {
-  const auto end = Clock::now() + timeout;
-  while (Clock::now() < end) {
-    if ((in_stdout ? p.stdout_text() : p.stderr_text()).find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
-// Waits until `text` occurs at least `n` times in the process' stdout.
-bool wait_for_count(Process& p, const std::string& text, int n, std::chrono::milliseconds timeout) {
-  const auto end = Clock::now() + timeout;
-  while (Clock::now() < end) {
-    const std::string out = p.stdout_text();
-    int count = 0;
-    for (auto pos = out.find(text); pos != std::string::npos; pos = out.find(text, pos + 1)) ++count;
-    if (count >= n) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
 double since_s(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -359,7 +343,7 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   }
   const json rs = json::parse(read_file(dir + "/request-summary.json"));
   // Mid-manoeuvre: the monitor has seen a quarter of the flight (its second progress line, 25 %: t = 15 s of 60).
-  ASSERT_TRUE(wait_for_count(monitor, "paper-6.6-6.7 flying: t =", 2, 20s))
+  ASSERT_TRUE(wait_for_count(monitor, "paper-6.6-6.7 flying: t =", 2, 60s))
       << monitor.stdout_text() << sim_a->stderr_text();
   ASSERT_TRUE(sim_a->running());
   const ExitStatus killed = sim_a->kill9();
@@ -368,11 +352,11 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   EXPECT_EQ(killed.code, SIGKILL);
   ASSERT_EQ(sim_a->stderr_text().find("complete at t"), std::string::npos) << "sim A finished before it was killed";
 
-  ASSERT_TRUE(wait_for_text(monitor, "ALARM: lost liveliness: sim/", 15s, true)) << monitor.stdout_text();
+  ASSERT_TRUE(wait_for_text(monitor, "ALARM: lost liveliness: sim/", 30s, true)) << monitor.stdout_text();
   const double detect_s = since_s(t_kill);
   const auto t_restart = Clock::now();
   Process sim_b("sim-b", bin("poinsot-sim"), with_domain(domain, sim_args), dir, on("cyclonedds"));
-  ASSERT_TRUE(wait_for_text(sim_b, "flying paper-6.6-6.7", 15s, false)) << sim_b.stderr_text();
+  ASSERT_TRUE(wait_for_text(sim_b, "flying paper-6.6-6.7", 30s, false)) << sim_b.stderr_text();
   const double pickup_s = since_s(t_restart);
 
   const auto sim_exit = sim_b.wait(60s);
