@@ -351,7 +351,7 @@ SECTION=$WORK/section.md
   echo "Loopback only, 2 CPUs shared with other jobs; figures in ms unless stated."
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
-  echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- planner_component sim_component monitor_component component_kit transport tools solver || echo " (working tree with uncommitted changes)"), Fast DDS $(ver libfastrtps-dev) (fastrtps), Cyclone DDS $(ver cyclonedds-dev) (ddsperf $(ver cyclonedds-tools)), $(g++ --version | head -1)"
+  echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- planner_component sim_component monitor_component component_kit transport tools solver bench/raw_pingpong bench/fleet_load config || echo " (working tree with uncommitted changes)"), Fast DDS $(ver libfastrtps-dev) (fastrtps), Cyclone DDS $(ver cyclonedds-dev) (ddsperf $(ver cyclonedds-tools)), $(g++ --version | head -1)"
   echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FAULT_VENDORS=\"$FAULT_VENDORS\" bench/run_bus_bench.sh\`"
   echo "- Date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo
