@@ -31,7 +31,7 @@ for r in $(seq 1 "$RUNS"); do
     grep -E '(Failed|FAILED|Expected|Which is)' "$WORK/run$r.log" | head -20 >&2 || true
   fi
   # ctest -V prefixes every line of test output with "<test number>: ".
-  grep -hoE '(bad input|sim fault|planner A killed)[^"]*$' "$WORK/run$r.log" | sed "s/^/run $r: /" >>"$WORK/figures" || true
+  grep -hoE '(bad input|sim fault|planner fault)[^"]*$' "$WORK/run$r.log" | sed "s/^/run $r: /" >>"$WORK/figures" || true
 done
 
 ver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }

@@ -11,4 +11,5 @@ planner:
   queue_capacity: 10000       # pending requests; beyond it a request is dropped unanswered (the requester re-sends)
   dedup_capacity: 100000      # request ids remembered; a duplicate id is never answered twice
   default_method: auto
+  status_retention: 10000     # newest statuses kept for late joiners (memory bound); older ones unregistered
   inject_delay_ms: 0         # fault injection for tests: sleep before each solve

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     poinsot::component::read(p, "dedup_capacity", config.dedup_capacity);
     poinsot::component::read(p, "default_method", config.default_method);
     poinsot::component::read(p, "inject_delay_ms", config.inject_delay_ms);
+    poinsot::component::read(p, "status_retention", config.status_retention);
   } catch (const std::exception& e) {
     std::cerr << "poinsot-planner: " << e.what() << "\n";
     return 2;
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--queue-capacity", config.queue_capacity, "pending requests kept");
   app.add_option("--dedup-capacity", config.dedup_capacity, "request ids remembered for de-duplication");
   app.add_option("--default-method", config.default_method, "method when a request names none");
+  app.add_option("--status-retention", config.status_retention,
+                 "newest statuses kept for late joiners; older ones are unregistered (0 = keep all)");
   app.add_option("--inject-delay-ms", config.inject_delay_ms,
                  "fault injection: sleep this long before each solve (tests of a slow or killed planner)");
   CLI11_PARSE(app, argc, argv);

@@ -232,6 +232,18 @@ void Planner::answer(const tp::ManeuverRequest& r, tp::StatusCode code, std::str
     return;
   }
   answered_.fetch_add(1, std::memory_order_relaxed);
+  if (config_.status_retention > 0) {
+    retained_statuses_.emplace_back(s.spacecraft_id, s.request_id);
+    if (retained_statuses_.size() > config_.status_retention) {
+      tp::ManeuverStatus oldest;
+      oldest.spacecraft_id = std::move(retained_statuses_.front().first);
+      oldest.request_id = std::move(retained_statuses_.front().second);
+      retained_statuses_.pop_front();
+      if (auto st = status_writer_->unregister_instance(oldest); !st) {
+        spdlog::warn("status for {} not retired: {}", oldest.request_id, st.error().message());
+      }
+    }
+  }
   if (code == tp::StatusCode::rejected) rejected_.fetch_add(1, std::memory_order_relaxed);
   if (code == tp::StatusCode::failed) failed_.fetch_add(1, std::memory_order_relaxed);
 }

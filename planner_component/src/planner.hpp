@@ -32,6 +32,10 @@ struct PlannerConfig {
   std::size_t dedup_capacity = 100000;  ///< remembered request ids (oldest forgotten first)
   std::string default_method = "auto";  ///< used when a request's method is empty
   int inject_delay_ms = 0;              ///< fault injection: sleep before each solve (a slow planner, for tests)
+  /// Statuses kept in the status writer's transient-local history (newest first): each request is an instance of
+  /// its own, so without a bound the planner's memory grows with every request it ever answered. Older statuses
+  /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all.
+  std::size_t status_retention = 10000;
 };
 
 /// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (worker thread only).
@@ -82,6 +86,7 @@ class Planner {
   bool stopping_ = false;
   std::thread worker_;
   RecentKeys seen_;
+  std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
 
   // Counters, read by the heartbeat thread.
   std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0}, duplicates_{0}, ignored_{0};

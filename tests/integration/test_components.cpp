@@ -158,8 +158,14 @@ TEST_F(Components, BadRequestRejectedPlannerKeepsServing) {
   }
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0);
-  EXPECT_NE(planner.stderr_text().find("received 5, answered 5 (rejected 3, failed 0)"), std::string::npos)
-      << planner.stderr_text();
+  // Every sample the planner received is an answer or a duplicate: a requester's probe may reach it more than
+  // once (tools/request.cpp), and is answered once.
+  std::smatch m;
+  const std::string log = planner.stderr_text();
+  ASSERT_TRUE(
+      std::regex_search(log, m, std::regex(R"(received (\d+), answered 5 \(rejected 3, failed 0\), duplicates (\d+))")))
+      << log;
+  EXPECT_EQ(std::stoi(m[1]), 5 + std::stoi(m[2])) << log;
 }
 
 // SIGKILL the planner with requests outstanding, start another: the requester re-sends every unanswered request
@@ -207,8 +213,10 @@ TEST_F(Components, PlannerKilledAndRestartedAnswersEveryRequest) {
   const int answered_by_b = std::stoi(m[1]);
   EXPECT_GT(answered_by_b, 0);
   EXPECT_LT(answered_by_b, kRequests);  // A really answered some before it died
-  std::printf("planner A killed after answering some; planner B answered %d of %d; %d re-sends\n", answered_by_b,
-              kRequests, summary["resends"].get<int>());
+  std::printf(
+      "planner fault: requests sent %d, answered %zu (each exactly once), lost 0; planner A SIGKILLed after "
+      "answering some, planner B answered %d; %d re-sends\n",
+      kRequests, ids.size(), answered_by_b, summary["resends"].get<int>());
 }
 
 // 1,000 requests from one process: exactly 1,000 statuses, no duplicates, none lost (seen by the requester and,

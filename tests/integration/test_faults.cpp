@@ -386,7 +386,9 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   EXPECT_NE(monitor.stdout_text().find("sim/sim-1 alive again"), std::string::npos) << monitor.stdout_text();
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0);
-  EXPECT_NE(planner.stderr_text().find("received 1, answered 1 (rejected 0, failed 0)"), std::string::npos)
+  // One answer; any further samples were the requester's probe arriving twice (tools/request.cpp).
+  EXPECT_TRUE(std::regex_search(planner.stderr_text(),
+                                std::regex(R"(received \d+, answered 1 \(rejected 0, failed 0\), duplicates \d+)")))
       << planner.stderr_text();
   std::printf(
       "sim fault: requests sent %d answered %d lost %d; kill -> monitor alarm %.2f s; restart -> profile "

@@ -1,6 +1,6 @@
 # Transport tests. Unit tests (mappings, bounds, inproc) run in one process; the wire tests start two real
 # poinsot-transport-probe processes on localhost, over real Fast DDS / Cyclone DDS with the project's loopback-only
-# configuration. Each DDS test has its own domain id (60..99 are reserved for these tests), so ctest -j works.
+# configuration. Each DDS test has its own domain id (60..104 are reserved for these tests), so ctest -j works.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
@@ -69,6 +69,7 @@ foreach(pair IN LISTS _pairs)
   endforeach()
   poinsot_wire_test(late_joiner ${pair} reference_profile 3)
   poinsot_wire_test(late_joiner ${pair} maneuver_status 3)
+  poinsot_wire_test(retired ${pair} maneuver_status 3)
   poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
   poinsot_wire_test(burst ${pair} maneuver_request 1000)
 endforeach()
@@ -82,8 +83,8 @@ add_test(NAME transport.no_shm_leftovers
 set_tests_properties(transport.no_shm_leftovers PROPERTIES LABELS "transport;interop" FIXTURES_CLEANUP transport_dds)
 set_tests_properties(transport.fastdds_profiles_match_table PROPERTIES FIXTURES_REQUIRED transport_dds)
 
-if(_domain GREATER 99)
-  message(FATAL_ERROR "transport tests ran out of their domain ids (60..99)")
+if(_domain GREATER 104)
+  message(FATAL_ERROR "transport tests ran out of their domain ids (60..104)")
 endif()
 
 # ReferenceProfile <-> solver::Profile (needs the solver).

@@ -12,6 +12,8 @@
 //                        override the table's QoS (to provoke incompatible QoS)
 //   --interval-ms T      publish: pause between writes (default 10; 0 = burst)
 //   --timeout-ms T       give up (exit 2) after T ms
+//   --unregister-first K publish: after writing, unregister the instances of samples 0..K-1
+//   --settle-ms T        receive: after the N samples, go on receiving T ms (an unexpected extra one is reported)
 // Output lines: {"kind":"ready"|"written"|"sample"|"event"|"summary", ...}. SIGINT/SIGTERM end it cleanly.
 #include <atomic>
 #include <chrono>
@@ -57,6 +59,8 @@ struct Args {
   int deadline_ms = 0;
   int interval_ms = 10;
   int timeout_ms = 15000;
+  int unregister_first = 0;
+  int settle_ms = 0;
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -102,6 +106,10 @@ Args parse(int argc, char** argv) {
       a.interval_ms = std::stoi(next());
     } else if (k == "--timeout-ms") {
       a.timeout_ms = std::stoi(next());
+    } else if (k == "--unregister-first") {
+      a.unregister_first = std::stoi(next());
+    } else if (k == "--settle-ms") {
+      a.settle_ms = std::stoi(next());
     } else {
       usage("unknown option " + k);
     }
@@ -151,7 +159,13 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
       }
       if (a.interval_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(a.interval_ms));
     }
-    emit({{"kind", "written"}, {"count", a.count}});
+    for (int i = 0; i < a.unregister_first; ++i) {
+      if (pt::Status s = w->unregister_instance(poinsot::transport::testing::make_sample<T>(i)); !s) {
+        emit({{"kind", "error"}, {"message", s.error().message()}});
+        return 1;
+      }
+    }
+    emit({{"kind", "written"}, {"count", a.count}, {"unregistered", a.unregister_first}});
     bool was_matched = a.wait_matched > 0 || w->matched_count() > 0;  // the reader may be gone already
     while (!expired()) {
       const int m = w->matched_count();
@@ -178,6 +192,8 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
   emit({{"kind", "ready"}});
   // With --linger-until-unmatched a reader stays until SIGTERM, so its peer can still discover it.
   while (!expired() && (a.linger || !goal(progress.received >= a.count))) std::this_thread::sleep_for(5ms);
+  // Anything more than expected must show up in the output: keep receiving a while after the goal.
+  if (a.settle_ms > 0 && !g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(a.settle_ms));
   return goal(progress.received >= a.count) ? 0 : 2;
 }
 

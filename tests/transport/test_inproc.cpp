@@ -73,6 +73,22 @@ TEST(Inproc, LateJoinerGetsTheCurrentProfilePerSpacecraft) {
   EXPECT_EQ(got[0], new_plan);
 }
 
+TEST(Inproc, UnregisteredStatusLeavesTheHistory) {
+  auto p = participant(9);
+  auto w = p->create_writer<pt::ManeuverStatus>();
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(w->write(make_sample<pt::ManeuverStatus>(i)).ok());
+  pt::ManeuverStatus key_only;  // only the key fields name the instance
+  key_only.spacecraft_id = make_sample<pt::ManeuverStatus>(0).spacecraft_id;
+  key_only.request_id = make_sample<pt::ManeuverStatus>(0).request_id;
+  ASSERT_TRUE(w->unregister_instance(key_only).ok());
+  std::vector<pt::ManeuverStatus> got;
+  auto r = p->create_reader<pt::ManeuverStatus>([&](const pt::ManeuverStatus& m) { got.push_back(m); });
+  ASSERT_EQ(got.size(), 2U);
+  for (const auto& m : got) EXPECT_NE(m, make_sample<pt::ManeuverStatus>(0));
+  key_only.request_id += std::string(64, 'x');
+  EXPECT_EQ(w->unregister_instance(key_only).error().code(), pt::ErrorCode::bound_exceeded);
+}
+
 TEST(Inproc, VolatileLateJoinerGetsNothing) {
   auto p = participant(8);
   auto w = p->create_writer<pt::ManeuverRequest>();

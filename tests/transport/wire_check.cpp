@@ -2,12 +2,14 @@
 // on either side), then checks what crossed the wire against the expected messages, field by field, and that the
 // processes left nothing behind in /dev/shm.
 //
-//   wire_check --probe PATH --scenario cross|late_joiner|incompatible_qos --writer B --reader B --topic T
+//   wire_check --probe PATH --scenario cross|late_joiner|retired|burst|incompatible_qos --writer B --reader B --topic T
 //              --domain D [--count N]
 //
 // cross:            reader first; writer waits for the match, writes N; the reader must get all N, each equal.
 // late_joiner:      writer writes N (transient-local) before any reader exists; a reader started afterwards must
 //                   get all N.
+// retired:          as late_joiner, but the writer unregisters the first of its N samples' instances before the
+//                   reader exists: the reader must get exactly the other N-1 (a retired instance is gone).
 // burst:            as cross, but the writer writes N back to back (e.g. 1,000 requests): zero loss.
 // incompatible_qos: best-effort writer, reader requesting reliable; both sides must report the incompatibility
 //                   through the events callback (and count it), naming the reliability policy.
@@ -195,13 +197,14 @@ std::vector<json> samples_of(const Child& c) {
 
 // DDS orders samples per instance only (every test message is its own instance or alternates between two), so the
 // comparison is of the multisets: each expected message received exactly once, equal in every field.
-void check_samples(const Child& reader, poinsot::transport::TopicId topic, int count) {
+// The reader must have received exactly the samples first..count-1, in any order.
+void check_samples(const Child& reader, poinsot::transport::TopicId topic, int count, int first = 0) {
   const auto got = samples_of(reader);
-  check(static_cast<int>(got.size()) == count,
-        "received " + std::to_string(got.size()) + " samples, expected " + std::to_string(count));
+  check(static_cast<int>(got.size()) == count - first,
+        "received " + std::to_string(got.size()) + " samples, expected " + std::to_string(count - first));
   std::multiset<std::string> received;
   for (const auto& j : got) received.insert(j.dump());
-  for (int i = 0; i < count; ++i) {
+  for (int i = first; i < count; ++i) {
     const json expected = poinsot::transport::testing::sample_json(topic, i);
     auto it = received.find(expected.dump());
     if (it != received.end()) {
@@ -308,6 +311,14 @@ int main(int argc, char** argv) {
     check(wait_line(w, "written", 10s), "writer wrote before any reader existed");
     std::this_thread::sleep_for(200ms);
     r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
+  } else if (scenario == "retired") {
+    w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "0",
+                            "--unregister-first", "1", "--linger-until-unmatched"}),
+              dir / "writer.jsonl");
+    check(wait_line(w, "written", 10s), "writer wrote and unregistered before any reader existed");
+    std::this_thread::sleep_for(200ms);
+    r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count - 1), "--settle-ms", "1000"}),
+              dir / "reader.jsonl");
   } else if (scenario == "incompatible_qos") {
     // The writer stays until the reader is done: a writer that left at once could be forgotten by the reader's
     // middleware before it compared the QoS.
@@ -351,6 +362,8 @@ int main(int argc, char** argv) {
     check(saw_event(w, "offered_incompatible_qos", "reliability"), "writer reported offered_incompatible_qos");
     check(summary_of(w)["events"].value("offered_incompatible_qos", 0) >= 1, "writer counted the event");
     check(samples_of(r).empty(), "no sample crossed an incompatible match");
+  } else if (scenario == "retired") {
+    check_samples(r, *topic, count, 1);
   } else {
     check_samples(r, *topic, count);
   }

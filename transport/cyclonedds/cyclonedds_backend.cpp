@@ -248,6 +248,23 @@ Status write_sample(dds_entity_t writer, const Domain_& msg) {
   return {};
 }
 
+// Unregistering needs the key fields only, but the wire sample is built whole (simplest, and rare).
+template <class Domain_, class Wire>
+Status unregister_sample(dds_entity_t writer, const Domain_& msg) {
+  Wire wire{};
+  dds_return_t rc = 0;
+  if constexpr (std::is_same_v<Domain_, ReferenceProfile>) {
+    std::vector<poinsot_ProfileSample> storage;
+    cyclonedds::to_wire(msg, wire, storage);
+    rc = dds_unregister_instance(writer, &wire);
+  } else {
+    cyclonedds::to_wire(msg, wire);
+    rc = dds_unregister_instance(writer, &wire);
+  }
+  if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_unregister_instance: " + retcode(rc));
+  return {};
+}
+
 template <class Domain_, class Wire>
 class CycloneWriter final : public WriterImpl {
  public:
@@ -256,6 +273,9 @@ class CycloneWriter final : public WriterImpl {
   ~CycloneWriter() override { dds_delete(writer_); }  // waits for running listener callbacks
   Status write(const void* msg) override {
     return write_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg));
+  }
+  Status unregister_instance(const void* msg) override {
+    return unregister_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg));
   }
   int matched_count() const override {
     dds_publication_matched_status_t s{};

@@ -146,6 +146,18 @@ class FastWriter final : public WriterImpl {
     if (!writer_->write(&wire)) return Error(ErrorCode::write_failed, "Fast DDS DataWriter::write failed");
     return {};
   }
+  Status unregister_instance(const void* msg) override {
+    Wire wire;
+    fastdds::to_wire(*static_cast<const Domain*>(msg), wire);
+    // HANDLE_NIL: Fast DDS computes the instance from the key fields. Auto-dispose is on (the default lifecycle),
+    // and once every reader acknowledged it the instance's samples leave the history.
+    const ReturnCode_t rc = writer_->unregister_instance(&wire, dds::HANDLE_NIL);
+    if (rc != ReturnCode_t::RETCODE_OK) {
+      return Error(ErrorCode::write_failed,
+                   "Fast DDS DataWriter::unregister_instance failed (code " + std::to_string(rc()) + ")");
+    }
+    return {};
+  }
   int matched_count() const override {
     dds::PublicationMatchedStatus s;
     return writer_->get_publication_matched_status(s) == ReturnCode_t::RETCODE_OK ? s.current_count : 0;

@@ -121,6 +121,11 @@ class InprocWriter final : public WriterImpl {
     for (const auto& r : targets) r->deliver(msg);
     return {};
   }
+  Status unregister_instance(const void* msg) override {
+    std::lock_guard lock(bus_->mutex);
+    state_->history.erase(ops_.key(msg));
+    return {};
+  }
   int matched_count() const override {
     std::lock_guard lock(bus_->mutex);
     int n = 0;

@@ -11,7 +11,9 @@ using std::chrono::milliseconds;
 //  - requests: each request is its own instance (key spacecraft_id + request_id), so keep-last never drops a
 //    distinct request; depth 100 covers a re-sent request_id. Volatile: a planner that starts later must not
 //    execute stale commands.
-//  - statuses: transient-local keep-last 1 per request, so a requester that (re)joins late still sees its answer.
+//  - statuses: transient-local, one instance per request, so a requester that (re)joins late still sees its answer.
+//    Keep-last 2: the answer and its later retirement (the planner unregisters old statuses to bound its memory);
+//    with depth 1 the unregister would replace an answer that a slow reader has not received yet.
 //  - profiles: transient-local keep-last 1 per spacecraft: a late joiner gets the current plan, never an old one.
 //  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
 //  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
@@ -27,7 +29,7 @@ constexpr std::array<TopicSpec, kTopicCount> kTopics{{
      "poinsot::ManeuverStatus",
      "poinsot.maneuver_status",
      "spacecraft_id, request_id",
-     {Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt, milliseconds{100}}},
+     {Reliability::reliable, Durability::transient_local, 2, std::nullopt, std::nullopt, milliseconds{100}}},
     {TopicId::reference_profile,
      "poinsot/reference_profile",
      "poinsot::ReferenceProfile",

@@ -102,6 +102,8 @@ class WriterImpl : public EndpointImpl {
  public:
   /// `msg` points to the domain message type of the writer's topic, already validated.
   [[nodiscard]] virtual Status write(const void* msg) = 0;
+  /// Unregisters (and, by the default writer data lifecycle, disposes) the instance of `msg`'s key fields.
+  [[nodiscard]] virtual Status unregister_instance(const void* msg) = 0;
 };
 class ReaderImpl : public EndpointImpl {};
 /// Receives a pointer to the domain message type of the reader's topic.
@@ -139,6 +141,14 @@ class Writer {
   [[nodiscard]] Status write(const T& msg) {
     if (Status s = validate(msg); !s) return s;
     return impl_->write(&msg);
+  }
+  /// Ends the instance that `msg`'s key fields name (only they matter): disposed and unregistered, so it leaves
+  /// this writer's transient-local history and later readers no longer receive it; readers that have it see no
+  /// callback (dispose notifications carry no message). For keyed topics whose instances would otherwise pile up
+  /// (one ManeuverStatus per request). Same checks, blocking and thread-safety as write().
+  [[nodiscard]] Status unregister_instance(const T& msg) {
+    if (Status s = validate(msg); !s) return s;
+    return impl_->unregister_instance(&msg);
   }
   /// Readers currently matched. Non-blocking, thread-safe.
   [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
