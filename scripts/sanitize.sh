@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # Sanitizer builds for CI (issue 6):
-#   asan  ASan + UBSan (preset asan, build-asan/): the unit tests, then the integration tests where there are any
-#         (ASAN_INTEGRATION=0 skips those).
-#   tsan  TSan (preset tsan, build-tsan/): the components' tests (labels in TSAN_LABELS, a ctest -L regex).
+#   asan  ASan + UBSan (preset asan, build-asan/): the unit tests, then the multi-process integration tests
+#         (ASAN_INTEGRATION=0 skips those). The integration tests wait on conditions, not fixed times, so the
+#         ~10x slowdown only makes them longer.
+#   tsan  TSan (preset tsan, build-tsan/): the tests in TSAN_LABELS (a ctest -L regex), by default the in-process
+#         ones (label unit: the inproc transport and its delivery threads, solver, tools).
+# The DDS tests are not in the TSan scope: Debian's Fast DDS 2.9 and Cyclone DDS 0.10 are not built with TSan,
+# and under GCC 12's libtsan every Fast DDS process reports "unlock of an unlocked mutex" (its timed mutexes lock
+# with pthread_mutex_clocklock, which this libtsan does not intercept) and lock-order inversions inside its
+# discovery, and Cyclone reports races on its own socket buffers and mutexes. Only whole-library suppressions
+# would silence that, and those would hide races in our listener callbacks too, which run on the vendors' threads.
+# Run the DDS tests inside a private network namespace when others use the same domain ids:
+#   unshare -n bash -c 'ip link set lo up && scripts/sanitize.sh asan'
 # usage: scripts/sanitize.sh [asan|tsan|all]   (default all). 2 cores: -j 2 throughout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-all}
-TSAN_LABELS=${TSAN_LABELS:-components|transport}
+TSAN_LABELS=${TSAN_LABELS:-unit}
 
 run_asan() {
   cmake --preset asan >/dev/null
@@ -27,9 +36,9 @@ run_asan() {
 run_tsan() {
   cmake --preset tsan >/dev/null
   cmake --build build-tsan -j 2
-  # The DDS libraries are not built with TSan; their internal threads are out of scope (scripts/tsan.supp).
+  # Spawned processes inherit TSAN_OPTIONS (tests/integration/process.cpp keeps the environment).
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp}
-  ctest --test-dir build-tsan -L "$TSAN_LABELS" -j 1 --output-on-failure --timeout 900 --no-tests=error
+  ctest --test-dir build-tsan -L "$TSAN_LABELS" -j 2 --output-on-failure --timeout 900 --no-tests=error
 }
 
 case "$mode" in
