@@ -4,7 +4,8 @@
 #         (ASAN_INTEGRATION=0 skips those). The integration tests wait on conditions, not fixed times, so the
 #         ~10x slowdown only makes them longer.
 #   tsan  TSan (preset tsan, build-tsan/): the tests in TSAN_LABELS (a ctest -L regex), by default the in-process
-#         ones (label unit: the inproc transport and its delivery threads, solver, tools).
+#         ones (label unit: planner, sim and monitor flying together on the inproc transport with all their
+#         threads — components.inproc_flight —, the inproc transport, solver, tools). Builds only their targets.
 # The DDS tests are not in the TSan scope: Debian's Fast DDS 2.9 and Cyclone DDS 0.10 are not built with TSan,
 # and under GCC 12's libtsan every Fast DDS process reports "unlock of an unlocked mutex" (its timed mutexes lock
 # with pthread_mutex_clocklock, which this libtsan does not intercept) and lock-order inversions inside its
@@ -33,9 +34,26 @@ run_asan() {
   fi
 }
 
+# The executables of the tests labelled TSAN_LABELS, read off the default build's test list (same CMake, same
+# names), so the TSan tree builds only those (a full TSan build of the DDS tests takes ~15 min on 2 cores).
+# Prints nothing when build/ has no test list; the caller then builds everything.
+tsan_targets() {
+  [ -f build/CTestTestfile.cmake ] || return 0
+  ctest --test-dir build -N -L "$TSAN_LABELS" --show-only=json-v1 | python3 -c '
+import json, os, sys
+names = {os.path.basename(t["command"][0]) for t in json.load(sys.stdin)["tests"] if t.get("command")}
+print("\n".join(sorted(names)))'
+}
+
 run_tsan() {
   cmake --preset tsan >/dev/null
-  cmake --build build-tsan -j 2
+  local targets
+  mapfile -t targets < <(tsan_targets)
+  if [ ${#targets[@]} -gt 0 ]; then
+    cmake --build build-tsan -j 2 --target "${targets[@]}"
+  else
+    cmake --build build-tsan -j 2
+  fi
   # Spawned processes inherit TSAN_OPTIONS (tests/integration/process.cpp keeps the environment).
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp}
   ctest --test-dir build-tsan -L "$TSAN_LABELS" -j 2 --output-on-failure --timeout 900 --no-tests=error

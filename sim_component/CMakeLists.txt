@@ -7,6 +7,9 @@ add_library(poinsot_sim_core STATIC src/kinematics.cpp)
 target_include_directories(poinsot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(poinsot_sim_core PUBLIC poinsot::solver PRIVATE poinsot::warnings)
 
-add_executable(poinsot-sim src/main.cpp src/sim.cpp)
-target_link_libraries(poinsot-sim PRIVATE poinsot_sim_core poinsot::component_kit poinsot::warnings)
+# The component (a library, so tests can run it in-process) and its process (main: config, flags, signals).
+add_library(poinsot_sim_component STATIC src/sim.cpp)
+target_link_libraries(poinsot_sim_component PUBLIC poinsot_sim_core poinsot::component_kit PRIVATE poinsot::warnings)
+add_executable(poinsot-sim src/main.cpp)
+target_link_libraries(poinsot-sim PRIVATE poinsot_sim_component poinsot::warnings)
 install(TARGETS poinsot-sim RUNTIME DESTINATION bin)

@@ -4,6 +4,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt AND TARGET poinso
 endif()
 add_subdirectory(tools)
 if(TARGET poinsot-planner AND TARGET poinsot-sim AND TARGET poinsot-monitor)
+  add_subdirectory(components)
   add_subdirectory(integration)
 endif()
 add_subdirectory(security)
