@@ -119,15 +119,25 @@ std::string script(const PlotArgs& a, const ManeuverSpec& spec, const Column (&c
           << "set key outside right\n";
       }
     };
-    panel(c.title + ": angular velocity", std::string("{/Symbol w}_i") + units_w,
-          d + " u 1:2 w l lw 2 t '{/Symbol w}_1', " + d + " u 1:3 w l lw 2 t '{/Symbol w}_2', " + d +
-              " u 1:4 w l lw 2 t '{/Symbol w}_3'");
-    panel("attitude quaternion", "{/Symbol l}_i",
-          d + " u 1:5 w l lw 2 t '{/Symbol l}_0', " + d + " u 1:6 w l lw 2 t '{/Symbol l}_1', " + d +
-              " u 1:7 w l lw 2 t '{/Symbol l}_2', " + d + " u 1:8 w l lw 2 t '{/Symbol l}_3'");
-    panel("angular acceleration", std::string("{/Symbol e}_i") + units_e,
-          d + " u 1:9 w l lw 2 t '{/Symbol e}_1', " + d + " u 1:10 w l lw 2 t '{/Symbol e}_2', " + d +
-              " u 1:11 w l lw 2 t '{/Symbol e}_3'");
+    // "$d u 1:<col> w l lw 2 t '{/Symbol <sym>}_<k>'" for n consecutive columns, comma-separated.
+    const auto series = [&d](int first_col, int n, const char* sym, int first_k) {
+      std::string s;
+      for (int j = 0; j < n; ++j) {
+        if (j > 0) s += ", ";
+        s += d;
+        s += " u 1:";
+        s += std::to_string(first_col + j);
+        s += " w l lw 2 t '{/Symbol ";
+        s += sym;
+        s += "}_";
+        s += std::to_string(first_k + j);
+        s += "'";
+      }
+      return s;
+    };
+    panel(c.title + ": angular velocity", std::string("{/Symbol w}_i") + units_w, series(2, 3, "w", 1));
+    panel("attitude quaternion", "{/Symbol l}_i", series(5, 4, "l", 0));
+    panel("angular acceleration", std::string("{/Symbol e}_i") + units_e, series(9, 3, "e", 1));
   }
   g << "unset multiplot\n";
   return g.str();

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -140,6 +141,17 @@ transport::SecurityOptions security_options(const CommonOptions& common, const s
 
 bool security_enabled(const CommonOptions& common) {
   return !common.security_dir.empty() || common.security.enabled();
+}
+
+int guarded_main(const char* name, int (*body)(int, char**), int argc, char** argv) noexcept {
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: fatal: %s\n", name, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: fatal: unknown exception\n", name);
+  }
+  return 1;
 }
 
 }  // namespace poinsot::component

@@ -5,9 +5,12 @@
 #include <iostream>
 
 #include "monitor.hpp"
+#include "poinsot/component/common_options.hpp"
 #include "poinsot/component/shutdown.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   poinsot::component::Shutdown shutdown;  // before any thread: see shutdown.hpp
   poinsot::component::CommonOptions common;
   poinsot::monitor::MonitorConfig c;
@@ -53,4 +56,10 @@ int main(int argc, char** argv) {
   if (shutdown.requested()) spdlog::info("signal {}: shutting down", shutdown.signal_number());
   monitor.shutdown();
   return monitor.exit_code();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return poinsot::component::guarded_main("poinsot-monitor", run, argc, argv);
 }

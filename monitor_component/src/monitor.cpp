@@ -31,7 +31,11 @@ Monitor::Monitor(component::CommonOptions common, MonitorConfig config)
     : common_(std::move(common)), config_(std::move(config)), tty_(isatty(STDOUT_FILENO) == 1) {}
 
 Monitor::~Monitor() {
-  shutdown();
+  try {
+    shutdown();
+  } catch (const std::exception& e) {  // writing the summary can throw; a destructor must not
+    std::fprintf(stderr, "monitor: shutdown: %s\n", e.what());
+  }
 }
 
 bool Monitor::configure() {
@@ -135,8 +139,9 @@ void Monitor::on_status(const tp::ManeuverStatus& s) {
   if (m.status) return;  // transient-local re-delivery
   m.status = s;
   m.status_at = Clock::now();
-  if (m.missing_flagged)
+  if (m.missing_flagged) {
     std::printf("late status for %s: %s\n", s.request_id.c_str(), std::string(tp::to_string(s.code)).c_str());
+  }
   // One line per answer, also when this monitor never saw the request (it joined after it was sent, or the request
   // did not reach it): whoever reads the output can count answers by lines.
   std::printf("[%s] %s: %s%s%s%s (solve %.0f us", s.spacecraft_id.c_str(), s.request_id.c_str(),
@@ -339,9 +344,10 @@ void Monitor::judge(Manoeuvre& m) {
   std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n", terminal_arcsec,
               config_.terminal_error_bound_arcsec, v["against"].get<std::string>().c_str());
   std::printf("  terminal rate error: %.3g rad/s\n", rate_err);
-  if (v.contains("csv"))
+  if (v.contains("csv")) {
     std::printf("  wrote %s and %s\n", v["csv"].get<std::string>().c_str(),
                 v.value("plot", std::string("no plot")).c_str());
+  }
   std::fflush(stdout);
   m.verdict = v;
   ++verdicts_;

@@ -39,11 +39,11 @@ struct MonitorConfig {
 };
 
 struct Row {
-  double t_s;
+  double t_s = 0.0;
   transport::AttitudeTelemetry tm;
-  solver::KinematicState ref;  ///< the monitor's own evaluation of the law at t_s
-  double error_rad;            ///< angle between the flown q and the monitor's reference
-  double ref_mismatch_rad;     ///< angle between the sim's q_ref and the monitor's
+  solver::KinematicState ref;     ///< the monitor's own evaluation of the law at t_s
+  double error_rad = 0.0;         ///< angle between the flown q and the monitor's reference
+  double ref_mismatch_rad = 0.0;  ///< angle between the sim's q_ref and the monitor's
 };
 
 struct Manoeuvre {

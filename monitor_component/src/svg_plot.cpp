@@ -10,6 +10,7 @@ namespace poinsot::monitor {
 namespace {
 
 constexpr double kWidth = 900.0, kPanelHeight = 190.0, kLeft = 90.0, kRight = 150.0, kTop = 40.0, kGap = 40.0;
+constexpr int kMaxTicks = 20;  // tick_step gives 5-10 ticks per axis; the bound only guards degenerate ranges
 
 std::string fmt(double v) {
   char b[32];
@@ -20,14 +21,15 @@ std::string fmt(double v) {
 std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<')
+    if (c == '<') {
       o += "&lt;";
-    else if (c == '>')
+    } else if (c == '>') {
       o += "&gt;";
-    else if (c == '&')
+    } else if (c == '&') {
       o += "&amp;";
-    else
+    } else {
       o += c;
+    }
   }
   return o;
 }
@@ -79,13 +81,18 @@ bool write_svg(const std::string& path, const std::string& title, const std::str
     out << "<text transform=\"translate(18," << top + kPanelHeight / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
         << escape(panel.y_label) << "</text>\n";
     const double ys = tick_step(y1 - y0);
-    for (double v = std::ceil(y0 / ys) * ys; v <= y1; v += ys) {
+    // Ticks by index, not by accumulating v += ys: no drift, and bounded whatever the range.
+    for (int k = 0; k < kMaxTicks; ++k) {
+      const double v = (std::ceil(y0 / ys) + k) * ys;
+      if (v > y1) break;
       out << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
           << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 4 << "\" y=\"" << Y(v) + 4 << "\" text-anchor=\"end\">"
           << fmt(std::abs(v) < ys * 1e-9 ? 0.0 : v) << "</text>\n";
     }
     const double xs = tick_step(x1 - x0);
-    for (double v = std::ceil(x0 / xs) * xs; v <= x1; v += xs) {
+    for (int k = 0; k < kMaxTicks; ++k) {
+      const double v = (std::ceil(x0 / xs) + k) * xs;
+      if (v > x1) break;
       out << "<line y1=\"" << top << "\" y2=\"" << top + kPanelHeight << "\" x1=\"" << X(v) << "\" x2=\"" << X(v)
           << "\" stroke=\"#eee\"/><text x=\"" << X(v) << "\" y=\"" << top + kPanelHeight + 13
           << "\" text-anchor=\"middle\">" << fmt(v) << "</text>\n";

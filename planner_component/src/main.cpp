@@ -5,9 +5,12 @@
 #include <iostream>
 
 #include "planner.hpp"
+#include "poinsot/component/common_options.hpp"
 #include "poinsot/component/shutdown.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   poinsot::component::Shutdown shutdown;  // before any thread: see shutdown.hpp
   poinsot::component::CommonOptions common;
   poinsot::planner::PlannerConfig config;
@@ -49,4 +52,10 @@ int main(int argc, char** argv) {
   spdlog::info("signal {}: shutting down", shutdown.signal_number());
   planner.shutdown();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return poinsot::component::guarded_main("poinsot-planner", run, argc, argv);
 }

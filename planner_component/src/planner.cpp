@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "poinsot/transport/profile_codec.hpp"
 #include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 
 namespace poinsot::planner {
 
@@ -197,8 +197,8 @@ void Planner::handle(const tp::ManeuverRequest& r) {
     return;
   }
   // Profile before status: a requester that sees "ok" can already read the profile (transient-local).
-  auto encoded = tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s,
-                                            r.sample_period_s);
+  auto encoded =
+      tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s);
   if (!encoded) {
     // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
     answer(r, tp::StatusCode::rejected, "bad_sample_time", encoded.error().message(), solve_us);

@@ -29,23 +29,20 @@ template <class EpsFn>
   const Vec3 e2 = eps_rad_s2(t_s + 0.5 * h_s);
   const Vec3 e4 = eps_rad_s2(t_s + h_s);
   const Eigen::Vector4d k1q = dq(s.q, s.w_rad_s);
-  const Vec3 k1w = e1;
+  // ω' = ε(t) depends on t only, so the rate stages are ε at t, t + h/2 (twice) and t + h.
   const Quat q2 = add(s.q, k1q, 0.5 * h_s);
-  const Vec3 w2 = s.w_rad_s + 0.5 * h_s * k1w;
+  const Vec3 w2 = s.w_rad_s + 0.5 * h_s * e1;
   const Eigen::Vector4d k2q = dq(q2, w2);
-  const Vec3 k2w = e2;
   const Quat q3 = add(s.q, k2q, 0.5 * h_s);
-  const Vec3 w3 = s.w_rad_s + 0.5 * h_s * k2w;
+  const Vec3 w3 = s.w_rad_s + 0.5 * h_s * e2;
   const Eigen::Vector4d k3q = dq(q3, w3);
-  const Vec3 k3w = e2;
   const Quat q4 = add(s.q, k3q, h_s);
-  const Vec3 w4 = s.w_rad_s + h_s * k3w;
+  const Vec3 w4 = s.w_rad_s + h_s * e2;
   const Eigen::Vector4d k4q = dq(q4, w4);
-  const Vec3 k4w = e4;
   State out;
   out.q = add(s.q, k1q + 2.0 * k2q + 2.0 * k3q + k4q, h_s / 6.0);
   out.q.normalize();
-  out.w_rad_s = s.w_rad_s + (h_s / 6.0) * (k1w + 2.0 * k2w + 2.0 * k3w + k4w);
+  out.w_rad_s = s.w_rad_s + (h_s / 6.0) * (e1 + 4.0 * e2 + e4);
   return out;
 }
 

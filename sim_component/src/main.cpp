@@ -4,10 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "poinsot/component/common_options.hpp"
 #include "poinsot/component/shutdown.hpp"
 #include "sim.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   poinsot::component::Shutdown shutdown;  // before any thread: see shutdown.hpp
   poinsot::component::CommonOptions common;
   poinsot::sim::SimConfig c;
@@ -62,4 +65,10 @@ int main(int argc, char** argv) {
   if (shutdown.requested()) spdlog::info("signal {}: shutting down", shutdown.signal_number());
   sim.shutdown();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return poinsot::component::guarded_main("poinsot-sim", run, argc, argv);
 }

@@ -12,8 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
-
-extern char** environ;
+#include <utility>
 
 #ifndef POINSOT_BIN_DIR
 #error "POINSOT_BIN_DIR must be defined"
@@ -60,6 +59,7 @@ Process::Process(const std::string& name, const std::string& exe, const std::vec
   std::vector<std::string> argv_s{exe};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(argv_s.size() + 1);
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
 
@@ -71,8 +71,15 @@ Process::Process(const std::string& name, const std::string& exe, const std::vec
   }
   for (const auto& [k, v] : env) merged[k] = v;
   std::vector<std::string> env_s;
-  for (const auto& [k, v] : merged) env_s.push_back(k + "=" + v);
+  env_s.reserve(merged.size());
+  for (const auto& [k, v] : merged) {
+    std::string kv = k;
+    kv += '=';
+    kv += v;
+    env_s.push_back(std::move(kv));
+  }
   std::vector<char*> envp;
+  envp.reserve(env_s.size() + 1);
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
 

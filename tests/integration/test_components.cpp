@@ -33,6 +33,7 @@ const std::string kPaperRequest =
 
 class Components : public DdsTest {};
 
+// NOLINTNEXTLINE(bugprone-exception-escape): clang-tidy 14 misreads nlohmann::json's noexcept special members
 struct FlightResult {
   json request_answer, sim_report, monitor_summary;
 };

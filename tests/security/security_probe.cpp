@@ -25,7 +25,7 @@ extern "C" void on_signal(int) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app("security probe");
   std::string transport = "fastdds", dir, identity = "monitor", log;
   int domain = 0;
@@ -75,8 +75,9 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (g_stop == 0 && std::chrono::steady_clock::now() < end)
+  while (g_stop == 0 && std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   std::string out = "{";
   for (const auto& t : tp::all_topics()) {
     if (out.size() > 1) out += ",";
@@ -85,4 +86,13 @@ int main(int argc, char** argv) {
   }
   std::printf("%s,\"secure_heartbeats\":%d}\n", out.c_str(), secure_heartbeats.load());
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. a malformed number on the command line: a reason, not an abort
+    std::cerr << "security_probe: " << e.what() << '\n';
+    return 64;
+  }
 }

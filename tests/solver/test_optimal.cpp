@@ -15,8 +15,6 @@
 namespace poinsot::solver {
 namespace {
 
-using test::deg;
-
 // The wall-clock budget is a product safeguard; a test's answer must not depend on how fast or loaded the machine
 // is (sanitizer builds run ~10x slower), so tests give it a minute and let the iteration caps bound the work.
 OptimalOptions untimed() {

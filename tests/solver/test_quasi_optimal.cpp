@@ -113,7 +113,8 @@ TEST(QuasiOptimalPaper, ConstantsOfSection9UpToSymmetry) {
   printed.alpha1 = -0.0421;
   printed.alpha2 = -0.2226;
   printed.c = {3.2902, -1.4856, 2.2113, -1.45, -0.4156, 0.0, -0.2221, -0.9216};
-  for (double t = 0.0; t <= 1.0; t += 0.125) {
+  for (int k = 0; k <= 8; ++k) {
+    const double t = 0.125 * k;
     const KinematicState a = law.at(t), b = printed.at(t);
     EXPECT_LT(attitude_gap(a.q, b.q), 2e-3) << "t = " << t;
     EXPECT_LT((a.w - b.w).norm(), 3e-3) << "t = " << t;
@@ -216,7 +217,8 @@ TEST(QuasiOptimalPaper, Case68HasNoRoot) {
 // --- Exact special cases ---------------------------------------------------------------------------------------
 
 void expect_same_motion(const ConicalLaw& a, const ConicalLaw& b, double tol) {
-  for (double t = 0.0; t <= 1.0; t += 0.0625) {
+  for (int k = 0; k <= 16; ++k) {
+    const double t = 0.0625 * k;
     const KinematicState x = a.at(t), y = b.at(t);
     EXPECT_LT(attitude_gap(x.q, y.q), tol) << "t = " << t;
     EXPECT_LT((x.w - y.w).norm(), tol) << "t = " << t;
@@ -286,14 +288,15 @@ TEST_F(QuasiOptimalRandom, VerifiesIndependently) {
   for_each_solved([](const BoundaryConditions& bc, const Profile& p, const ConicalLaw&) {
     EXPECT_LE(check_boundary(p, bc).max(), 1e-9);
     EXPECT_LE(p.bc_residual(), 1e-9);
-    for (double t = 0.0; t <= 1.0; t += 0.1) EXPECT_NEAR(p.at_nd(t).q.norm(), 1.0, 1e-12);
+    for (int k = 0; k <= 10; ++k) EXPECT_NEAR(p.at_nd(0.1 * k).q.norm(), 1.0, 1e-12);
   });
 }
 
 TEST_F(QuasiOptimalRandom, AccelerationIsTheRateDerivative) {
   for_each_solved([](const BoundaryConditions&, const Profile&, const ConicalLaw& law) {
     constexpr double h = 1e-5;
-    for (double t = 0.05; t < 1.0; t += 0.15) {
+    for (int k = 0; k < 7; ++k) {
+      const double t = 0.05 + 0.15 * k;
       const Vec3 fd = (law.at(t + h).w - law.at(t - h).w) / (2.0 * h);
       EXPECT_LT((fd - law.at(t).eps).norm(), 1e-6 * (1.0 + law.at(t).eps.norm())) << "t = " << t;
     }

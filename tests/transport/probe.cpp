@@ -199,7 +199,7 @@ int run(const Args& a, pt::Participant& p, Progress& progress) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const Args a = parse(argc, argv);
   std::signal(SIGINT, [](int) { g_stop = true; });
   std::signal(SIGTERM, [](int) { g_stop = true; });
@@ -248,4 +248,13 @@ int main(int argc, char** argv) {
   emit({{"kind", "summary"}, {"rc", rc}, {"received", progress.received.load()}, {"events", events}});
   p->reset();  // participant deleted before exit: no /dev/shm leftovers
   return rc;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. a malformed number on the command line: a reason, not an abort
+    std::cerr << "poinsot-transport-probe: " << e.what() << '\n';
+    return 64;
+  }
 }

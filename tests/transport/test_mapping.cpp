@@ -152,7 +152,9 @@ TYPED_TEST(Mapping, CycloneWireToDomainToWireIsIdentity) {
                              wire.samples._length * sizeof(poinsot_ProfileSample)));
     again.samples = wire.samples;  // compare the rest bytewise
   }
-  EXPECT_EQ(0, std::memcmp(&again, &wire, sizeof wire));
+  // Bytewise on purpose: both are value-initialised (padding zeroed) and the mappings write members only, so any
+  // member that did not round-trip shows up, whatever its type.
+  EXPECT_EQ(0, std::memcmp(&again, &wire, sizeof wire));  // NOLINT(bugprone-suspicious-memory-comparison)
 }
 
 TEST(MappingChecks, UnknownStatusCodeFromTheWireIsRejected) {

@@ -19,6 +19,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -35,8 +36,6 @@
 
 #include "poinsot/transport/topics.hpp"
 #include "support/samples.hpp"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -66,6 +65,7 @@ Child spawn(const std::vector<std::string>& args, const fs::path& out) {
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   std::cerr << "spawn:";
@@ -161,8 +161,9 @@ bool in_use(const std::string& name) {
 std::optional<int> domain_of_port_file(const std::string& name) {
   const auto pos = name.find("fastrtps_port");
   if (pos == std::string::npos) return std::nullopt;
-  const int port = std::atoi(name.c_str() + pos + 13);
-  if (port < 7400) return std::nullopt;
+  int port = 0;
+  const char* digits = name.c_str() + pos + 13;
+  if (std::from_chars(digits, name.c_str() + name.size(), port).ec != std::errc{} || port < 7400) return std::nullopt;
   return (port - 7400) / 250;
 }
 
@@ -234,29 +235,28 @@ bool saw_event(const Child& c, const std::string& kind, const std::string& detai
   return false;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string probe, scenario, writer, reader, topic_name, domain, snapshot;
   int count = 3;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--probe")
+    if (k == "--probe") {
       probe = v;
-    else if (k == "--scenario")
+    } else if (k == "--scenario") {
       scenario = v;
-    else if (k == "--writer")
+    } else if (k == "--writer") {
       writer = v;
-    else if (k == "--reader")
+    } else if (k == "--reader") {
       reader = v;
-    else if (k == "--topic")
+    } else if (k == "--topic") {
       topic_name = v;
-    else if (k == "--domain")
+    } else if (k == "--domain") {
       domain = v;
-    else if (k == "--count")
+    } else if (k == "--count") {
       count = std::stoi(v);
-    else if (k == "--snapshot")
+    } else if (k == "--snapshot") {
       snapshot = v;
+    }
   }
   if (scenario == "shm_snapshot") {
     // Run before all DDS tests (a ctest fixture setup): files already there belong to nobody in this run.
@@ -374,4 +374,15 @@ int main(int argc, char** argv) {
             << (g_failures == 0 ? "PASS" : "FAIL") << " in " << elapsed_s << " s (outputs in " << dir << ")\n";
   if (g_failures == 0) fs::remove_all(dir);
   return g_failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. a bad --count: a test failure with a reason, not an abort
+    std::cerr << "wire_check: " << e.what() << '\n';
+    return 2;
+  }
 }

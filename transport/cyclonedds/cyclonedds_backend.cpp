@@ -130,7 +130,7 @@ struct Core {
 // Listener context of one endpoint; the C callbacks get it as their argument.
 struct EndpointContext {
   std::shared_ptr<EventSink> sink;
-  TopicId topic;
+  TopicId topic = TopicId::heartbeat;  // always set by the endpoint's creator
   ErasedCallback callback;
   void (*take_all)(EndpointContext&, dds_entity_t) = nullptr;
   std::mutex mutex;  // held during a data callback, so stop() waits for a running one

@@ -92,7 +92,7 @@ struct Core {
     dds::DomainParticipantFactory::get_instance()->delete_participant(participant);
   }
 
-  Result<dds::Topic*> topic(const TopicSpec& spec, dds::TypeSupport type) {
+  Result<dds::Topic*> topic(const TopicSpec& spec, const dds::TypeSupport& type) {
     std::lock_guard lock(mutex);
     if (auto it = topics.find(spec.topic_name); it != topics.end()) return it->second;
     if (participant->find_type(std::string(spec.type_name)).empty() &&

@@ -55,7 +55,7 @@ TypeOps ops_for(TopicId id) {
 }
 
 struct ReaderState {
-  TopicId topic;
+  TopicId topic = TopicId::heartbeat;  // always set by create_reader
   QosSpec qos;
   ErasedCallback callback;
   std::shared_ptr<EventSink> sink;

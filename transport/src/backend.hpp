@@ -16,7 +16,7 @@ class EventSink {
   EventSink(std::shared_ptr<EventCounters> counters, EventCallback callback)
       : counters_(std::move(counters)), callback_(std::move(callback)) {}
 
-  void emit(Event e) noexcept;
+  void emit(const Event& e) noexcept;
   [[nodiscard]] const std::shared_ptr<EventCounters>& counters() const noexcept { return counters_; }
 
  private:

@@ -122,7 +122,7 @@ Result<std::unique_ptr<Participant>> make_participant(Backend backend, const Par
 
 namespace detail {
 
-void EventSink::emit(Event e) noexcept {
+void EventSink::emit(const Event& e) noexcept {
   counters_->add(e.kind, e.count_change > 0 ? static_cast<std::uint64_t>(e.count_change) : 1U);
   if (!callback_) return;
   try {

@@ -62,6 +62,11 @@ void add_common_flags(CLI::App& app, CommonOptions& common);
 /// Sets up spdlog (stderr, "[time] [component] [level] message").
 void setup_logging(const std::string& component, const std::string& level);
 
+/// What a component's main() returns: `body(argc, argv)`, or 1 when an exception escapes it, printed as
+/// "<name>: fatal: <what>". The exception has unwound the stack by then, so the participant was deleted (nothing
+/// left in /dev/shm), which std::terminate would have skipped.
+[[nodiscard]] int guarded_main(const char* name, int (*body)(int, char**), int argc, char** argv) noexcept;
+
 /// `out = root[key]` when the key is present (conversion errors throw YAML::Exception with the key's position).
 template <class T>
 void read(const YAML::Node& root, const char* key, T& out) {

@@ -123,9 +123,9 @@ struct Heartbeat {
   std::uint64_t incompatible_qos = 0;
   std::uint64_t deadline_missed = 0;
   std::uint64_t liveliness_changed = 0;
-  std::uint64_t solves = 0;          ///< planner: solver calls so far; 0 elsewhere
-  double solve_time_mean_us = 0.0;   ///< planner: mean whole solver call [µs]
-  double solve_time_max_us = 0.0;    ///< planner: slowest solver call [µs]
+  std::uint64_t solves = 0;         ///< planner: solver calls so far; 0 elsewhere
+  double solve_time_mean_us = 0.0;  ///< planner: mean whole solver call [µs]
+  double solve_time_max_us = 0.0;   ///< planner: slowest solver call [µs]
   std::string transport;
   bool security_enabled = false;
   bool operator==(const Heartbeat&) const = default;
