@@ -341,13 +341,13 @@ SECTION=$WORK/section.md
   echo "sim and a monitor on the same domain (the monitor reads every status, as in flight). Latency is the"
   echo "requester's first write → first status sample (\`latency_ms\` of \`poinsot request\`; the profile is written"
   echo "before the status). *Sequential*: $N_SEQ requests, one \`poinsot request\` process each (discovery excluded: it"
-  echo "waits for the planner to match; \"re-sent\" counts requests whose first write raced discovery and went out"
-  echo "again after 0.25 s). *Burst*: one requester writes $N_BURST requests at once (\`--repeat $N_BURST --no-profile\`);"
+  echo "waits for the planner to match; \"re-sent\" counts requests whose first write raced discovery: its probe is"
+  echo "re-sent after 20, 40, 80 ms ... until answered). *Burst*: one requester writes $N_BURST requests at once"
+  echo "(\`--repeat $N_BURST --no-profile\`; the first is the probe, the rest go once it is answered);"
   echo "requests/s = answered / elapsed, zero loss when every request got exactly one status and none timed out."
-  echo "A re-sent request's latency includes the requester's re-send delay (0.25 s early re-send when nothing was"
-  echo "answered yet, else the 1 s period): the \"sent once\" column is the path itself, p99 / max show the race of"
-  echo "a fresh requester's first writes with discovery (its writer can report a match before the planner's reader"
-  echo "has matched it back, and volatile samples are then dropped; docs in tools/request.cpp)."
+  echo "A re-sent request's latency includes the probe's back-off: the \"sent once\" column is the path itself, p99 /"
+  echo "max show the race of a fresh requester's first write with discovery (its writer can report a match before the"
+  echo "planner's reader has matched it back, and volatile samples are then dropped; docs/planner.md)."
   echo "Loopback only, 2 CPUs shared with other jobs; figures in ms unless stated."
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
@@ -382,7 +382,7 @@ SECTION=$WORK/section.md
   echo "loopback config): $PING_SUMMARY."
   echo
   echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the sequential and"
-  echo "burst requests (statuses are never disposed: ~300 B per request, docs/planner.md), sim and monitor at the end."
+  echo "burst requests (the planner keeps the newest 10,000 statuses, docs/planner.md), sim and monitor at the end."
   echo
   echo "| run | planner idle | planner after $((N_SEQ + N_BURST)) requests | sim | monitor |"
   echo "|---|---|---|---|---|"
@@ -398,7 +398,7 @@ SECTION=$WORK/section.md
   echo "monitor on the same domain, the generator on the planner's vendor; no sim (it flies one spacecraft)."
   echo "Latency: first send → first status. Rates from the spans between the first and the last send / answer."
   echo "Planner CPU: utime + stime from /proc/<pid>/stat over the generator's run (100 % = one core); RSS 3 s after"
-  echo "start and at the end (statuses are never disposed). Monitor alarms: its ALARM lines during the run."
+  echo "start and at the end (statuses beyond the newest 10,000 are unregistered). Monitor alarms: its ALARM lines during the run."
   echo
   echo "| planner | load | sent | answered | lost | duplicates | re-sent requests (re-sends) | with profile | latency median / p99 / max (ms) | send / answer rate (Hz) | planner CPU % | planner RSS kB before → after | monitor alarms |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
