@@ -48,15 +48,5 @@ trap 'rm -f "$HEADER"' EXIT
   echo "Each section says its own command, versions and date (a section not in PARTS keeps its earlier run)."
   echo "<!-- run:end -->"
 } >"$HEADER"
-python3 - "$OUT" "$HEADER" <<'PY'
-import re, sys
-out, hdr = sys.argv[1], open(sys.argv[2]).read()
-text = open(out).read()
-if '<!-- run:begin' in text:
-    text = re.sub(r'<!-- run:begin.*?<!-- run:end -->\n?', lambda m: hdr, text, flags=re.S)
-else:
-    title, nl, rest = text.partition('\n')
-    text = title + '\n\n' + hdr + '\n' + rest.lstrip('\n') if title.startswith('# ') else '# Poinsot benchmark results\n\n' + hdr + '\n' + text
-open(out, 'w').write(text)
-PY
+bench/results_section.py "$OUT" "$HEADER" run --top
 echo "wrote $OUT in ${elapsed} s"

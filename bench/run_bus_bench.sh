@@ -422,15 +422,5 @@ SECTION=$WORK/section.md
   echo "<!-- bus:end -->"
 } >"$SECTION"
 
-[ -f "$OUT" ] || printf '# Poinsot benchmark results\n\n' >"$OUT"
-python3 - "$OUT" "$SECTION" <<'PY'
-import re, sys
-out, sec = sys.argv[1], open(sys.argv[2]).read()
-text = open(out).read()
-if '<!-- bus:begin' in text:
-    text = re.sub(r'<!-- bus:begin.*?<!-- bus:end -->\n?', lambda m: sec, text, flags=re.S)
-else:
-    text = text.rstrip('\n') + '\n\n' + sec
-open(out, 'w').write(text)
-PY
+bench/results_section.py "$OUT" "$SECTION" bus
 cat "$SECTION"

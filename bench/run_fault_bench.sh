@@ -68,21 +68,6 @@ SECTION=$WORK/section.md
   echo "<!-- faults:end -->"
 } >"$SECTION"
 
-[ -f "$OUT" ] || printf '# Poinsot benchmark results\n\n' >"$OUT"
-python3 - "$OUT" "$SECTION" <<'PY'
-import re, sys
-out, sec = sys.argv[1], open(sys.argv[2]).read()
-text = open(out).read()
-# Replaces the generated section, or the hand-written "## Faults" section of earlier versions, else appends.
-if '<!-- faults:begin' in text:
-    text = re.sub(r'<!-- faults:begin.*?<!-- faults:end -->\n?', lambda m: sec, text, flags=re.S)
-elif '\n## Faults\n' in text:
-    head, _, tail = text.partition('\n## Faults\n')
-    rest = re.search(r'\n(## |<!-- )', tail)
-    text = head + '\n' + sec + (tail[rest.start() + 1:] if rest else '')
-else:
-    text = text.rstrip('\n') + '\n\n' + sec
-open(out, 'w').write(text)
-PY
+bench/results_section.py "$OUT" "$SECTION" faults
 echo "wrote $OUT (fault runs passed: $passed of $RUNS)"
 [ "$passed" = "$RUNS" ]

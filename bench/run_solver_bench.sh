@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 BUILD_DIR=${BUILD_DIR:-$ROOT/build-bench}
 MIN_TIME=${MIN_TIME:-0.5}
-OUT=$ROOT/bench/RESULTS.md
+OUT=${OUT:-$ROOT/bench/RESULTS.md}
 
 scripts/install-deps.sh
 [ -f "$BUILD_DIR/CMakeCache.txt" ] || cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOINSOT_WERROR=ON -DPOINSOT_BUILD_TRANSPORT=OFF \
@@ -51,17 +51,6 @@ SECTION=$(mktemp)
   echo "<!-- solver-vs-ipopt:end -->"
 } >"$SECTION"
 
-[ -f "$OUT" ] || printf '# Poinsot benchmark results\n\n' >"$OUT"
-if grep -q '<!-- solver-vs-ipopt:begin' "$OUT"; then
-  python3 - "$OUT" "$SECTION" <<'PY'
-import re, sys
-out, sec = sys.argv[1], open(sys.argv[2]).read()
-text = open(out).read()
-text = re.sub(r'<!-- solver-vs-ipopt:begin.*?<!-- solver-vs-ipopt:end -->\n?', lambda m: sec, text, flags=re.S)
-open(out, 'w').write(text)
-PY
-else
-  { echo; cat "$SECTION"; } >>"$OUT"
-fi
+bench/results_section.py "$OUT" "$SECTION" solver-vs-ipopt
 rm -f "$SECTION"
 echo "wrote $OUT"
