@@ -304,6 +304,71 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
       expected_rejected, duplicates.c_str());
 }
 
+// The planner keeps only the newest `status_retention` statuses: with 2, after 5 answers a late-joining reader gets
+// exactly the last 2 (the older ones were unregistered), and the first requester still got all 5 — retirement never
+// replaces an answer before it is delivered.
+TEST_F(Faults, PlannerRetiresOldStatuses) {
+  const std::string dir = test_dir("PlannerRetiresOldStatuses");
+  const int domain = 189;
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--status-retention", "2"}), dir,
+                  on("cyclonedds"));
+  Requester req(domain);
+  ASSERT_TRUE(req.writer->wait_for_matched(1, 20s)) << planner.stderr_text();
+  ASSERT_TRUE(req.status_reader->wait_for_matched(1, 20s));
+  constexpr int kRequests = 5;
+  // Each request re-sent until answered (discovery warm-up; duplicates are not answered twice), one after another.
+  for (int i = 0; i < kRequests; ++i) {
+    const std::string id = "retire-" + std::to_string(i);
+    const auto end = Clock::now() + 20s;
+    while (Clock::now() < end) {
+      ASSERT_TRUE(req.writer->write(good_request(id)));
+      if (req.wait_for([&] { return req.statuses.contains(id); }, 500ms)) break;
+    }
+    ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains(id); }, 1s)) << id;
+  }
+  {
+    std::lock_guard lock(req.m);
+    for (int i = 0; i < kRequests; ++i) EXPECT_EQ(req.statuses["retire-" + std::to_string(i)].size(), 1U) << i;
+  }
+
+  // A retired instance leaves the writer's history once every matched reader has acknowledged its unregister (a
+  // late joiner that comes before that still gets it, followed by the unregister). So: late joiners, one after the
+  // other, until one sees exactly the newest two; none may ever see the first, retired long before.
+  std::set<std::string> late;
+  const auto give_up = Clock::now() + 30s;
+  for (int attempt = 0; Clock::now() < give_up; ++attempt) {
+    std::mutex m;
+    late.clear();
+    tp::ParticipantOptions po;
+    po.domain_id = domain;
+    po.name = "test_faults-late-" + std::to_string(attempt);
+    auto p = tp::make_participant(tp::Backend::cyclonedds, po);
+    ASSERT_TRUE(p.ok()) << p.error().message();
+    auto reader = (*p)->create_reader<tp::ManeuverStatus>([&](const tp::ManeuverStatus& s) {
+      std::lock_guard lock(m);
+      late.insert(s.request_id);
+    });
+    ASSERT_TRUE(reader.ok());
+    ASSERT_TRUE(reader->wait_for_matched(1, 20s));
+    // The history arrives right after the match; then a while longer, so that an extra one would be seen too.
+    const auto end = Clock::now() + 10s;
+    while (Clock::now() < end) {
+      {
+        std::lock_guard lock(m);
+        if (late.size() >= 2) break;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    std::this_thread::sleep_for(500ms);
+    std::lock_guard lock(m);
+    EXPECT_FALSE(late.contains("retire-0")) << "attempt " << attempt;
+    if (late == std::set<std::string>{"retire-3", "retire-4"}) break;
+  }
+  EXPECT_EQ(late, (std::set<std::string>{"retire-3", "retire-4"}));
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0);
+}
+
 const std::string kPaperRequest =
     R"({"id":"paper-6.6-6.7","q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],)"
     R"("w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],)"

@@ -143,8 +143,8 @@ class Writer {
     return impl_->write(&msg);
   }
   /// Ends the instance that `msg`'s key fields name (only they matter): disposed and unregistered, so it leaves
-  /// this writer's transient-local history and later readers no longer receive it; readers that have it see no
-  /// callback (dispose notifications carry no message). For keyed topics whose instances would otherwise pile up
+  /// this writer's transient-local history once every matched reader has acknowledged that (a reader joining
+  /// before then may still receive it); readers see no callback (dispose notifications carry no message). For keyed topics whose instances would otherwise pile up
   /// (one ManeuverStatus per request). Same checks, blocking and thread-safety as write().
   [[nodiscard]] Status unregister_instance(const T& msg) {
     if (Status s = validate(msg); !s) return s;
