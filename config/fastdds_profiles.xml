@@ -80,7 +80,7 @@
 
     <data_writer profile_name="poinsot.maneuver_status.writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance>
         </resourceLimitsQos>
@@ -95,7 +95,7 @@
 
     <data_reader profile_name="poinsot.maneuver_status.reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
           <max_samples>0</max_samples><max_instances>0</max_instances><max_samples_per_instance>0</max_samples_per_instance>
         </resourceLimitsQos>

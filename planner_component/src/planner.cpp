@@ -132,7 +132,17 @@ void Planner::worker() {
     tp::ManeuverRequest r;
     {
       std::unique_lock lock(queue_m_);
-      queue_cv_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      const auto ready = [this] { return stopping_ || !queue_.empty(); };
+      if (config_.status_retention > 0 && retained_statuses_.size() > config_.status_retention) {
+        // Statuses wait for their acknowledgement to be retired: look again when idle, not only on the next answer.
+        if (!queue_cv_.wait_for(lock, std::chrono::milliseconds(100), ready)) {
+          lock.unlock();
+          retire_acknowledged_statuses();
+          continue;
+        }
+      } else {
+        queue_cv_.wait(lock, ready);
+      }
       if (stopping_) return;
       r = std::move(queue_.front());
       queue_.pop_front();
@@ -234,18 +244,27 @@ void Planner::answer(const tp::ManeuverRequest& r, tp::StatusCode code, std::str
   answered_.fetch_add(1, std::memory_order_relaxed);
   if (config_.status_retention > 0) {
     retained_statuses_.emplace_back(s.spacecraft_id, s.request_id);
-    if (retained_statuses_.size() > config_.status_retention) {
-      tp::ManeuverStatus oldest;
-      oldest.spacecraft_id = std::move(retained_statuses_.front().first);
-      oldest.request_id = std::move(retained_statuses_.front().second);
-      retained_statuses_.pop_front();
-      if (auto st = status_writer_->unregister_instance(oldest); !st) {
-        spdlog::warn("status for {} not retired: {}", oldest.request_id, st.error().message());
-      }
-    }
+    retire_acknowledged_statuses();
   }
   if (code == tp::StatusCode::rejected) rejected_.fetch_add(1, std::memory_order_relaxed);
   if (code == tp::StatusCode::failed) failed_.fetch_add(1, std::memory_order_relaxed);
+}
+
+// Beyond `status_retention`, the oldest statuses are unregistered, but only once every reader has acknowledged
+// them: with keep-last 1 the unregistration replaces the answer, and a reader that lags more than the retention
+// (a burst, a stalled requester) would otherwise never get it. Until then the queue grows past the retention; the
+// next answer tries again. Bounded: at most the excess is examined, and it stops at the first unacknowledged one.
+void Planner::retire_acknowledged_statuses() {
+  while (retained_statuses_.size() > config_.status_retention) {
+    tp::ManeuverStatus oldest;
+    oldest.spacecraft_id = retained_statuses_.front().first;
+    oldest.request_id = retained_statuses_.front().second;
+    if (!status_writer_->acknowledged(oldest)) return;
+    retained_statuses_.pop_front();
+    if (auto st = status_writer_->unregister_instance(oldest); !st) {
+      spdlog::warn("status for {} not retired: {}", oldest.request_id, st.error().message());
+    }
+  }
 }
 
 tp::Heartbeat Planner::heartbeat() const {

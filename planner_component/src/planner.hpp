@@ -64,6 +64,7 @@ class Planner {
   void on_request(const transport::ManeuverRequest& r);
   void worker();
   void handle(const transport::ManeuverRequest& r);
+  void retire_acknowledged_statuses();
   void answer(const transport::ManeuverRequest& r, transport::StatusCode code, std::string_view error_code,
               std::string_view message, double solve_time_us);
   [[nodiscard]] transport::Heartbeat heartbeat() const;

@@ -44,3 +44,9 @@ endfunction()
 poinsot_fault_test(BadInputMatrixOverTheBus "integration")
 poinsot_fault_test(SimKilledMidManeuverFliesProfileAgain "integration")
 poinsot_fault_test(PlannerRetiresOldStatuses "integration")
+poinsot_fault_test(PlannerRetiresUnderBurstFastdds "integration")
+poinsot_fault_test(PlannerRetiresUnderBurstCyclonedds "integration")
+# A 300-request burst loads both cores for a second or two: alone, so that it does not starve the best-effort
+# telemetry of the flight tests running beside it.
+set_tests_properties(integration.PlannerRetiresUnderBurstFastdds integration.PlannerRetiresUnderBurstCyclonedds
+                     PROPERTIES RUN_SERIAL TRUE)

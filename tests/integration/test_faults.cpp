@@ -55,11 +55,11 @@ struct Case {
 
 // A DDS requester in this process: writes requests, collects statuses and the planner's heartbeats.
 struct Requester {
-  explicit Requester(int domain) {
+  explicit Requester(int domain, tp::Backend backend = tp::Backend::cyclonedds) {
     tp::ParticipantOptions po;
     po.domain_id = domain;
     po.name = "test_faults";
-    auto p = tp::make_participant(tp::Backend::cyclonedds, po);
+    auto p = tp::make_participant(backend, po);
     if (!p) throw std::runtime_error(p.error().message());
     participant = std::move(*p);
     auto sr = participant->create_reader<tp::ManeuverStatus>([this](const tp::ManeuverStatus& s) {
@@ -304,6 +304,44 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
       expected_rejected, duplicates.c_str());
 }
 
+// Late-joining status readers, one after the other (up to 30 s), until one receives exactly `expected` from the
+// planner's transient-local history; none may ever receive `never` (unless empty). Returns what the last one got.
+std::set<std::string> late_joiner_statuses(int domain, tp::Backend backend, const std::set<std::string>& expected,
+                                           const std::string& never) {
+  std::set<std::string> late;
+  const auto give_up = Clock::now() + 30s;
+  for (int attempt = 0; Clock::now() < give_up; ++attempt) {
+    std::mutex m;
+    late.clear();
+    tp::ParticipantOptions po;
+    po.domain_id = domain;
+    po.name = "test_faults-late-" + std::to_string(attempt);
+    auto p = tp::make_participant(backend, po);
+    EXPECT_TRUE(p.ok()) << p.error().message();
+    if (!p) return late;
+    auto reader = (*p)->create_reader<tp::ManeuverStatus>([&](const tp::ManeuverStatus& s) {
+      std::lock_guard lock(m);
+      late.insert(s.request_id);
+    });
+    EXPECT_TRUE(reader.ok());
+    if (!reader || !reader->wait_for_matched(1, 20s)) return late;
+    // The history arrives right after the match; then a while longer, so that an extra one would be seen too.
+    const auto end = Clock::now() + 10s;
+    while (Clock::now() < end) {
+      {
+        std::lock_guard lock(m);
+        if (late.size() >= expected.size()) break;
+      }
+      std::this_thread::sleep_for(20ms);
+    }
+    std::this_thread::sleep_for(500ms);
+    std::lock_guard lock(m);
+    EXPECT_TRUE(never.empty() || !late.contains(never)) << "attempt " << attempt;
+    if (late == expected) break;
+  }
+  return late;
+}
+
 // The planner keeps only the newest `status_retention` statuses: with 2, after 5 answers a late-joining reader gets
 // exactly the last 2 (the older ones were unregistered), and the first requester still got all 5 — retirement never
 // replaces an answer before it is delivered.
@@ -334,39 +372,68 @@ TEST_F(Faults, PlannerRetiresOldStatuses) {
   // A retired instance leaves the writer's history once every matched reader has acknowledged its unregister (a
   // late joiner that comes before that still gets it, followed by the unregister). So: late joiners, one after the
   // other, until one sees exactly the newest two; none may ever see the first, retired long before.
-  std::set<std::string> late;
-  const auto give_up = Clock::now() + 30s;
-  for (int attempt = 0; Clock::now() < give_up; ++attempt) {
-    std::mutex m;
-    late.clear();
-    tp::ParticipantOptions po;
-    po.domain_id = domain;
-    po.name = "test_faults-late-" + std::to_string(attempt);
-    auto p = tp::make_participant(tp::Backend::cyclonedds, po);
-    ASSERT_TRUE(p.ok()) << p.error().message();
-    auto reader = (*p)->create_reader<tp::ManeuverStatus>([&](const tp::ManeuverStatus& s) {
-      std::lock_guard lock(m);
-      late.insert(s.request_id);
-    });
-    ASSERT_TRUE(reader.ok());
-    ASSERT_TRUE(reader->wait_for_matched(1, 20s));
-    // The history arrives right after the match; then a while longer, so that an extra one would be seen too.
-    const auto end = Clock::now() + 10s;
-    while (Clock::now() < end) {
-      {
-        std::lock_guard lock(m);
-        if (late.size() >= 2) break;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    std::this_thread::sleep_for(500ms);
-    std::lock_guard lock(m);
-    EXPECT_FALSE(late.contains("retire-0")) << "attempt " << attempt;
-    if (late == std::set<std::string>{"retire-3", "retire-4"}) break;
-  }
+  const std::set<std::string> late =
+      late_joiner_statuses(domain, tp::Backend::cyclonedds, {"retire-3", "retire-4"}, "retire-0");
   EXPECT_EQ(late, (std::set<std::string>{"retire-3", "retire-4"}));
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0);
+}
+
+// A burst far larger than the retention, from one requester on the planner's vendor: every request is answered
+// exactly once (a status is retired only after every reader acknowledged it, so none is replaced unseen), a late
+// joiner then gets exactly the newest 2, and the planner exits cleanly. With keep-last 2 and unacknowledged
+// retirement, Fast DDS 2.9 wedged the planner here (StatefulWriter::check_acked_status spinning under the writer's
+// mutex: no answer, no exit on SIGTERM) or kept every retired status (docs/transport.md).
+void retire_under_burst(const std::string& dir, const std::string& vendor, int domain) {
+  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--status-retention", "2"}), dir, on(vendor));
+  Requester req(domain, backend);
+  ASSERT_TRUE(req.writer->wait_for_matched(1, 20s)) << planner.stderr_text();
+  ASSERT_TRUE(req.status_reader->wait_for_matched(1, 20s));
+  // Probe until answered (a fresh writer's first samples can miss the planner's reader), then the burst at once.
+  const auto probe_end = Clock::now() + 20s;
+  while (Clock::now() < probe_end) {
+    ASSERT_TRUE(req.writer->write(good_request("probe")));
+    if (req.wait_for([&] { return req.statuses.contains("probe"); }, 200ms)) break;
+  }
+  ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("probe"); }, 1s)) << planner.stderr_text();
+  constexpr int kBurst = 300;
+  for (int i = 0; i < kBurst; ++i) ASSERT_TRUE(req.writer->write(good_request("burst-" + std::to_string(i))));
+  const bool all = req.wait_for(
+      [&] {
+        for (int i = 0; i < kBurst; ++i) {
+          if (!req.statuses.contains("burst-" + std::to_string(i))) return false;
+        }
+        return true;
+      },
+      60s);
+  {
+    std::lock_guard lock(req.m);
+    int answered = 0;
+    for (int i = 0; i < kBurst; ++i) {
+      const auto it = req.statuses.find("burst-" + std::to_string(i));
+      if (it == req.statuses.end()) continue;
+      ++answered;
+      EXPECT_EQ(it->second.size(), 1U) << i;
+    }
+    EXPECT_TRUE(all) << answered << " of " << kBurst << " answered";
+    std::printf("retirement under a burst (%s): %d of %d answered, retention 2\n", vendor.c_str(), answered, kBurst);
+  }
+  // No `never` here: right after the burst, retirement may still wait for acknowledgements (a late joiner that
+  // comes first gets more than 2); what matters is that it converges to exactly the newest 2.
+  const std::set<std::string> late = late_joiner_statuses(
+      domain, backend, {"burst-" + std::to_string(kBurst - 2), "burst-" + std::to_string(kBurst - 1)}, "");
+  EXPECT_EQ(late.size(), 2U);
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0) << "planner did not exit cleanly on SIGTERM";
+}
+
+TEST_F(Faults, PlannerRetiresUnderBurstFastdds) {
+  retire_under_burst(test_dir("PlannerRetiresUnderBurstFastdds"), "fastdds", 222);
+}
+
+TEST_F(Faults, PlannerRetiresUnderBurstCyclonedds) {
+  retire_under_burst(test_dir("PlannerRetiresUnderBurstCyclonedds"), "cyclonedds", 223);
 }
 
 const std::string kPaperRequest =

@@ -158,6 +158,14 @@ class FastWriter final : public WriterImpl {
     }
     return {};
   }
+  bool acknowledged(const void* msg) override {
+    Wire wire;
+    fastdds::to_wire(*static_cast<const Domain*>(msg), wire);
+    // Zero wait: only asks. PRECONDITION_NOT_MET means the key is unknown to the writer: nothing to wait for.
+    const ReturnCode_t rc =
+        writer_->wait_for_acknowledgments(&wire, dds::HANDLE_NIL, eprosima::fastrtps::Duration_t(0, 0));
+    return rc != ReturnCode_t::RETCODE_TIMEOUT;
+  }
   int matched_count() const override {
     dds::PublicationMatchedStatus s;
     return writer_->get_publication_matched_status(s) == ReturnCode_t::RETCODE_OK ? s.current_count : 0;

@@ -12,8 +12,11 @@ using std::chrono::milliseconds;
 //    distinct request; depth 100 covers a re-sent request_id. Volatile: a planner that starts later must not
 //    execute stale commands.
 //  - statuses: transient-local, one instance per request, so a requester that (re)joins late still sees its answer.
-//    Keep-last 2: the answer and its later retirement (the planner unregisters old statuses to bound its memory);
-//    with depth 1 the unregister would replace an answer that a slow reader has not received yet.
+//    Keep-last 1: the planner's retirement (unregistering old statuses to bound memory) replaces the answer in the
+//    history, so the planner retires only what every reader has acknowledged (Writer::acknowledged). Depth 2 kept
+//    the answer behind its unregistration, which Fast DDS 2.9 cannot clean up: notifying the unregistration
+//    removes the older answer mid-loop, and StatefulWriter::check_acked_status then skips changes (the history
+//    leaks) or spins forever holding the writer's mutex (planner wedged; docs/transport.md).
 //  - profiles: transient-local keep-last 1 per spacecraft: a late joiner gets the current plan, never an old one.
 //  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
 //  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
@@ -29,7 +32,7 @@ constexpr std::array<TopicSpec, kTopicCount> kTopics{{
      "poinsot::ManeuverStatus",
      "poinsot.maneuver_status",
      "spacecraft_id, request_id",
-     {Reliability::reliable, Durability::transient_local, 2, std::nullopt, std::nullopt, milliseconds{100}}},
+     {Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt, milliseconds{100}}},
     {TopicId::reference_profile,
      "poinsot/reference_profile",
      "poinsot::ReferenceProfile",

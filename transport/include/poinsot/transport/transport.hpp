@@ -104,6 +104,8 @@ class WriterImpl : public EndpointImpl {
   [[nodiscard]] virtual Status write(const void* msg) = 0;
   /// Unregisters (and, by the default writer data lifecycle, disposes) the instance of `msg`'s key fields.
   [[nodiscard]] virtual Status unregister_instance(const void* msg) = 0;
+  /// True when every matched reader has acknowledged the newest sample of `msg`'s instance (or all samples).
+  [[nodiscard]] virtual bool acknowledged(const void* msg) = 0;
 };
 class ReaderImpl : public EndpointImpl {};
 /// Receives a pointer to the domain message type of the reader's topic.
@@ -144,12 +146,18 @@ class Writer {
   }
   /// Ends the instance that `msg`'s key fields name (only they matter): disposed and unregistered, so it leaves
   /// this writer's transient-local history once every matched reader has acknowledged that (a reader joining
-  /// before then may still receive it); readers see no callback (dispose notifications carry no message). For keyed topics whose instances would otherwise pile up
-  /// (one ManeuverStatus per request). Same checks, blocking and thread-safety as write().
+  /// before then may still receive it); readers see no callback (dispose notifications carry no message). For
+  /// keyed topics whose instances would otherwise pile up (one ManeuverStatus per request). With keep-last 1 the
+  /// unregistration replaces the instance's sample: call it only once acknowledged() is true, or a reader that
+  /// has not received the sample yet never will. Same checks, blocking and thread-safety as write().
   [[nodiscard]] Status unregister_instance(const T& msg) {
     if (Status s = validate(msg); !s) return s;
     return impl_->unregister_instance(&msg);
   }
+  /// True when every currently matched reader has acknowledged the newest sample of the instance that `msg`'s key
+  /// fields name (Fast DDS), or every sample of this writer (Cyclone DDS: it has no per-instance query, so this is
+  /// conservative); true as well for an instance this writer does not know. Non-blocking, thread-safe.
+  [[nodiscard]] bool acknowledged(const T& msg) { return validate(msg).ok() && impl_->acknowledged(&msg); }
   /// Readers currently matched. Non-blocking, thread-safe.
   [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
   /// Blocks (polling) until at least n readers matched; false on timeout.
