@@ -104,7 +104,8 @@ class WriterImpl : public EndpointImpl {
   [[nodiscard]] virtual Status write(const void* msg) = 0;
   /// Unregisters (and, by the default writer data lifecycle, disposes) the instance of `msg`'s key fields.
   [[nodiscard]] virtual Status unregister_instance(const void* msg) = 0;
-  /// True when every matched reader has acknowledged the newest sample of `msg`'s instance (or all samples).
+  /// True when every matched reader has acknowledged the newest sample of `msg`'s instance, as far as the vendor
+  /// can tell (see Writer::acknowledged).
   [[nodiscard]] virtual bool acknowledged(const void* msg) = 0;
 };
 class ReaderImpl : public EndpointImpl {};
@@ -155,8 +156,9 @@ class Writer {
     return impl_->unregister_instance(&msg);
   }
   /// True when every currently matched reader has acknowledged the newest sample of the instance that `msg`'s key
-  /// fields name (Fast DDS), or every sample of this writer (Cyclone DDS: it has no per-instance query, so this is
-  /// conservative); true as well for an instance this writer does not know. Non-blocking, thread-safe.
+  /// fields name, and for an instance this writer does not know. Fast DDS answers per instance; Cyclone DDS 0.10
+  /// cannot (its whole-writer query never succeeds while a reader stays matched), so there it is always true.
+  /// Non-blocking, thread-safe.
   [[nodiscard]] bool acknowledged(const T& msg) { return validate(msg).ok() && impl_->acknowledged(&msg); }
   /// Readers currently matched. Non-blocking, thread-safe.
   [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
