@@ -421,9 +421,8 @@ void retire_under_burst(const std::string& dir, const std::string& vendor, int d
   }
   // No `never` here: right after the burst, retirement may still wait for acknowledgements (a late joiner that
   // comes first gets more than 2); what matters is that it converges to exactly the newest 2.
-  const std::set<std::string> late = late_joiner_statuses(
-      domain, backend, {"burst-" + std::to_string(kBurst - 2), "burst-" + std::to_string(kBurst - 1)}, "");
-  EXPECT_EQ(late.size(), 2U);
+  const std::set<std::string> newest{"burst-" + std::to_string(kBurst - 2), "burst-" + std::to_string(kBurst - 1)};
+  EXPECT_EQ(late_joiner_statuses(domain, backend, newest, ""), newest);
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0) << "planner did not exit cleanly on SIGTERM";
 }
