@@ -334,9 +334,12 @@ void Monitor::judge(Manoeuvre& m) {
   write_outputs(m, v);
   if (tty_) std::printf("\n");
   std::printf("=== verdict %s (%s): %s ===\n", m.request_id.c_str(), m.spacecraft_id.c_str(), pass ? "PASS" : "FAIL");
-  std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, request->status %.2f ms\n",
-              pm.method.c_str(), pm.J_rad2_s3, pm.J_nd, pm.T_s, v["solve_time_us"].get<double>(),
-              v["status_latency_ms"].get<double>());
+  // The summary JSON keeps -1 for "not measured"; the line says it in words.
+  const double latency_ms = v["status_latency_ms"].get<double>();
+  const std::string latency =
+      latency_ms >= 0.0 ? fmt::format("request->status {:.2f} ms", latency_ms) : "request not seen by the monitor";
+  std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, %s\n", pm.method.c_str(),
+              pm.J_rad2_s3, pm.J_nd, pm.T_s, v["solve_time_us"].get<double>(), latency.c_str());
   std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", m.rows.size(),
               m.rows.front().t_s, last.t_s, lost);
   std::printf("  peak tracking error: %.6g arcsec (monitor's own reference); sim vs monitor reference: %.3g rad\n",
