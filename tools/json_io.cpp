@@ -181,6 +181,29 @@ json error_to_json(const Error& e) {
           {"error", {{"code", std::string(solver::to_string(e.code()))}, {"message", std::string(e.message())}}}};
 }
 
+void add_report_to_json(json& answer, const solver::SolveReport& report, solver::Method requested) {
+  if (report.warning_count > 0) {
+    json warnings = json::array();
+    for (int i = 0; i < report.warning_count; ++i) warnings.push_back(std::string(report.warning(i)));
+    answer["warnings"] = std::move(warnings);
+  }
+  if (requested != solver::Method::auto_select) return;
+  json candidates = json::array();
+  for (int i = 0; i < report.candidate_count; ++i) {
+    const solver::SolveCandidate& c = report.candidates[static_cast<std::size_t>(i)];
+    json entry{{"method", std::string(solver::to_string(c.method))}};
+    if (c.ok) {
+      entry["status"] = "ok";
+      entry["J_nd"] = c.J_nd;
+    } else {
+      entry["status"] = solver::is_rejection(c.code) ? "rejected" : "failed";
+      entry["code"] = std::string(solver::to_string(c.code));
+    }
+    candidates.push_back(std::move(entry));
+  }
+  answer["candidates"] = std::move(candidates);
+}
+
 json parameters_to_json(const solver::Profile& p) {
   if (const auto* law = std::get_if<solver::ConicalLaw>(&p.law())) {
     return {{"alpha1", law->alpha1}, {"alpha2", law->alpha2}, {"c", law->c}};

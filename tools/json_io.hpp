@@ -35,6 +35,10 @@ struct SolveRequest {
 /// The full "ok" answer: method, J, J_nd, parameters, residual, peaks, samples at the requested times.
 [[nodiscard]] nlohmann::json profile_to_json(const solver::Profile& p, const std::vector<double>& sample_times_s);
 
+/// Adds what solve() reported besides the profile: "warnings" (when there are any) and, for `auto`, "candidates"
+/// ([{"method","status","J_nd"|"code"}], in the order tried).
+void add_report_to_json(nlohmann::json& answer, const solver::SolveReport& report, solver::Method requested);
+
 /// The method's parameters: {"alpha1","alpha2","c":[c1..c8]} or {"eps0_nd","c_nd","w0_nd"}.
 [[nodiscard]] nlohmann::json parameters_to_json(const solver::Profile& p);
 

@@ -18,12 +18,15 @@ constexpr const char* kSolveHelp =
 Input line:
   {"q0":[w,x,y,z], "w0_rad_s":[x,y,z], "qT":[w,x,y,z], "wT_rad_s":[x,y,z], "T_s":60,
    "method":"auto", "sample_times_s":[0,30,60], "id":<any, echoed back>}
-  Quaternions scalar-first, body relative to inertial (|q| within 1e-6 of 1; normalised); rates in body axes.
+  Quaternions scalar-first, body relative to inertial; a norm within 1e-3 of 1 is normalised (and said in
+  "warnings"), beyond that rejected non_unit_quaternion. Rates in body axes.
   method: auto (default) | eigenaxis | regular_precession | quasi_optimal | optimal.
+  auto: the exact case where it applies, else both quasi_optimal and optimal, returning the lower J; the
+  answer lists what it tried in "candidates":[{"method","status","J_nd"|"code"}].
 Answer line:
   {"status":"ok", "method":..., "J":<rad^2/s^3>, "J_nd":<J*T^3>, "parameters":{...}, "bc_residual":...,
    "peak_eps_rad_s2":..., "peak_w_rad_s":..., "eps_sq_bound_rad2_s4":..., "solve_time_us":...,
-   "samples":[{"t_s","q","w_rad_s","eps_rad_s2"}...]}
+   "samples":[{"t_s","q","w_rad_s","eps_rad_s2"}...], "warnings":[...], "candidates":[...]}
   or {"status":"rejected"|"failed", "error":{"code":..., "message":...}}.
   rejected = bad input (bad JSON, missing/non-finite fields, non-unit quaternion, T_s <= 0, rates beyond
   10 rad/s or 50 rad per manoeuvre, unknown method, sample time outside [0, T_s]); failed = valid input the
@@ -56,11 +59,13 @@ int run_solve(const SolveArgs& args) {
     } else {
       solver::SolveOptions options;
       options.method = request->method;
+      solver::SolveReport report;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto profile = solver::solve(request->spec, options);
+      const auto profile = solver::solve(request->spec, options, &report);
       const auto t1 = std::chrono::steady_clock::now();
       answer =
           profile.ok() ? profile_to_json(profile.value(), request->sample_times_s) : error_to_json(profile.error());
+      add_report_to_json(answer, report, request->method);
       answer["solve_time_us"] = std::chrono::duration<double, std::micro>(t1 - t0).count();
       if (request->id) answer["id"] = *request->id;
     }

@@ -149,25 +149,29 @@ inline bool integrate(State<S>& x, double span, double tol, int max_steps, Serie
 }
 
 // ---- Variational equations ------------------------------------------------------------------------------------
-// δΛ' = ½ (δΛ ∘ ω + Λ ∘ δω),  δω' = δε,  δε' = −δp/4,  δp' = δp × ω + p × δω, for six directions at once.
+// δΛ' = ½ (δΛ ∘ ω + Λ ∘ δω),  δω' = δε,  δε' = −δp/4,  δp' = δp × ω + p × δω, for D directions at once: six for
+// single shooting (the unknowns ε(0), p(0)), thirteen for a multiple-shooting segment (its whole start state).
 
-constexpr int kDirs = 6;
-using Directions = std::array<double, kDirs>;
-using VarState = std::array<Directions, kJ>;  // no cost component
-using VarSeries = std::array<VarState, kOrder + 1>;
+template <int D>
+using Directions = std::array<double, static_cast<std::size_t>(D)>;
+template <int D>
+using VarState = std::array<Directions<D>, kJ>;  // no cost component
+template <int D>
+using VarSeries = std::array<VarState<D>, kOrder + 1>;
 
 /// Variation coefficient k + 1 from value coefficients 0..k (x) and variation coefficients 0..k (v).
-inline void next_variation(const Series<double>& x, VarSeries& v, int k) noexcept {
-  Directions qw{}, qx{}, qy{}, qz{}, px{}, py{}, pz{};
+template <int D>
+inline void next_variation(const Series<double>& x, VarSeries<D>& v, int k) noexcept {
+  Directions<D> qw{}, qx{}, qy{}, qz{}, px{}, py{}, pz{};
   for (int j = 0; j <= k; ++j) {
     const State<double>& a = x[static_cast<std::size_t>(j)];
     const State<double>& b = x[static_cast<std::size_t>(k - j)];
-    const VarState& da = v[static_cast<std::size_t>(j)];
-    const VarState& db = v[static_cast<std::size_t>(k - j)];
+    const VarState<D>& da = v[static_cast<std::size_t>(j)];
+    const VarState<D>& db = v[static_cast<std::size_t>(k - j)];
     const double bwx = b[kW], bwy = b[kW + 1], bwz = b[kW + 2];
     const double a0 = a[kQ], a1 = a[kQ + 1], a2 = a[kQ + 2], a3 = a[kQ + 3];
     const double p0 = a[kP], p1 = a[kP + 1], p2 = a[kP + 2];
-    for (int m = 0; m < kDirs; ++m) {
+    for (std::size_t m = 0; m < static_cast<std::size_t>(D); ++m) {
       const double dwx = db[kW][m], dwy = db[kW + 1][m], dwz = db[kW + 2][m];
       const double d0 = da[kQ][m], d1 = da[kQ + 1][m], d2 = da[kQ + 2][m], d3 = da[kQ + 3][m];
       const double e0 = da[kP][m], e1 = da[kP + 1][m], e2 = da[kP + 2][m];
@@ -181,9 +185,9 @@ inline void next_variation(const Series<double>& x, VarSeries& v, int k) noexcep
     }
   }
   const double inv = 1.0 / (k + 1);
-  const VarState& c = v[static_cast<std::size_t>(k)];
-  VarState& n = v[static_cast<std::size_t>(k + 1)];
-  for (int m = 0; m < kDirs; ++m) {
+  const VarState<D>& c = v[static_cast<std::size_t>(k)];
+  VarState<D>& n = v[static_cast<std::size_t>(k + 1)];
+  for (std::size_t m = 0; m < static_cast<std::size_t>(D); ++m) {
     n[kQ][m] = 0.5 * inv * qw[m];
     n[kQ + 1][m] = 0.5 * inv * qx[m];
     n[kQ + 2][m] = 0.5 * inv * qy[m];
@@ -198,12 +202,13 @@ inline void next_variation(const Series<double>& x, VarSeries& v, int k) noexcep
   }
 }
 
-inline VarState evaluate(const VarSeries& v, int order, double h) noexcept {
-  VarState r = v[static_cast<std::size_t>(order)];
+template <int D>
+inline VarState<D> evaluate(const VarSeries<D>& v, int order, double h) noexcept {
+  VarState<D> r = v[static_cast<std::size_t>(order)];
   for (int k = order - 1; k >= 0; --k) {
-    const VarState& c = v[static_cast<std::size_t>(k)];
+    const VarState<D>& c = v[static_cast<std::size_t>(k)];
     for (int i = 0; i < kJ; ++i) {
-      for (int m = 0; m < kDirs; ++m) r[i][m] = h * r[i][m] + c[i][m];
+      for (std::size_t m = 0; m < static_cast<std::size_t>(D); ++m) r[i][m] = h * r[i][m] + c[i][m];
     }
   }
   return r;
@@ -211,33 +216,45 @@ inline VarState evaluate(const VarSeries& v, int order, double h) noexcept {
 
 /// As step(), carrying the variations along: the step and order are chosen on the trajectory alone (the
 /// variations share its radius of convergence); the variations' series is only needed to the order used.
-inline StepResult step_with_variations(State<double>& x, VarState& dx, double h_want, double tol,
-                                       Series<double>& series, VarSeries& vseries) noexcept {
+template <int D>
+inline StepResult step_with_variations(State<double>& x, VarState<D>& dx, double h_want, double tol,
+                                       Series<double>& series, VarSeries<D>& vseries) noexcept {
   const StepResult r = step<double, false>(x, h_want, tol, series);
   if (r.h == 0.0) return r;
   vseries[0] = dx;
-  for (int k = 0; k < r.order; ++k) next_variation(series, vseries, k);
-  dx = evaluate(vseries, r.order, r.h);
+  for (int k = 0; k < r.order; ++k) next_variation<D>(series, vseries, k);
+  dx = evaluate<D>(vseries, r.order, r.h);
   return r;
 }
 
-/// integrate() with variations.
-inline bool integrate_with_variations(State<double>& x, VarState& dx, double span, double tol, int max_steps,
-                                      Series<double>& series, VarSeries& vseries) noexcept {
+/// integrate() with variations; `steps_taken` (if given) receives the number of steps, also on failure.
+template <int D>
+inline bool integrate_with_variations(State<double>& x, VarState<D>& dx, double span, double tol, int max_steps,
+                                      Series<double>& series, VarSeries<D>& vseries,
+                                      int* steps_taken = nullptr) noexcept {
   double done = 0.0;
   int steps = 0;
+  bool ok = true;
   while (std::abs(span - done) > 0.0) {
-    if (steps >= max_steps) return false;
+    if (steps >= max_steps) {
+      ok = false;
+      break;
+    }
     const double remaining = span - done;
-    const StepResult r = step_with_variations(x, dx, remaining, tol, series, vseries);
-    if (r.h == 0.0) return false;
+    const StepResult r = step_with_variations<D>(x, dx, remaining, tol, series, vseries);
+    if (r.h == 0.0) {
+      ok = false;
+      break;
+    }
     ++steps;
     done = (r.h == remaining || std::abs(remaining - r.h) <= 1e-15 * std::abs(span)) ? span : done + r.h;
   }
+  if (steps_taken) *steps_taken = steps;
+  if (!ok) return false;
   for (int i = 0; i < kDim; ++i) {
     if (!std::isfinite(x[i])) return false;
   }
-  for (const Directions& d : dx) {
+  for (const Directions<D>& d : dx) {
     for (double e : d) {
       if (!std::isfinite(e)) return false;
     }

@@ -23,6 +23,23 @@ constexpr int kMaxShootSteps = 4000;       // far above what any validated manoe
 constexpr double kDivergence = 1e8;        // |unknowns| beyond this: the seed has run away
 constexpr int kMaxHalvings = 12;           // line search
 
+// The work done so far, in Taylor steps of the shooting integrator: the deterministic stopping rule. The wall
+// clock is only a last-resort guard (OptimalOptions::time_budget_s).
+struct Budget {
+  Clock::time_point deadline;
+  long steps_left = 0;
+  bool out_of_steps = false;
+  bool out_of_time = false;
+  void spend(int steps) noexcept {
+    steps_left -= steps;
+    if (steps_left <= 0) out_of_steps = true;
+  }
+  [[nodiscard]] bool exhausted() noexcept {
+    if (!out_of_steps && !out_of_time && Clock::now() > deadline) out_of_time = true;
+    return out_of_steps || out_of_time;
+  }
+};
+
 // ---- Shooting -------------------------------------------------------------------------------------------------
 
 struct Evaluation {
@@ -34,19 +51,21 @@ struct Evaluation {
 
 // Integrates from the unknowns z = (ε(0), p(0)) (body axes at t = 0) to t = 1 with the variational equations and
 // forms the six residuals and their Jacobian.
-Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z) noexcept {
+Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget = nullptr) noexcept {
   using namespace taylor;
   const Quat& q = bc.q0;
   State<double> x{q.w(), q.x(), q.y(), q.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(), z[0], z[1], z[2], z[3], z[4], z[5], 0.0};
-  VarState dx{};
+  VarState<6> dx{};
   for (int i = 0; i < 3; ++i) {
     dx[static_cast<std::size_t>(kE + i)][static_cast<std::size_t>(i)] = 1.0;
     dx[static_cast<std::size_t>(kP + i)][static_cast<std::size_t>(3 + i)] = 1.0;
   }
   Series<double> series;
-  VarSeries vseries;
+  VarSeries<6> vseries;
   Evaluation e;
-  e.ok = integrate_with_variations(x, dx, 1.0, kShootTolerance, kMaxShootSteps, series, vseries);
+  int steps = 0;
+  e.ok = integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kMaxShootSteps, series, vseries, &steps);
+  if (budget) budget->spend(steps);
   // vect(Λ(1) ∘ Λ̃T) = a0 b + b0 a + a × b with a = Λ(1), b = vect(Λ̃T) = −vect(ΛT), b0 = scal(ΛT): linear in Λ(1),
   // so its Jacobian is the same map applied to δΛ(1).
   const double b0 = bc.qT.w();
@@ -54,7 +73,7 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z) noexcept {
   auto attitude = [&](double a0, const Vec3& a) -> Vec3 { return a0 * b + b0 * a + a.cross(b); };
   e.F.head<3>() = attitude(x[kQ], Vec3{x[kQ + 1], x[kQ + 2], x[kQ + 3]});
   e.F.tail<3>() = Vec3{x[kW], x[kW + 1], x[kW + 2]} - bc.wT;
-  for (std::size_t m = 0; m < kDirs; ++m) {
+  for (std::size_t m = 0; m < 6; ++m) {
     e.dF.col(static_cast<Eigen::Index>(m)).head<3>() =
         attitude(dx[kQ][m], Vec3{dx[kQ + 1][m], dx[kQ + 2][m], dx[kQ + 3][m]});
     e.dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{dx[kW][m], dx[kW + 1][m], dx[kW + 2][m]};
@@ -68,10 +87,9 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z) noexcept {
 
 enum class Outcome { converged, failed, iteration_limit, time_budget };
 
-struct Budget {
-  Clock::time_point deadline;
-  [[nodiscard]] bool exhausted() const noexcept { return Clock::now() > deadline; }
-};
+Outcome exhausted_outcome(const Budget& budget) noexcept {
+  return budget.out_of_time ? Outcome::time_budget : Outcome::iteration_limit;
+}
 
 struct NewtonResult {
   Outcome outcome = Outcome::failed;
@@ -80,10 +98,10 @@ struct NewtonResult {
 };
 
 NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double tolerance, int max_iterations,
-                    const Budget& budget, int& iterations) noexcept {
+                    Budget& budget, int& iterations) noexcept {
   NewtonResult r;
   r.z = seed;
-  Evaluation e = evaluate(bc, r.z);
+  Evaluation e = evaluate(bc, r.z, &budget);
   if (!e.ok) return r;
   for (int it = 0;; ++it) {
     r.residual = e.norm;
@@ -96,7 +114,7 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
       return r;
     }
     if (budget.exhausted()) {
-      r.outcome = Outcome::time_budget;
+      r.outcome = exhausted_outcome(budget);
       return r;
     }
     ++iterations;
@@ -111,10 +129,10 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
     for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
       // Far from a root one trial can integrate thousands of steps: the budget is checked per trial.
       if (h > 0 && budget.exhausted()) {
-        r.outcome = Outcome::time_budget;
+        r.outcome = exhausted_outcome(budget);
         return r;
       }
-      trial = evaluate(bc, r.z + lambda * dz);
+      trial = evaluate(bc, r.z + lambda * dz, &budget);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
@@ -167,32 +185,356 @@ double cubic_cost(const Vec3& w0, const Vec3& wT, const Vec3& theta1) noexcept {
 
 // ε(0) of the conical law, and c as the mean over the path of −4 vect(Λ ∘ ε' ∘ Λ̃), which an extremal would hold
 // constant (ε' = −p/4): the conical law only approximates it, and the mean is a better seed than any one point.
-bool quasi_seed(const BoundaryConditions& bc, Vec6& z, double& J) noexcept {
-  QuasiOptimalOptions qo;
-  const Result<ConicalLaw> law = solve_quasi_optimal(bc, qo);
-  if (!law.ok()) return false;
-  J = law->cost();
+bool quasi_seed(const BoundaryConditions& bc, const ConicalLaw& law, Vec6& z) noexcept {
   constexpr int kSamples = 16;
   constexpr double h = 1e-4;
   Vec3 c = Vec3::Zero();
   for (int i = 0; i < kSamples; ++i) {
     const double t = (i + 0.5) / kSamples;
-    const KinematicState s = law->at(t);
-    const Vec3 deps = (law->at(t + h).eps - law->at(t - h).eps) / (2.0 * h);
+    const KinematicState s = law.at(t);
+    const Vec3 deps = (law.at(t + h).eps - law.at(t - h).eps) / (2.0 * h);
     c += -4.0 * sandwich(s.q, deps);
   }
   c /= kSamples;
-  z << law->at(0.0).eps, conj_sandwich(bc.q0, c);
+  z << law.at(0.0).eps, conj_sandwich(bc.q0, c);
   return z.allFinite();
 }
+
+// ---- Multiple shooting ----------------------------------------------------------------------------------------
+// At fast boundary rates one integration over the whole manoeuvre is a strongly nonlinear map of the six unknowns,
+// and Newton from a point seed wanders off to costly extremals with huge costates. Multiple shooting splits [0, 1]
+// into N segments whose start states (Λ, ω, ε, p) are unknowns too, seeded from a whole trajectory (the conical
+// law's, or a cubic in the rotation vector with the exact boundary rates), so each segment only has to correct a
+// short stretch. The Newton step is condensed onto the six unknowns of the first segment (the joints' corrections
+// follow from the segments' Jacobians), so each iteration solves one 6×6 system; it is exact Newton on the whole
+// multiple-shooting system. The converged ε(0), p(0) are then polished by single shooting.
+
+using Vec13 = Eigen::Matrix<double, 13, 1>;
+using Mat13 = Eigen::Matrix<double, 13, 13>;
+using Mat13x6 = Eigen::Matrix<double, 13, 6>;
+using Mat6x13 = Eigen::Matrix<double, 6, 13>;
+
+constexpr int kMaxSegments = 16;
+constexpr double kSegmentTolerance = 1e-9;  // defects (max-norm) at which the polish by single shooting takes over
+
+// A guess of the whole extremal: its state (Λ, ω, ε, p; p in body axes) at a dimensionless time.
+struct TrajectoryState {
+  Quat q;
+  Vec3 w;
+  Vec3 eps;
+  Vec3 p;
+};
+
+Vec13 pack13(const TrajectoryState& s) noexcept {
+  Vec13 v;
+  v << s.q.w(), s.q.x(), s.q.y(), s.q.z(), s.w, s.eps, s.p;
+  return v;
+}
+
+struct MsIterate {
+  Vec6 z = Vec6::Zero();                   // ε(0), p(0) of the first segment
+  std::array<Vec13, kMaxSegments> start{};  // start states of segments 1..n−1
+  Vec13 weight = Vec13::Ones();             // 1/scale of each state component in the line search's merit
+  int n = 1;
+  int max_steps = kMaxShootSteps;  // per segment: a trial that needs more has left the guess's neighbourhood
+};
+
+struct MsEvaluation {
+  bool ok = false;
+  Mat13x6 G0 = Mat13x6::Zero();                    // ∂(end of segment 0)/∂z
+  std::array<Mat13, kMaxSegments> G{};             // ∂(end of segment k)/∂(start of segment k), k ≥ 1
+  std::array<Vec13, kMaxSegments> defect{};        // end of segment k − start of segment k + 1, k < n − 1
+  Vec6 F = Vec6::Zero();                           // terminal residuals
+  Mat6x13 C = Mat6x13::Zero();                     // ∂F/∂(end state of the last segment)
+  double merit = std::numeric_limits<double>::infinity();  // sum of squares of every residual
+  double norm = std::numeric_limits<double>::infinity();   // their max-norm
+};
+
+template <int D>
+bool integrate_segment(const Vec13& start, double span, int max_steps, Budget& budget, Vec13& end,
+                       Eigen::Matrix<double, 13, D>& G) noexcept {
+  using namespace taylor;
+  State<double> x{};
+  for (int i = 0; i < 13; ++i) x[static_cast<std::size_t>(i)] = start[i];
+  VarState<D> dx{};
+  // D = 13: identity on the whole state; D = 6: the first segment's unknowns ε(0), p(0).
+  for (int m = 0; m < D; ++m) {
+    const int row = D == 13 ? m : (m < 3 ? kE + m : kP + m - 3);
+    dx[static_cast<std::size_t>(row)][static_cast<std::size_t>(m)] = 1.0;
+  }
+  Series<double> series;
+  VarSeries<D> vseries;
+  int steps = 0;
+  const bool ok = integrate_with_variations<D>(x, dx, span, kShootTolerance, max_steps, series, vseries, &steps);
+  budget.spend(steps);
+  if (!ok) return false;
+  for (int i = 0; i < 13; ++i) {
+    end[i] = x[static_cast<std::size_t>(i)];
+    for (int m = 0; m < D; ++m) G(i, m) = dx[static_cast<std::size_t>(i)][static_cast<std::size_t>(m)];
+  }
+  return end.allFinite() && G.allFinite();
+}
+
+MsEvaluation evaluate_segments(const BoundaryConditions& bc, const MsIterate& it, Budget& budget) noexcept {
+  MsEvaluation e;
+  const double span = 1.0 / it.n;
+  const int max_steps = it.max_steps;
+  Vec13 start0;
+  start0 << bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0, it.z;
+  Vec13 end;
+  if (!integrate_segment<6>(start0, span, max_steps, budget, end, e.G0)) return e;
+  double merit = 0.0, norm = 0.0;
+  for (int k = 1; k < it.n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    e.defect[ks - 1] = end - it.start[ks];
+    merit += e.defect[ks - 1].cwiseProduct(it.weight).squaredNorm();
+    norm = std::max(norm, e.defect[ks - 1].lpNorm<Eigen::Infinity>());
+    if (!integrate_segment<13>(it.start[ks], span, max_steps, budget, end, e.G[ks])) return e;
+  }
+  // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1) (see evaluate()); ω(1) − ωT.
+  const double b0 = bc.qT.w();
+  const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
+  Eigen::Matrix<double, 3, 4> A;
+  A.col(0) = b;
+  for (int i = 0; i < 3; ++i) A.col(1 + i) = b0 * Vec3::Unit(i) + Vec3::Unit(i).cross(b);
+  e.C.block<3, 4>(0, 0) = A;
+  e.C.block<3, 3>(3, 4).setIdentity();
+  e.F.head<3>() = A * end.head<4>();
+  e.F.tail<3>() = end.segment<3>(4) - bc.wT;
+  merit += e.F.head<3>().squaredNorm() + e.F.tail<3>().cwiseProduct(it.weight.segment<3>(4)).squaredNorm();
+  norm = std::max(norm, e.F.lpNorm<Eigen::Infinity>());
+  e.merit = merit;
+  e.norm = norm;
+  e.ok = std::isfinite(merit);
+  return e;
+}
+
+// The Newton correction of every unknown, condensed onto the first segment's six (see the section comment).
+bool ms_step(const MsEvaluation& e, int n, MsIterate& step) noexcept {
+  // Δs_1 = d_0 + G_0 Δz; Δs_{k+1} = d_k + G_k Δs_k; the terminal residual is linear in the last segment's end.
+  std::array<Vec13, kMaxSegments> a{};
+  std::array<Mat13x6, kMaxSegments> B{};
+  Mat6 M;
+  Vec6 rhs;
+  if (n == 1) {
+    M = e.C * e.G0;
+    rhs = -e.F;
+  } else {
+    a[1] = e.defect[0];
+    B[1] = e.G0;
+    for (int k = 1; k + 1 < n; ++k) {
+      const auto ks = static_cast<std::size_t>(k);
+      a[ks + 1] = e.defect[ks] + e.G[ks] * a[ks];
+      B[ks + 1] = e.G[ks] * B[ks];
+    }
+    const auto last = static_cast<std::size_t>(n - 1);
+    M = e.C * e.G[last] * B[last];
+    rhs = -e.F - e.C * (e.G[last] * a[last]);
+  }
+  const Eigen::FullPivLU<Mat6> lu(M);
+  if (!lu.isInvertible()) return false;
+  step.n = n;
+  step.z = lu.solve(rhs);
+  for (int k = 1; k < n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    step.start[ks] = a[ks] + B[ks] * step.z;
+  }
+  return step.z.allFinite();
+}
+
+MsIterate ms_add(const MsIterate& x, const MsIterate& dx, double lambda) noexcept {
+  // x's weights are kept: dx carries none.
+  MsIterate r = x;
+  r.z += lambda * dx.z;
+  for (int k = 1; k < x.n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    r.start[ks] += lambda * dx.start[ks];
+  }
+  return r;
+}
+
+MsIterate ms_difference(const MsIterate& a, const MsIterate& b) noexcept {
+  MsIterate d = a;
+  d.z -= b.z;
+  for (int k = 1; k < a.n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    d.start[ks] -= b.start[ks];
+  }
+  return d;
+}
+
+double ms_size(const MsIterate& x) noexcept {
+  double m = x.z.norm();
+  for (int k = 1; k < x.n; ++k) m = std::max(m, x.start[static_cast<std::size_t>(k)].norm());
+  return m;
+}
+
+// Newton on the multiple-shooting system from `x`; on convergence x.z holds ε(0), p(0).
+Outcome ms_newton(const BoundaryConditions& bc, MsIterate& x, int max_iterations, Budget& budget,
+                  int& iterations) noexcept {
+  MsEvaluation e = evaluate_segments(bc, x, budget);
+  if (!e.ok) return Outcome::failed;
+  for (int it = 0;; ++it) {
+    if (e.norm <= kSegmentTolerance) return Outcome::converged;
+    if (it >= max_iterations) return Outcome::iteration_limit;
+    if (budget.exhausted()) return exhausted_outcome(budget);
+    ++iterations;
+    MsIterate dx;
+    if (!ms_step(e, x.n, dx)) return Outcome::failed;
+    double lambda = 1.0;
+    bool accepted = false;
+    MsEvaluation trial;
+    MsIterate candidate;
+    for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
+      if (h > 0 && budget.exhausted()) return exhausted_outcome(budget);
+      candidate = ms_add(x, dx, lambda);
+      trial = evaluate_segments(bc, candidate, budget);
+      if (trial.ok && trial.merit < (1.0 - 1e-4 * lambda) * e.merit) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) return Outcome::failed;
+    x = candidate;
+    if (!(ms_size(x) < kDivergence)) return Outcome::failed;
+    e = trial;
+  }
+}
+
+// Segments for a trajectory whose rates reach `rate` (rad per manoeuvre time): about one radian of rotation each.
+int segments_for(double rate) noexcept {
+  return std::clamp(static_cast<int>(std::ceil(rate / 1.5)), 2, kMaxSegments);
+}
+
+// Sets the line search's weights and the per-segment step cap from the iterate's own states: the merit weighs each
+// kind of defect by the trajectory's size of that quantity, so that the large costates of a fast manoeuvre do not
+// drown the attitude; an order-20 step at rounding level covers about 2.6/|ω| of time, and a trial reaching eight
+// times the trajectory's rates has left the neighbourhood Newton should search.
+void ms_scale(const BoundaryConditions& bc, MsIterate& x) noexcept {
+  double w = std::max(bc.w0.norm(), bc.wT.norm()), eps = x.z.head<3>().norm(), p = x.z.tail<3>().norm();
+  for (int k = 1; k < x.n; ++k) {
+    const Vec13& s = x.start[static_cast<std::size_t>(k)];
+    w = std::max(w, s.segment<3>(4).norm());
+    eps = std::max(eps, s.segment<3>(7).norm());
+    p = std::max(p, s.segment<3>(10).norm());
+  }
+  x.max_steps = std::min(kMaxShootSteps, 16 + static_cast<int>(std::ceil(8.0 * (1.0 + w) / (2.6 * x.n))));
+  x.weight << Eigen::Vector4d::Ones(), Vec3::Constant(1.0 / (1.0 + w)), Vec3::Constant(1.0 / (1.0 + eps)),
+      Vec3::Constant(1.0 / (1.0 + p));
+}
+
+template <class Guess>
+MsIterate ms_seed(const BoundaryConditions& bc, const Guess& guess, int n) noexcept {
+  MsIterate x;
+  x.n = n;
+  const TrajectoryState s0 = guess(0.0);
+  x.z << s0.eps, s0.p;
+  for (int k = 1; k < n; ++k) x.start[static_cast<std::size_t>(k)] = pack13(guess(static_cast<double>(k) / n));
+  ms_scale(bc, x);
+  return x;
+}
+
+// ε and p = −4 ε' of a guess whose attitude and rate are known, by central differences of the rate.
+template <class Rate>
+void differentiate(const Rate& rate, double t, TrajectoryState& s) noexcept {
+  constexpr double h = 1e-4;
+  const Vec3 wp = rate(t + h), wm = rate(t - h);
+  s.eps = (wp - wm) / (2.0 * h);
+  s.p = -4.0 * (wp - 2.0 * s.w + wm) / (h * h);
+}
+
+// Body rate of Λ0 ∘ exp{θ/2} (exp of the rotation vector θ) moving at θ': ω = J_r(θ) θ', the right Jacobian of the
+// rotation group.
+Vec3 right_jacobian_apply(const Vec3& theta, const Vec3& v) noexcept {
+  const double phi = theta.norm();
+  double a, b;  // (1 − cos φ)/φ², (φ − sin φ)/φ³
+  if (phi < 1e-4) {
+    a = 0.5 - phi * phi / 24.0;
+    b = 1.0 / 6.0 - phi * phi / 120.0;
+  } else {
+    a = (1.0 - std::cos(phi)) / (phi * phi);
+    b = (phi - std::sin(phi)) / (phi * phi * phi);
+  }
+  return v - a * theta.cross(v) + b * theta.cross(theta.cross(v));
+}
+
+Eigen::Matrix3d right_jacobian(const Vec3& theta) noexcept {
+  Eigen::Matrix3d J;
+  for (int i = 0; i < 3; ++i) J.col(i) = right_jacobian_apply(theta, Vec3::Unit(i));
+  return J;
+}
+
+Quat rotation_vector_exp(const Vec3& theta) noexcept {
+  const double phi = theta.norm();
+  if (phi < 1e-300) return Quat{1.0, 0.0, 0.0, 0.0};
+  return exp_unit(theta / phi, phi);
+}
+
+// The cubic in the rotation vector, Λ(t) = Λ0 ∘ exp{θ(t)/2} with θ(0) = 0, θ(1) = θ1, and end slopes chosen so that
+// the body rates are exactly ω0 and ωT: a feasible trajectory at any rate (the small-angle cubic seed ignores the
+// difference between θ' and ω, which is what makes it poor at fast rates).
+struct RotationVectorCubic {
+  Quat q0;
+  Vec3 m0, theta1, m1;
+
+  RotationVectorCubic(const BoundaryConditions& bc, const Vec3& theta1_) noexcept
+      : q0(bc.q0), m0(bc.w0), theta1(theta1_), m1(right_jacobian(theta1_).fullPivLu().solve(bc.wT)) {}
+
+  [[nodiscard]] Vec3 theta(double t) const noexcept {
+    const double t2 = t * t, t3 = t2 * t;
+    return (t3 - 2.0 * t2 + t) * m0 + (3.0 * t2 - 2.0 * t3) * theta1 + (t3 - t2) * m1;
+  }
+  [[nodiscard]] Vec3 rate(double t) const noexcept {
+    const double t2 = t * t;
+    const Vec3 dtheta = (3.0 * t2 - 4.0 * t + 1.0) * m0 + (6.0 * t - 6.0 * t2) * theta1 + (3.0 * t2 - 2.0 * t) * m1;
+    return right_jacobian_apply(theta(t), dtheta);
+  }
+  [[nodiscard]] TrajectoryState operator()(double t) const noexcept {
+    TrajectoryState s;
+    s.q = q0 * rotation_vector_exp(theta(t));
+    s.w = rate(t);
+    differentiate([this](double u) { return rate(u); }, t, s);
+    return s;
+  }
+  // ∫|ε|² by the midpoint rule: only to rank the windings.
+  [[nodiscard]] double cost() const noexcept {
+    constexpr int kPoints = 16;
+    double J = 0.0;
+    for (int i = 0; i < kPoints; ++i) {
+      TrajectoryState s;
+      const double t = (i + 0.5) / kPoints;
+      s.w = rate(t);
+      differentiate([this](double u) { return rate(u); }, t, s);
+      J += s.eps.squaredNorm();
+    }
+    return J / kPoints;
+  }
+};
+
+struct ConicalGuess {
+  const ConicalLaw& law;
+  [[nodiscard]] TrajectoryState operator()(double t) const noexcept {
+    const KinematicState k = law.at(t);
+    TrajectoryState s{k.q, k.w, k.eps, Vec3::Zero()};
+    constexpr double h = 1e-5;
+    s.p = -4.0 * (law.at(t + h).eps - law.at(t - h).eps) / (2.0 * h);
+    return s;
+  }
+};
 
 struct Winding {
   Vec3 theta1;
   double cost;
-  bool converged;
+  bool tried;
 };
 constexpr int kWindings = 7;             // k = −3..3
 constexpr int kMaxWindingFallbacks = 3;  // windings tried beyond the competitive ones when none has converged
+// At fast rates a trajectory seed that fails costs far more (long integrations, 13 variations a step): fewer
+// windings are tried before the closed form and the continuation, and each gets fewer Newton iterations (those that
+// converge do so in under ten).
+constexpr int kMaxFastWindingFailures = 2;
+constexpr int kMaxTrajectoryIterations = 10;
+constexpr int kMaxContinuationIterations = 6;
 
 // ---- Candidates -----------------------------------------------------------------------------------------------
 
@@ -267,6 +609,25 @@ struct Search {
     }
   }
 
+  // Multiple shooting from a whole-trajectory guess, then single shooting from its ε(0), p(0); true if both
+  // converged.
+  template <class Guess>
+  bool try_trajectory(const Guess& guess, int segments) noexcept {
+    ++rep.seeds_tried;
+    ++rep.multiple_shooting_seeds;
+    MsIterate x = ms_seed(bc, guess, segments);
+    const Outcome o = ms_newton(bc, x, std::min(opt.max_newton_iterations, kMaxTrajectoryIterations), budget,
+                                rep.newton_iterations);
+    note(o);
+    if (o != Outcome::converged) return false;
+    const NewtonResult r =
+        newton(bc, x.z, opt.residual_tolerance, opt.max_newton_iterations, budget, rep.newton_iterations);
+    note(r.outcome);
+    if (r.outcome != Outcome::converged) return false;
+    accept(r.z);
+    return true;
+  }
+
   // Newton from a seed; true if it converged (whatever the verification said).
   bool try_seed(const Vec6& seed) noexcept {
     ++rep.seeds_tried;
@@ -289,7 +650,7 @@ struct Search {
     bool have_prev = false;
     for (int step = 0; step < opt.max_continuation_steps; ++step) {
       if (budget.exhausted()) {
-        hit_time_budget = true;
+        note(exhausted_outcome(budget));
         return false;
       }
       const double s_new = std::min(1.0, s + ds);
@@ -298,8 +659,8 @@ struct Search {
       const double tol = s_new < 1.0 ? 1e-8 : opt.residual_tolerance;
       ++rep.continuation_steps;
       const NewtonResult r = newton(bs, pred, tol, opt.max_newton_iterations, budget, rep.newton_iterations);
-      if (r.outcome == Outcome::time_budget) {
-        hit_time_budget = true;
+      if (r.outcome == Outcome::time_budget || (r.outcome == Outcome::iteration_limit && budget.out_of_steps)) {
+        note(r.outcome);
         return false;
       }
       if (r.outcome == Outcome::converged) {
@@ -310,6 +671,56 @@ struct Search {
         have_prev = true;
         if (s >= 1.0) {
           accept(z);
+          return true;
+        }
+        ds = std::min(0.5, 1.5 * ds);
+      } else {
+        ds *= 0.5;
+        if (ds < 1.0 / 1024.0) return false;
+      }
+    }
+    hit_iteration_limit = true;
+    return false;
+  }
+
+  // Continuation in the boundary rates by multiple shooting: from rest to rest with the same end attitude about
+  // θ1 (where the rotation-vector cubic is the exact extremal) to the requested rates, each step's Newton starting
+  // from the last converged trajectory, extrapolated.
+  bool ms_continuation(const Vec3& theta1, int segments) noexcept {
+    ++rep.seeds_tried;
+    ++rep.multiple_shooting_seeds;
+    const BoundaryConditions rest{bc.q0, Vec3::Zero(), bc.qT, Vec3::Zero()};
+    MsIterate x = ms_seed(rest, RotationVectorCubic(rest, theta1), segments), x_prev = x;
+    double s = 0.0, s_prev = 0.0, ds = 0.25;
+    bool have_prev = false;
+    for (int step = 0; step < opt.max_continuation_steps; ++step) {
+      if (budget.exhausted()) {
+        note(exhausted_outcome(budget));
+        return false;
+      }
+      const double s_new = std::min(1.0, s + ds);
+      const BoundaryConditions bs{bc.q0, s_new * bc.w0, bc.qT, s_new * bc.wT};
+      MsIterate trial = have_prev ? ms_add(x, ms_difference(x, x_prev), (s_new - s) / (s - s_prev)) : x;
+      ms_scale(bs, trial);
+      ++rep.continuation_steps;
+      // A step that needs more than a few iterations is too long: halving it is cheaper than iterating on.
+      const Outcome o = ms_newton(bs, trial, kMaxContinuationIterations, budget, rep.newton_iterations);
+      if (o == Outcome::time_budget || (o == Outcome::iteration_limit && budget.out_of_steps)) {
+        note(o);
+        return false;
+      }
+      if (o == Outcome::converged) {
+        x_prev = x;
+        s_prev = s;
+        x = trial;
+        s = s_new;
+        have_prev = true;
+        if (s >= 1.0) {
+          const NewtonResult r =
+              newton(bc, x.z, opt.residual_tolerance, opt.max_newton_iterations, budget, rep.newton_iterations);
+          note(r.outcome);
+          if (r.outcome != Outcome::converged) return false;
+          accept(r.z);
           return true;
         }
         ds = std::min(0.5, 1.5 * ds);
@@ -339,19 +750,25 @@ ShootingResidual shooting_residual(const BoundaryConditions& bc, const Vec3& eps
   return r;
 }
 
-Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOptions& opt,
-                                  OptimalReport* report) noexcept {
-  const auto budget_ns = std::chrono::duration_cast<Clock::duration>(
+Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOptions& opt, OptimalReport* report,
+                                  const Result<ConicalLaw>* closed_form) noexcept {
+  const auto guard = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(std::clamp(opt.time_budget_s, 0.0, 1e6)));
-  Search search{.bc = bc, .opt = opt, .budget = Budget{Clock::now() + budget_ns}};
+  Search search{.bc = bc,
+                .opt = opt,
+                .budget = Budget{.deadline = Clock::now() + guard, .steps_left = std::max(0L, opt.max_taylor_steps)}};
 
   // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
-  // round, other k add turns, which fast boundary rates can make the cheapest. Seeds in order of cubic cost.
+  // round, other k add turns, which fast boundary rates can make the cheapest.
   const Rotation rot = relative_rotation(bc);
+  const double rate = std::max(bc.w0.norm(), bc.wT.norm());
+  const bool fast = rate > opt.multiple_shooting_rate;
   std::array<Winding, kWindings> windings{};
   for (int k = -kWindings / 2; k <= kWindings / 2; ++k) {
     const Vec3 theta1 = (rot.phi + 2.0 * std::numbers::pi * k) * rot.axis;
-    windings[static_cast<std::size_t>(k + kWindings / 2)] = {theta1, cubic_cost(bc.w0, bc.wT, theta1), false};
+    // Slow rates: the small-angle cubic's closed-form cost; fast ones: the cost of the exact-rate cubic.
+    const double cost = fast ? RotationVectorCubic(bc, theta1).cost() : cubic_cost(bc.w0, bc.wT, theta1);
+    windings[static_cast<std::size_t>(k + kWindings / 2)] = {theta1, cost, false};
   }
   std::sort(windings.begin(), windings.end(), [](const Winding& a, const Winding& b) { return a.cost < b.cost; });
   const double best_cost = windings[0].cost;
@@ -359,21 +776,48 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   for (Winding& w : windings) {
     const bool competitive = w.cost <= opt.other_way_cost_ratio * best_cost + 1e-12;
     if (!competitive && (search.have_best || failed >= kMaxWindingFallbacks)) break;
-    w.converged = search.try_seed(cubic_seed(bc.w0, bc.wT, w.theta1));
-    if (!w.converged) ++failed;
+    if (fast && !search.have_best && failed >= kMaxFastWindingFailures) break;
+    w.tried = true;
+    const bool converged =
+        fast ? search.try_trajectory(RotationVectorCubic(bc, w.theta1), segments_for(std::max(rate, std::sqrt(w.cost))))
+             : search.try_seed(cubic_seed(bc.w0, bc.wT, w.theta1));
+    if (!converged) ++failed;
   }
-  // The closed form's own extremal guess: always at fast rates (where the cubic seeds can land on a costlier
-  // extremal than the conical law's), otherwise when nothing converged.
-  const double rate = std::max(bc.w0.norm(), bc.wT.norm());
-  if (opt.quasi_optimal_seed && (!search.have_best || rate > opt.quasi_seed_rate)) {
-    double quasi_J = 0.0;
-    Vec6 z;
-    if (quasi_seed(bc, z, quasi_J) && (!search.have_best || quasi_J < search.best.law.J)) search.try_seed(z);
+  // The closed form: its trajectory is feasible and near-optimal, so the extremal next to it is at most as costly.
+  // It is tried whenever it is cheaper than what was found (or nothing was): by single shooting from its ε(0) and
+  // implied costate at slow rates, by multiple shooting from its whole trajectory at fast rates or when that fails.
+  if (opt.quasi_optimal_seed) {
+    const Result<ConicalLaw> own = closed_form ? Result<ConicalLaw>(Error(ErrorCode::no_root, "given"))
+                                               : solve_quasi_optimal(bc, QuasiOptimalOptions{});
+    const Result<ConicalLaw>& law = closed_form ? *closed_form : own;
+    if (law.ok() && (!search.have_best || law->cost() < search.best.law.J)) {
+      bool done = false;
+      if (!fast) {
+        Vec6 z;
+        done = quasi_seed(bc, law.value(), z) && search.try_seed(z) && search.best.law.J <= law->cost();
+      }
+      if (!done) search.try_trajectory(ConicalGuess{law.value()}, segments_for(2.0 * rate));
+    }
   }
-  for (int i = 0; i < 2 && !search.have_best; ++i) search.continuation(windings[static_cast<std::size_t>(i)].theta1);
+  // Nothing yet: continuation from rest to rest at the cheapest two windings (in the rates by multiple shooting
+  // when they are fast, in the whole boundary conditions by single shooting when they are slow), then multiple
+  // shooting from the cubics that were not tried.
+  for (int i = 0; i < 2 && !search.have_best && !search.budget.out_of_steps && !search.budget.out_of_time; ++i) {
+    const Vec3& theta1 = windings[static_cast<std::size_t>(i)].theta1;
+    if (fast) {
+      search.ms_continuation(theta1, segments_for(std::max(rate, theta1.norm())));
+    } else {
+      search.continuation(theta1);
+    }
+  }
+  for (const Winding& w : windings) {
+    if (search.have_best || search.budget.exhausted()) break;
+    if (!w.tried) search.try_trajectory(RotationVectorCubic(bc, w.theta1), kMaxSegments);
+  }
 
   if (report) {
     *report = search.rep;
+    report->taylor_steps = std::max(0L, opt.max_taylor_steps) - search.budget.steps_left;
     if (search.have_best) {
       report->residual = search.best.residual;
       report->first_integral_drift = search.best.drift;
@@ -382,7 +826,8 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   if (search.have_best) return search.best.law;
   const OptimalReport& r = search.rep;
   if (search.hit_time_budget) {
-    return Error(ErrorCode::time_budget, "optimal: time budget of %.3g s exhausted after %d Newton iterations",
+    return Error(ErrorCode::time_budget,
+                 "optimal: wall-clock guard of %.3g s reached after %d Newton iterations (machine overloaded?)",
                  opt.time_budget_s, r.newton_iterations);
   }
   if (search.failed_verification) {
@@ -392,8 +837,9 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
                  opt.verify_tolerance);
   }
   if (search.hit_iteration_limit) {
-    return Error(ErrorCode::iteration_limit, "optimal: iteration cap (%d per seed) reached on %d seeds",
-                 opt.max_newton_iterations, r.seeds_tried);
+    return Error(ErrorCode::iteration_limit,
+                 "optimal: work budget reached (%d seeds, %d Newton iterations, cap %d per seed, %ld Taylor steps)",
+                 r.seeds_tried, r.newton_iterations, opt.max_newton_iterations, opt.max_taylor_steps);
   }
   return Error(ErrorCode::no_convergence, "optimal: shooting did not converge from %d seeds (%d Newton iterations)",
                r.seeds_tried, r.newton_iterations);

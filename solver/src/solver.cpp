@@ -1,7 +1,37 @@
 #include "poinsot/solver/solver.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 namespace poinsot::solver {
 namespace {
+
+// A quaternion whose norm is off 1 by more than this was typed or rounded by a person (the paper's own 4-digit
+// quaternions are off by ~1e-5); below it, by floating-point rounding alone, which deserves no warning.
+constexpr double kNormWarning = 1e-9;
+
+void note_normalisation(const ManeuverSpec& raw, SolveReport& report) noexcept {
+  const std::pair<const char*, const Quat*> quats[] = {{"q0", &raw.q0}, {"qT", &raw.qT}};
+  for (const auto& [name, q] : quats) {
+    const double n = q->norm();
+    if (std::abs(n - 1.0) > kNormWarning && report.warning_count < SolveReport::kMaxWarnings) {
+      auto& w = report.warnings[static_cast<std::size_t>(report.warning_count++)];
+      std::snprintf(w.data(), w.size(), "%s normalised from norm %.9g", name, n);
+    }
+  }
+}
+
+void note_candidate(SolveReport* report, Method method, const Result<Profile>& r) noexcept {
+  if (!report || report->candidate_count >= SolveReport::kMaxCandidates) return;
+  SolveCandidate& c = report->candidates[static_cast<std::size_t>(report->candidate_count++)];
+  c.method = method;
+  c.ok = r.ok();
+  if (r.ok()) {
+    c.J_nd = r->J_nd();
+  } else {
+    c.code = r.error().code();
+  }
+}
 
 Result<Profile> verified(Profile profile, const BoundaryConditions& bc, double tolerance) noexcept {
   const BoundaryCheck check = check_boundary(profile, bc);
@@ -33,8 +63,10 @@ Result<Profile> solve_with(Method method, const ManeuverSpec& spec, const Bounda
       return finish(method, solve_regular_precession(bc, o.regular_precession), spec, bc, tol);
     case Method::quasi_optimal:
       return finish(method, solve_quasi_optimal(bc, o.quasi_optimal), spec, bc, tol);
-    case Method::optimal:
-      return finish(method, solve_optimal(bc, o.optimal), spec, bc, tol);
+    case Method::optimal: {
+      const Result<ConicalLaw> closed_form = solve_quasi_optimal(bc, o.quasi_optimal);
+      return finish(method, solve_optimal(bc, o.optimal, nullptr, &closed_form), spec, bc, tol);
+    }
     case Method::auto_select:
       break;
   }
@@ -43,24 +75,36 @@ Result<Profile> solve_with(Method method, const ManeuverSpec& spec, const Bounda
 
 }  // namespace
 
-Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options) noexcept {
+Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
   const Result<ManeuverSpec> spec = validate(raw, options.limits);
   if (!spec.ok()) return spec.error();
+  if (report) note_normalisation(raw, *report);
   const BoundaryConditions bc = to_dimensionless(spec.value());
-  if (options.method != Method::auto_select) return solve_with(options.method, spec.value(), bc, options);
+  if (options.method != Method::auto_select) {
+    Result<Profile> r = solve_with(options.method, spec.value(), bc, options);
+    note_candidate(report, options.method, r);
+    return r;
+  }
 
-  // auto: the exact cases first (they are the optimum where they apply), then the closed form, then the optimum.
+  // auto: the exact cases first (they are the optimum where they apply); otherwise the closed form and the true
+  // optimum seeded by it, and the cheaper of the two.
   for (Method m : {Method::eigenaxis, Method::regular_precession}) {
     Result<Profile> r = solve_with(m, spec.value(), bc, options);
-    if (r.ok()) return r;
+    if (r.ok()) {
+      note_candidate(report, m, r);
+      return r;
+    }
   }
-  Result<Profile> quasi = solve_with(Method::quasi_optimal, spec.value(), bc, options);
+  const Result<ConicalLaw> closed_form = solve_quasi_optimal(bc, options.quasi_optimal);
+  Result<Profile> quasi = finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
+  note_candidate(report, Method::quasi_optimal, quasi);
+  Result<Profile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form),
+                               spec.value(), bc, options.verify_tolerance);
+  note_candidate(report, Method::optimal, opt);
+  if (opt.ok() && (!quasi.ok() || opt->J_nd() <= quasi->J_nd())) return opt;
   if (quasi.ok()) return quasi;
-  Result<Profile> opt = solve_with(Method::optimal, spec.value(), bc, options);
-  if (opt.ok()) return opt;
-  return Error(opt.error().code() == ErrorCode::unsupported ? quasi.error().code() : opt.error().code(),
-               "no method solved it: quasi_optimal: %.80s; optimal: %.80s", quasi.error().message().data(),
-               opt.error().message().data());
+  return Error(opt.error().code(), "no method solved it: quasi_optimal: %.80s; optimal: %.80s",
+               quasi.error().message().data(), opt.error().message().data());
 }
 
 }  // namespace poinsot::solver

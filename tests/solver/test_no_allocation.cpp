@@ -63,17 +63,21 @@ TEST(NoAllocation, EveryMethodSolveAndEvaluate) {
       test::to_spec(regular_precession_case(test::paper_q0(), Quat{0.3, 0.2, 0.9, 0.1}.normalized(), 1.0, 2.0), 60.0);
   const ManeuverSpec plane =
       test::to_spec({test::paper_q0(), Vec3{0, 0, 0.2}, test::paper_q0() * exp_axis(2, 1.0), Vec3{0, 0, -0.1}}, 60.0);
+  // 12 and 9 rad per manoeuvre time: the multiple-shooting path of optimal (and of auto).
+  const ManeuverSpec fast = test::to_spec(
+      {test::paper_q0(), Vec3{8.0, -6.0, 5.0}, test::paper_q0() * exp_axis(1, 2.0), Vec3{-3.0, 7.0, 4.0}}, 60.0);
   const ManeuverSpec bad = [&] {
     ManeuverSpec s = paper;
     s.T_s = -1.0;
     return s;
   }();
-  for (const ManeuverSpec* spec : {&paper, &precession, &plane, &bad}) {
+  for (const ManeuverSpec* spec : {&paper, &precession, &plane, &fast, &bad}) {
     for (Method m :
          {Method::auto_select, Method::eigenaxis, Method::regular_precession, Method::quasi_optimal, Method::optimal}) {
       double sink = 0.0;
+      SolveReport report;
       const long n = allocations_during([&] {
-        const Result<Profile> r = solve(*spec, SolveOptions{.method = m});
+        const Result<Profile> r = solve(*spec, SolveOptions{.method = m}, &report);
         if (r.ok()) {
           for (int i = 0; i <= 10; ++i) sink += r->at(6.0 * i).eps.norm();
           const auto back = Profile::from_parameters(r->method(), r->T_s(), r->parameters());

@@ -8,6 +8,11 @@
 #include <cstdio>
 #include <numbers>
 #include <random>
+#include <atomic>
+#include <cstring>
+#include <limits>
+#include <thread>
+#include <vector>
 
 #include "paper_cases.hpp"
 #include "poinsot/solver/solver.hpp"
@@ -307,6 +312,166 @@ TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
   std::printf("optimal converged in %d/%d random cases; compared with quasi_optimal on %d, worse on %d\n", converged, n,
               compared, worse);
   EXPECT_EQ(converged, n);
+}
+
+}  // namespace
+}  // namespace poinsot::solver
+
+namespace poinsot::solver {
+namespace {
+
+// ---- Fast boundary rates: multiple shooting ----------------------------------------------------------------------
+
+double planar_cost(double a, double b, double phi) {
+  return 4.0 * (a * a + a * b + b * b) - 12.0 * phi * (a + b) + 12.0 * phi * phi;
+}
+
+TEST(OptimalFast, PlaneRotationAtFastRatesIsTheClosedForm) {
+  // Rates along the eigen-axis, 12 and 8 rad per manoeuvre time (far above multiple_shooting_rate): the optimum is
+  // the plane rotation (NOTES.md §3), the cheapest over the windings Φ + 2πk.
+  const Quat q0 = test::paper_q0();
+  const Vec3 e = Vec3{0.3, -0.5, 0.8}.normalized();
+  const double phi = 1.2;
+  const BoundaryConditions bc{q0, 12.0 * e, q0 * exp_unit(e, phi), 8.0 * e};
+  double want = std::numeric_limits<double>::infinity();
+  for (int k = -3; k <= 3; ++k) want = std::min(want, planar_cost(12.0, 8.0, phi + 2.0 * std::numbers::pi * k));
+  OptimalReport rep;
+  const ExtremalLaw law = solved(bc, &rep);
+  EXPECT_GT(rep.multiple_shooting_seeds, 0);
+  EXPECT_NEAR(law.J, want, 1e-9 * want);
+  EXPECT_LE(rep.residual, 1e-9);
+  EXPECT_LE(rep.first_integral_drift, 1e-9);
+}
+
+TEST(OptimalFast, RegularPrecessionAtFastRatesIsTheClosedForm) {
+  // The exact regular precession (paper §5, NOTES.md §3) with β = 6, γ = 9: J = β²γ² = 2916. Built as the notes say.
+  const Quat q0 = test::paper_q0();
+  const Quat Q = exp_unit(Vec3{1.0, 2.0, -0.5}.normalized(), 0.7);
+  const double beta = 6.0, gamma = 9.0;
+  const Vec3 w0 = conj_sandwich(Q, Vec3{0.0, beta, gamma});
+  const Vec3 wT = conj_sandwich(Q, Vec3{beta * std::sin(gamma), beta * std::cos(gamma), gamma});
+  const Quat qT = q0 * Q.conjugate() * exp_unit(Vec3::UnitY(), beta) * exp_unit(Vec3::UnitZ(), gamma) * Q;
+  const BoundaryConditions bc{q0, w0, qT, wT};
+  const Result<ExtremalLaw> r = solve_optimal(bc, untimed());
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  // The lowest extremal found is at most the precession's cost (another extremal may be cheaper still).
+  EXPECT_LE(r->J, beta * beta * gamma * gamma * (1.0 + 1e-9));
+  const Result<Profile> exact = solve(test::to_spec(bc, 10.0), SolveOptions{.method = Method::regular_precession});
+  ASSERT_TRUE(exact.ok()) << exact.error().message();
+  EXPECT_NEAR(exact->J_nd(), beta * beta * gamma * gamma, 1e-9 * 2916.0);
+}
+
+// Angles to 180°, rates to `rate` rad per manoeuvre time, as `poinsot compare --rate-max` draws them.
+BoundaryConditions random_fast_case(std::mt19937_64& rng, double rate) {
+  std::uniform_real_distribution<double> angle(0.0, std::numbers::pi);
+  const Quat q0 = random_unit(rng);
+  const Vec3 axis = random_vector(rng, 1.0).normalized();
+  return {q0, random_vector(rng, rate), q0 * exp_unit(axis, angle(rng)), random_vector(rng, rate)};
+}
+
+TEST(OptimalFast, FastSweepConvergesAndNeverLosesToTheClosedForm) {
+  // 40 manoeuvres at rates to 15 rad per manoeuvre time (single shooting alone solved 75% of this band); the full
+  // 1000-manoeuvre figures are in docs/accuracy.md.
+  std::mt19937_64 rng(15);
+  for (int i = 0; i < 40; ++i) {
+    const BoundaryConditions bc = random_fast_case(rng, 15.0);
+    const ManeuverSpec spec = test::to_spec(bc, 10.0);
+    const Result<Profile> opt = solve(spec, optimal_untimed());
+    ASSERT_TRUE(opt.ok()) << "case " << i << ": " << opt.error().message();
+    EXPECT_LE(opt->bc_residual(), 1e-9);
+    const Result<Profile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    if (quasi.ok()) {
+      EXPECT_LE(opt->J_nd(), quasi->J_nd() * (1.0 + 1e-9)) << "case " << i;
+    }
+  }
+}
+
+TEST(OptimalFast, SameRequestSameBitsUnderLoad) {
+  // The work is bounded by counts, not by the clock: a hard fast case solved on an idle machine and again with
+  // every core busy gives the same bits.
+  std::mt19937_64 rng(15);
+  const BoundaryConditions bc = random_fast_case(rng, 15.0);
+  const Result<ExtremalLaw> idle = solve_optimal(bc, untimed());
+  ASSERT_TRUE(idle.ok()) << idle.error().message();
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < cores; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  const Result<ExtremalLaw> busy = solve_optimal(bc, untimed());
+  stop = true;
+  for (std::thread& t : load) t.join();
+  ASSERT_TRUE(busy.ok()) << busy.error().message();
+  EXPECT_EQ(std::memcmp(&idle->eps0, &busy->eps0, sizeof idle->eps0), 0);
+  EXPECT_EQ(std::memcmp(&idle->c, &busy->c, sizeof idle->c), 0);
+  EXPECT_EQ(std::memcmp(&idle->J, &busy->J, sizeof idle->J), 0);
+}
+
+TEST(OptimalFast, WorkBudgetIsADeterministicCodedFailure) {
+  std::mt19937_64 rng(15);
+  const BoundaryConditions bc = random_fast_case(rng, 15.0);
+  OptimalOptions o = untimed();
+  o.max_taylor_steps = 50;
+  OptimalReport rep;
+  const Result<ExtremalLaw> r = solve_optimal(bc, o, &rep);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::iteration_limit);
+  EXPECT_GE(rep.taylor_steps, 50);
+}
+
+// ---- auto --------------------------------------------------------------------------------------------------------
+
+TEST(Auto, ReturnsTheCheaperOfTheClosedFormAndTheOptimum) {
+  std::mt19937_64 rng(12);
+  int both = 0;
+  for (int i = 0; i < 60; ++i) {
+    const ManeuverSpec spec = test::to_spec(random_fast_case(rng, 5.0), 10.0);
+    SolveReport report;
+    const Result<Profile> a = solve(spec, SolveOptions{}, &report);
+    const Result<Profile> q = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    const Result<Profile> o = solve(spec, SolveOptions{.method = Method::optimal});
+    ASSERT_TRUE(a.ok()) << "case " << i << ": " << a.error().message();
+    ASSERT_TRUE(o.ok()) << "case " << i << ": " << o.error().message();
+    const double want = q.ok() ? std::min(q->J_nd(), o->J_nd()) : o->J_nd();
+    EXPECT_NEAR(a->J_nd(), want, 1e-9 * want) << "case " << i;
+    ASSERT_EQ(report.candidate_count, 2);
+    EXPECT_EQ(report.candidates[0].method, Method::quasi_optimal);
+    EXPECT_EQ(report.candidates[0].ok, q.ok());
+    EXPECT_EQ(report.candidates[1].method, Method::optimal);
+    EXPECT_DOUBLE_EQ(report.candidates[1].J_nd, o->J_nd());
+    both += q.ok();
+  }
+  EXPECT_GT(both, 20);  // the closed form had a root often enough for the comparison to mean something
+}
+
+TEST(Auto, AnExactCaseIsReturnedAlone) {
+  const Quat q0 = test::paper_q0();
+  const Vec3 e = Vec3{0.3, -0.5, 0.8}.normalized();
+  const ManeuverSpec spec = test::to_spec(BoundaryConditions{q0, 0.4 * e, q0 * exp_unit(e, 1.0), 0.2 * e}, 10.0);
+  SolveReport report;
+  const Result<Profile> a = solve(spec, SolveOptions{}, &report);
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->method(), Method::eigenaxis);
+  ASSERT_EQ(report.candidate_count, 1);
+  EXPECT_EQ(report.warning_count, 0);
+}
+
+TEST(Validation, TypedQuaternionsAreNormalisedAndReported) {
+  ManeuverSpec spec = test::to_spec(test::paper_case(), 60.0);
+  spec.q0 = Quat{0.7071, 0.7071, 0.0, 0.0};  // norm 0.99999041
+  SolveReport report;
+  const Result<Profile> r = solve(spec, SolveOptions{.method = Method::optimal}, &report);
+  ASSERT_TRUE(r.ok()) << r.error().message();
+  ASSERT_EQ(report.warning_count, 1);
+  EXPECT_EQ(report.warning(0), "q0 normalised from norm 0.99999041");
+  spec.q0 = Quat{0.7071, 0.7071, 0.05, 0.0};  // norm 1.00124: beyond 1e-3
+  const Result<Profile> bad = solve(spec);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().code(), ErrorCode::non_unit_quaternion);
 }
 
 }  // namespace

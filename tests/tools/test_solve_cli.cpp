@@ -107,7 +107,8 @@ TEST(SolveCli, EveryBadLineIsAnsweredInOrderAndTheRestGoOn) {
       {R"({"q0":[1,0,0,0],"w0_rad_s":[0,NaN,0],"qT":[1,0,0,0],"wT_rad_s":[0,0,0],"T_s":60})", "non_finite"},
       {R"({"q0":[1,0,0,0],"w0_rad_s":[0,0,0],"qT":[1,0,0,0],"wT_rad_s":[0,0,0],"T_s":-Infinity})", "non_finite"},
       {R"({"q0":[1,0,0,0],"w0_rad_s":[0,0,0],"qT":[1,0,0,0],"wT_rad_s":[0,0,0],"T_s":"NaNa"})", "bad_request"},
-      {with("q0", json::array({1, 0, 0, 0.01})), "non_unit_quaternion"},
+      {with("q0", json::array({1, 0, 0, 0.05})), "non_unit_quaternion"},  // norm 1.00125
+      {with("qT", json::array({0.9, 0, 0, 0})), "non_unit_quaternion"},
       {with("T_s", 0), "bad_duration"},
       {with("T_s", -3), "bad_duration"},
       {with("w0_rad_s", json::array({0, 0, 30})), "rate_out_of_bounds"},
@@ -146,10 +147,48 @@ TEST(SolveCli, DemoManoeuvreIsThePapersCase) {
   ASSERT_EQ(run.answers.size(), 1u);
   const json& a = run.answers[0];
   ASSERT_EQ(a["status"], "ok") << a.dump();
-  // Paper §9: J_modified = 0.4797 (0.47967 for the reconstructed ΛT, NOTES.md §4); auto takes the closed form.
-  EXPECT_EQ(a["method"], "quasi_optimal");
-  EXPECT_NEAR(a["J_nd"].get<double>(), 0.47967, 5e-5);
+  // auto tries the closed form (paper §9: J_modified = 0.4797, 0.47967 for the reconstructed ΛT, NOTES.md §4) and
+  // the true optimum (0.47813, NOTES.md §2), and returns the cheaper.
+  EXPECT_EQ(a["method"], "optimal");
+  EXPECT_NEAR(a["J_nd"].get<double>(), 0.47813, 5e-6);
   EXPECT_LT(a["bc_residual"].get<double>(), 1e-9);
+  ASSERT_EQ(a["candidates"].size(), 2u) << a.dump();
+  EXPECT_EQ(a["candidates"][0]["method"], "quasi_optimal");
+  EXPECT_EQ(a["candidates"][0]["status"], "ok");
+  EXPECT_NEAR(a["candidates"][0]["J_nd"].get<double>(), 0.47967, 5e-5);
+  EXPECT_EQ(a["candidates"][1]["method"], "optimal");
+  EXPECT_DOUBLE_EQ(a["candidates"][1]["J_nd"].get<double>(), a["J_nd"].get<double>());
+  EXPECT_FALSE(a.contains("warnings"));
+  EXPECT_EQ(run.exit_status, 0);
+}
+
+TEST(SolveCli, AutoListsWhatItTriedAndANamedMethodDoesNot) {
+  json exact = plane_request();
+  exact.erase("sample_times_s");
+  json quasi = exact;
+  quasi["method"] = "quasi_optimal";
+  const SolveRun run = run_solve(exact.dump() + "\n" + quasi.dump() + "\n");
+  ASSERT_EQ(run.answers.size(), 2u);
+  // An exact case is the optimum: auto stops there.
+  ASSERT_EQ(run.answers[0]["candidates"].size(), 1u);
+  EXPECT_EQ(run.answers[0]["candidates"][0]["method"], "eigenaxis");
+  EXPECT_FALSE(run.answers[1].contains("candidates"));
+}
+
+TEST(SolveCli, TypedQuaternionsAreNormalisedWithAWarning) {
+  // The paper prints 4-digit quaternions, and people type [0.7071, 0.7071, 0, 0]: norm 0.99999 and 1.0000 to 4
+  // digits. Accepted within 1e-3 of 1, normalised, and said.
+  json j = plane_request();
+  j.erase("sample_times_s");
+  j["q0"] = {0.7071, 0.7071, 0, 0};
+  j["qT"] = {0.7071, 0.7071, 0, 0};
+  const SolveRun run = run_solve(j.dump() + "\n");
+  ASSERT_EQ(run.answers.size(), 1u);
+  const json& a = run.answers[0];
+  ASSERT_EQ(a["status"], "ok") << a.dump();
+  ASSERT_EQ(a["warnings"].size(), 2u) << a.dump();
+  EXPECT_EQ(a["warnings"][0], "q0 normalised from norm 0.99999041");
+  EXPECT_EQ(a["warnings"][1], "qT normalised from norm 0.99999041");
   EXPECT_EQ(run.exit_status, 0);
 }
 

@@ -15,7 +15,7 @@ namespace poinsot::solver {
 enum class ErrorCode {
   // Bad input (answer "rejected").
   non_finite,           ///< a NaN or infinite number in the boundary conditions or T
-  non_unit_quaternion,  ///< |‖q‖ − 1| > 1e-6
+  non_unit_quaternion,  ///< |‖q‖ − 1| > SpecLimits::quaternion_norm_tolerance (1e-3)
   bad_duration,         ///< T ≤ 0 or above the documented maximum
   rate_out_of_bounds,   ///< |ω| or |ω|·T above the documented sanity bound
   unknown_method,       ///< method name not recognised

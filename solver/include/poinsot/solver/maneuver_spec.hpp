@@ -19,7 +19,9 @@ struct ManeuverSpec {
 /// Sanity bounds applied by validate(). They reject requests no spacecraft can fly and keep every iteration
 /// count in the solver bounded; they are not a statement about any particular vehicle.
 struct SpecLimits {
-  double quaternion_norm_tolerance = 1e-6;  ///< |‖q‖ − 1| above this is rejected; below it q is normalised
+  /// |‖q‖ − 1| above this is rejected; below it q is normalised (solve() reports it as a warning). Wide enough for
+  /// quaternions typed to four digits, narrow enough that a wrong one is never taken for a rounded one.
+  double quaternion_norm_tolerance = 1e-3;
   double max_T_s = 1.0e6;                   ///< longest manoeuvre [s]
   double max_rate_rad_s = 10.0;             ///< largest boundary rate |ω| [rad/s]
   double max_rate_times_T_rad = 50.0;       ///< largest |ω|·T [rad], i.e. the dimensionless boundary rate

@@ -1,6 +1,9 @@
 // Poinsot's solver entry point: validate, solve with the chosen method, verify independently, return.
 #pragma once
 
+#include <array>
+#include <string_view>
+
 #include "poinsot/solver/eigenaxis.hpp"
 #include "poinsot/solver/error.hpp"
 #include "poinsot/solver/maneuver_spec.hpp"
@@ -23,10 +26,37 @@ struct SolveOptions {
   OptimalOptions optimal{};
 };
 
+/// One method that solve() tried, and what it gave.
+struct SolveCandidate {
+  Method method = Method::auto_select;
+  bool ok = false;
+  double J_nd = 0.0;                      ///< when ok
+  ErrorCode code = ErrorCode::bad_request;  ///< when not ok
+};
+
+/// What solve() did besides its answer: the methods tried (auto tries several) and warnings about the input.
+/// Fixed-size, so filling it never allocates.
+struct SolveReport {
+  static constexpr int kMaxCandidates = 4;
+  static constexpr int kMaxWarnings = 2;
+  static constexpr std::size_t kWarningLength = 96;
+  std::array<SolveCandidate, kMaxCandidates> candidates{};
+  std::array<std::array<char, kWarningLength>, kMaxWarnings> warnings{};
+  int candidate_count = 0;
+  int warning_count = 0;
+
+  [[nodiscard]] std::string_view warning(int i) const noexcept {
+    return {warnings[static_cast<std::size_t>(i)].data()};
+  }
+};
+
 /// Validates the spec, solves it with options.method and checks the result with check_boundary(). An ok result
 /// always verified to options.verify_tolerance; anything else is a coded Error (is_rejection() tells bad input
-/// from an unsolvable one). "auto": eigenaxis or regular_precession where they apply, else quasi_optimal, else
-/// optimal. Allocation-free; thread-safe (no shared state).
-[[nodiscard]] Result<Profile> solve(const ManeuverSpec& spec, const SolveOptions& options = {}) noexcept;
+/// from an unsolvable one). "auto": eigenaxis or regular_precession where they apply (they are the optimum);
+/// otherwise both quasi_optimal and optimal (seeded by the closed form), and the lower-J verified profile.
+/// `report`, when given, receives the candidates tried and the input warnings (a quaternion normalised from a norm
+/// off 1 by more than rounding). Allocation-free; thread-safe (no shared state); deterministic.
+[[nodiscard]] Result<Profile> solve(const ManeuverSpec& spec, const SolveOptions& options = {},
+                                    SolveReport* report = nullptr) noexcept;
 
 }  // namespace poinsot::solver
