@@ -1,8 +1,9 @@
 // `poinsot compare`: the accuracy study of the paper's closed form against the true optimum.
 //
-// Each manoeuvre is solved twice through solver::solve (so both answers are independently verified): with
-// quasi_optimal and with optimal. Reported: how often each converges, the gap (J_quasi − J_opt)/J_opt overall and
-// by rotation angle and by boundary rate, and the solve times.
+// Each manoeuvre is solved three times through solver::solve (so every answer is independently verified): with
+// quasi_optimal, with optimal and with auto. Reported: how often each converges, the gap (J_quasi − J_opt)/J_opt
+// overall and by rotation angle and by boundary rate, whether auto returned the cheaper of the two, and the solve
+// times.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
@@ -35,6 +36,9 @@ random body axis by an angle uniform in [--angle-min-deg, --angle-max-deg], ω0 
 direction and magnitude uniform in [0, --rate-max] rad per manoeuvre time, T = --T-s. Same --seed, same sweep.
 
 The gap is (J_quasi − J_opt)/J_opt over the manoeuvres both methods solve. Rate bins use max(|ω0|, |ωT|)·T.
+auto must return the lower of the two: "auto above the lower" counts where it did not (by more than 1e-9).
+The study lifts the solver's bound on |ω|·T (15 rad, what poinsot solve and the planner admit) to 50 rad, so
+that a sweep beyond it shows why the bound is there.
 Times are thread CPU time per solver::solve call (validation, solve, independent verification): on a shared,
 loaded machine wall time would mostly measure waiting for the CPU.
 Exit status: 0 on success (whatever the methods answered), 2 on a command-line or I/O error.)";
@@ -60,8 +64,11 @@ struct Outcome {
 struct Row {
   double angle_deg = 0.0;
   double rate_nd = 0.0;
-  Outcome quasi, opt;
+  Outcome quasi, opt, automatic;
   [[nodiscard]] bool both() const { return quasi.ok && opt.ok; }
+  [[nodiscard]] double lower() const {
+    return both() ? std::min(quasi.J_nd, opt.J_nd) : (opt.ok ? opt.J_nd : quasi.J_nd);
+  }
   [[nodiscard]] double gap() const { return (quasi.J_nd - opt.J_nd) / opt.J_nd; }
 };
 
@@ -118,6 +125,7 @@ double thread_cpu_us() {
 Outcome run(const ManeuverSpec& spec, Method m) {
   solver::SolveOptions o;
   o.method = m;
+  o.limits.max_rate_times_T_rad = 50.0;
   const double t0 = thread_cpu_us();
   const auto r = solver::solve(spec, o);
   const double t1 = thread_cpu_us();
@@ -191,21 +199,22 @@ void print_gap_table(std::ostream& out, const std::vector<Row>& rows, const std:
 void write_csv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream f(path);
   f << "index,angle_deg,rate_nd,quasi_status,quasi_J_nd,quasi_time_us,optimal_status,optimal_J_nd,optimal_time_us,"
-       "gap\n";
+       "gap,auto_status,auto_J_nd,auto_time_us\n";
   f.precision(10);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     f << i << ',' << r.angle_deg << ',' << r.rate_nd << ',' << (r.quasi.ok ? "ok" : r.quasi.code) << ','
       << (r.quasi.ok ? r.quasi.J_nd : std::nan("")) << ',' << r.quasi.time_us << ',' << (r.opt.ok ? "ok" : r.opt.code)
       << ',' << (r.opt.ok ? r.opt.J_nd : std::nan("")) << ',' << r.opt.time_us << ','
-      << (r.both() ? r.gap() : std::nan("")) << '\n';
+      << (r.both() ? r.gap() : std::nan("")) << ',' << (r.automatic.ok ? "ok" : r.automatic.code) << ','
+      << (r.automatic.ok ? r.automatic.J_nd : std::nan("")) << ',' << r.automatic.time_us << '\n';
   }
 }
 
 void summarise(std::ostream& out, const std::vector<Row>& rows, int rejected) {
   const auto n = static_cast<double>(rows.size());
-  int q = 0, o = 0, both = 0, below = 0;
-  std::vector<double> gaps, tq, to;
+  int q = 0, o = 0, both = 0, below = 0, a = 0, auto_above = 0;
+  std::vector<double> gaps, tq, to, ta;
   std::vector<std::pair<std::string, int>> quasi_codes, opt_codes;
   auto count_code = [](std::vector<std::pair<std::string, int>>& v, const std::string& c) {
     for (auto& [k, m] : v) {
@@ -221,6 +230,11 @@ void summarise(std::ostream& out, const std::vector<Row>& rows, int rejected) {
     o += r.opt.ok;
     if (r.quasi.ok) tq.push_back(r.quasi.time_us);
     if (r.opt.ok) to.push_back(r.opt.time_us);
+    a += r.automatic.ok;
+    if (r.automatic.ok) {
+      ta.push_back(r.automatic.time_us);
+      auto_above += r.automatic.J_nd > r.lower() * (1.0 + 1e-9);
+    }
     if (!r.quasi.ok) count_code(quasi_codes, r.quasi.code);
     if (!r.opt.ok) count_code(opt_codes, r.opt.code);
     if (r.both()) {
@@ -251,7 +265,11 @@ void summarise(std::ostream& out, const std::vector<Row>& rows, int rejected) {
   const double mq = quantile(tq, 0.5), mo = quantile(to, 0.5);
   out << "- Solve time per call (thread CPU, solved cases), median / p95: quasi_optimal " << num(mq, "%.1f") << " / "
       << num(quantile(tq, 0.95), "%.1f") << " µs, optimal " << num(mo, "%.1f") << " / "
-      << num(quantile(to, 0.95), "%.1f") << " µs; median ratio optimal/quasi " << num(mo / mq, "%.1f") << "×\n\n";
+      << num(quantile(to, 0.95), "%.1f") << " µs (p99 " << num(quantile(to, 0.99), "%.1f")
+      << " µs); median ratio optimal/quasi " << num(mo / mq, "%.1f") << "×\n";
+  out << "- auto: converged " << a << " (" << pct(a / n) << "); J above the lower of quasi_optimal and optimal in "
+      << auto_above << "; time median / p95 / p99 " << num(quantile(ta, 0.5), "%.1f") << " / "
+      << num(quantile(ta, 0.95), "%.1f") << " / " << num(quantile(ta, 0.99), "%.1f") << " µs\n\n";
 
   print_gap_table(out, rows,
                   {{"0–30°", 0, 30},
@@ -267,7 +285,10 @@ void summarise(std::ostream& out, const std::vector<Row>& rows, int rejected) {
                    {"0.5–1.0", 0.5, 1.0},
                    {"1.0–1.5", 1.0, 1.5},
                    {"1.5–3", 1.5, 3.0},
-                   {"≥ 3", 3.0, 1e300}},
+                   {"3–5", 3.0, 5.0},
+                   {"5–10", 5.0, 10.0},
+                   {"10–15", 10.0, 15.0},
+                   {"≥ 15", 15.0, 1e300}},
                   false, "max(‖ω0‖, ‖ωT‖)·T [rad]");
 }
 
@@ -290,6 +311,7 @@ int run_compare(const CompareArgs& a) {
     r.rate_nd = std::max(s.w0_rad_s.norm(), s.wT_rad_s.norm()) * s.T_s;
     r.quasi = run(s, Method::quasi_optimal);
     r.opt = run(s, Method::optimal);
+    r.automatic = run(s, Method::auto_select);
     rows.push_back(r);
   }
   if (!a.csv.empty()) {
@@ -323,7 +345,7 @@ void add_compare_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 180.0));
   cmd->add_option("--rate-max", a->rate_max, "Largest |ω0|, |ωT| in rad per manoeuvre time")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 50.0));
+      ->check(CLI::Range(0.0, 50.0));  // beyond the solver's admitted 15: to show why it stops there
   cmd->add_option("--T-s", a->T_s, "Manoeuvre duration of the sweep [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -29,7 +29,7 @@ Answer line:
    "samples":[{"t_s","q","w_rad_s","eps_rad_s2"}...], "warnings":[...], "candidates":[...]}
   or {"status":"rejected"|"failed", "error":{"code":..., "message":...}}.
   rejected = bad input (bad JSON, missing/non-finite fields, non-unit quaternion, T_s <= 0, rates beyond
-  10 rad/s or 50 rad per manoeuvre, unknown method, sample time outside [0, T_s]); failed = valid input the
+  10 rad/s or 15 rad per manoeuvre, unknown method, sample time outside [0, T_s]); failed = valid input the
   method cannot solve (no_root, not_applicable, verification_failed, ...). Blank lines are skipped.
 Exit status: 0 when every answer is ok, 1 when any is not, 2 on a command-line or I/O error.)";
 

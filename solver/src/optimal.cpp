@@ -28,6 +28,9 @@ constexpr int kMaxHalvings = 12;           // line search
 struct Budget {
   Clock::time_point deadline;
   long steps_left = 0;
+  // Steps one single-shooting integration may take: a trial that needs more has reached rates far beyond the
+  // manoeuvre's and is rejected like a non-finite one (the line search shortens the step).
+  int max_shoot_steps = kMaxShootSteps;
   bool out_of_steps = false;
   bool out_of_time = false;
   void spend(int steps) noexcept {
@@ -64,7 +67,8 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget 
   VarSeries<6> vseries;
   Evaluation e;
   int steps = 0;
-  e.ok = integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kMaxShootSteps, series, vseries, &steps);
+  const int max_steps = budget ? budget->max_shoot_steps : kMaxShootSteps;
+  e.ok = integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, max_steps, series, vseries, &steps);
   if (budget) budget->spend(steps);
   // vect(Λ(1) ∘ Λ̃T) = a0 b + b0 a + a × b with a = Λ(1), b = vect(Λ̃T) = −vect(ΛT), b0 = scal(ΛT): linear in Λ(1),
   // so its Jacobian is the same map applied to δΛ(1).
@@ -757,6 +761,11 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   Search search{.bc = bc,
                 .opt = opt,
                 .budget = Budget{.deadline = Clock::now() + guard, .steps_left = std::max(0L, opt.max_taylor_steps)}};
+  // About 2.6/|ω| of time per step at rounding level (see ms_scale); 64 rad/s of headroom over the boundary rates
+  // and the rotation, which no extremal worth finding exceeds.
+  search.budget.max_shoot_steps = std::min(
+      kMaxShootSteps, 64 + static_cast<int>(std::ceil(
+                               (64.0 + 8.0 * (std::max(bc.w0.norm(), bc.wT.norm()) + relative_rotation(bc).phi)) / 2.6)));
 
   // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
   // round, other k add turns, which fast boundary rates can make the cheapest.
@@ -802,7 +811,12 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   // Nothing yet: continuation from rest to rest at the cheapest two windings (in the rates by multiple shooting
   // when they are fast, in the whole boundary conditions by single shooting when they are slow), then multiple
   // shooting from the cubics that were not tried.
-  for (int i = 0; i < 2 && !search.have_best && !search.budget.out_of_steps && !search.budget.out_of_time; ++i) {
+  // Slow rates whose point seeds all failed get the whole-trajectory seeds first (they rarely fail).
+  for (int i = 0; i < 2 && !fast && !search.have_best && !search.budget.exhausted(); ++i) {
+    Winding& w = windings[static_cast<std::size_t>(i)];
+    search.try_trajectory(RotationVectorCubic(bc, w.theta1), segments_for(std::max(2.0 * rate, std::sqrt(w.cost))));
+  }
+  for (int i = 0; i < 2 && !search.have_best && !search.budget.exhausted(); ++i) {
     const Vec3& theta1 = windings[static_cast<std::size_t>(i)].theta1;
     if (fast) {
       search.ms_continuation(theta1, segments_for(std::max(rate, theta1.norm())));

@@ -24,7 +24,9 @@ struct SpecLimits {
   double quaternion_norm_tolerance = 1e-3;
   double max_T_s = 1.0e6;                   ///< longest manoeuvre [s]
   double max_rate_rad_s = 10.0;             ///< largest boundary rate |ω| [rad/s]
-  double max_rate_times_T_rad = 50.0;       ///< largest |ω|·T [rad], i.e. the dimensionless boundary rate
+  /// Largest |ω|·T [rad], the dimensionless boundary rate: the band in which `optimal` is verified to converge
+  /// (docs/accuracy.md: 100% of 1000 random manoeuvres at 15, 85% at 50, so 15 it is).
+  double max_rate_times_T_rad = 15.0;
 };
 
 /// The same problem with T = 1: t' = t/T, ω' = ωT (NOTES.md §1).

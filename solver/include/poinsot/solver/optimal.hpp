@@ -27,10 +27,10 @@ struct OptimalOptions {
   /// Taylor steps of the shooting integrator over the whole call, every seed and line-search trial included:
   /// the deterministic work budget; exceeded → iteration_limit. Measured on 1000-manoeuvre sweeps (poinsot compare):
   /// see docs/accuracy.md for the steps the hardest cases take.
-  long max_taylor_steps = 30000;
+  long max_taylor_steps = 40000;
   /// Last-resort wall-clock guard for the whole call; exceeded → time_budget. Far above what max_taylor_steps
   /// takes on an idle machine, so it only fires when the machine is starved: results never depend on load below it.
-  double time_budget_s = 5.0;
+  double time_budget_s = 10.0;
   double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
   double verify_tolerance = 1e-9;     ///< terminal residuals and first-integral drift accepted on the built law
   /// The long way round (Φ − 2π) is tried when its cubic-seed cost is within this factor of the short way's,
@@ -44,7 +44,7 @@ struct OptimalOptions {
   double quasi_seed_rate = 2.0;
   /// Above this boundary rate (max |ω0|, |ωT|, rad per manoeuvre time) seeds are whole trajectories solved by
   /// multiple shooting; below it, points for single shooting (faster where single shooting is reliable).
-  double multiple_shooting_rate = 3.0;
+  double multiple_shooting_rate = 2.0;
 };
 
 struct OptimalReport {
