@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# install() rules that name no component belong to the runtime package (cmake/PoinsotInstall.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -49,6 +51,8 @@ if(POINSOT_BUILD_TRANSPORT)
   endforeach()
 endif()
 
+# The network variants of the DDS configuration (<build>/config/network), for the multi-host tests and the install.
+include(cmake/PoinsotNetworkConfig.cmake)
 if(POINSOT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

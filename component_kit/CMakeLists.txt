@@ -12,7 +12,6 @@ add_library(poinsot_component_kit STATIC
   src/heartbeat.cpp
 )
 add_library(poinsot::component_kit ALIAS poinsot_component_kit)
-target_compile_definitions(poinsot_component_kit PRIVATE POINSOT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 target_include_directories(poinsot_component_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poinsot_component_kit
   PUBLIC poinsot::transport poinsot::profile_codec poinsot::solver yaml-cpp spdlog::spdlog CLI11::CLI11

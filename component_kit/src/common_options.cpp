@@ -11,28 +11,11 @@
 #include <string_view>
 #include <utility>
 
-#ifndef POINSOT_SOURCE_CONFIG_DIR
-#error "POINSOT_SOURCE_CONFIG_DIR must be defined"
-#endif
-
 namespace poinsot::component {
 
 namespace fs = std::filesystem;
 
-std::string config_dir() {
-  const char* env = std::getenv("POINSOT_CONFIG_DIR");  // NOLINT(concurrency-mt-unsafe): set-up code
-  if (env != nullptr && *env != '\0') return env;
-  std::error_code ec;
-  if (fs::is_directory(POINSOT_SOURCE_CONFIG_DIR, ec)) return POINSOT_SOURCE_CONFIG_DIR;
-  // Installed tree: <prefix>/bin/<exe> next to <prefix>/share/poinsot/config, wherever the prefix was chosen.
-  const fs::path installed =
-      fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share" / "poinsot" / "config";
-  if (!ec && fs::is_directory(installed, ec)) {
-    setenv("POINSOT_CONFIG_DIR", installed.c_str(), 0);  // NOLINT(concurrency-mt-unsafe)
-    return installed.string();
-  }
-  return POINSOT_SOURCE_CONFIG_DIR;
-}
+std::string config_dir() { return transport::default_config_dir(); }
 
 YAML::Node load_component_config(int argc, char** argv, const std::string& default_name, CommonOptions& common) {
   std::string explicit_file;
@@ -107,7 +90,6 @@ transport::Result<std::unique_ptr<transport::Participant>> make_participant(cons
                                                                             transport::EventCallback on_event) {
   auto backend = transport::backend_from_string(common.transport);
   if (!backend) return backend.error();
-  (void)config_dir();  // exports POINSOT_CONFIG_DIR for an installed tree before the transport looks for its XML
   transport::ParticipantOptions po;
   po.domain_id = common.domain_id;
   po.name = "poinsot-" + component + "/" + common.instance;

@@ -80,9 +80,20 @@ Error Participant::wrong_topic(TopicId topic) {
                "message type does not travel on topic " + std::string(topic_spec(topic).topic_name));
 }
 
+std::string default_config_dir() {
+  const char* env = std::getenv("POINSOT_CONFIG_DIR");  // NOLINT(concurrency-mt-unsafe): set-up code
+  if (env != nullptr && *env != '\0') return env;
+  std::error_code ec;
+  const std::filesystem::path prefix = std::filesystem::read_symlink("/proc/self/exe", ec).parent_path().parent_path();
+  if (!ec && !prefix.empty()) {
+    const std::filesystem::path installed = prefix == "/usr" ? "/etc/poinsot" : prefix / "etc" / "poinsot";
+    if (std::filesystem::is_regular_file(installed / "fastdds_profiles.xml", ec)) return installed.string();
+  }
+  return POINSOT_SOURCE_CONFIG_DIR;
+}
+
 std::string default_config_file(Backend backend) {
-  const char* dir = std::getenv("POINSOT_CONFIG_DIR");  // NOLINT(concurrency-mt-unsafe)
-  std::filesystem::path base = (dir != nullptr && *dir != '\0') ? dir : POINSOT_SOURCE_CONFIG_DIR;
+  const std::filesystem::path base = default_config_dir();
   switch (backend) {
     case Backend::fastdds:
       return (base / "fastdds_profiles.xml").string();

@@ -34,9 +34,8 @@ struct CommonOptions {
   transport::SecurityOptions security;
 };
 
-/// Where the project's default configuration files live: $POINSOT_CONFIG_DIR, else the source tree's config/,
-/// else <prefix>/share/poinsot/config next to the running executable's bin/ (an installed tree). In the last case
-/// it also exports POINSOT_CONFIG_DIR, so that the transport finds its loopback-only XML there too.
+/// Where the project's default configuration files live (the component YAML and the vendor XML alike):
+/// transport::default_config_dir(), so that a component and its transport always read the same directory.
 [[nodiscard]] std::string config_dir();
 
 /// Loads the YAML file named by `--config FILE` in argv (pre-scanned, so flags can override it), else

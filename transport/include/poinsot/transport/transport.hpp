@@ -5,8 +5,7 @@
 //
 // Configuration: unless ParticipantOptions::config_file is set, a DDS backend uses the user's own vendor variable
 // (FASTRTPS_DEFAULT_PROFILES_FILE / CYCLONEDDS_URI) when set, else the project's loopback-only files in config/
-// (found through POINSOT_CONFIG_DIR, else the source tree's config/). The configuration is applied before the
-// participant is created.
+// (found by default_config_dir()). The configuration is applied before the participant is created.
 //
 // Threading: reader callbacks and event callbacks run on a middleware thread (inproc: on the writer's thread, inside
 // write()). They must be quick and must not destroy the Reader/Participant that called them. A Writer, Reader or
@@ -269,7 +268,14 @@ class Participant {
 /// Allocates; blocks during middleware start-up (tens of ms); thread-safe.
 [[nodiscard]] Result<std::unique_ptr<Participant>> make_participant(Backend backend, const ParticipantOptions& options);
 
-/// The project's default configuration file for a DDS backend (config/fastdds_profiles.xml or config/cyclonedds.xml).
+/// Where the project's default configuration lives: $POINSOT_CONFIG_DIR when set; else, for an executable installed
+/// in <prefix>/bin, <prefix>/etc/poinsot (/etc/poinsot when the prefix is /usr, as GNUInstallDirs puts it) when that
+/// directory exists; else the source tree's config/ (build trees). The installed tree comes before the source tree
+/// so that an installed binary never reads the checkout it was built from.
+[[nodiscard]] std::string default_config_dir();
+
+/// The project's default configuration file for a DDS backend (fastdds_profiles.xml or cyclonedds.xml in
+/// default_config_dir()).
 [[nodiscard]] std::string default_config_file(Backend backend);
 
 }  // namespace poinsot::transport
