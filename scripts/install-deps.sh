@@ -14,6 +14,7 @@ PACKAGES=(
   gnuplot-nox
   clang-format clang-tidy clang libclang-rt-14-dev
   openssl iproute2 procps
+  dpkg-dev
 )
 
 missing=()

@@ -15,7 +15,9 @@ namespace poinsot::component {
 
 namespace fs = std::filesystem;
 
-std::string config_dir() { return transport::default_config_dir(); }
+std::string config_dir() {
+  return transport::default_config_dir();
+}
 
 YAML::Node load_component_config(int argc, char** argv, const std::string& default_name, CommonOptions& common) {
   std::string explicit_file;

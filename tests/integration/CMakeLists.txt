@@ -23,11 +23,15 @@ poinsot_component_test(PlannerKilledAndRestartedAnswersEveryRequest "integration
 poinsot_component_test(BurstOfThousandRequests "integration")
 poinsot_component_test(LateStartingSimFliesCurrentProfile "integration")
 
-# Deployment: cmake --install, then find_package(Poinsot) from a separate project.
-add_test(NAME install.find_package
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/install-check)
-set_tests_properties(install.find_package PROPERTIES LABELS "install" TIMEOUT 300)
+# Deployment (docs/deploy.md): cmake --install, then find_package(Poinsot COMPONENTS solver transport) from a separate
+# project; the installed planner run as its systemd unit says and `poinsot request` from the installed tree (domain
+# 230); cpack -G DEB and the packages' file lists and dependencies.
+foreach(_part find_package run package)
+  add_test(NAME install.${_part}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${_part} ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install-check-${_part})
+  set_tests_properties(install.${_part} PROPERTIES LABELS "install" TIMEOUT 600)
+endforeach()
 
 # Hardening (issue 6): bad input over the bus and component faults, against real processes (domains 190..199).
 # The test process is itself a DDS requester (Cyclone, loopback-only config), hence the transport link.

@@ -6,8 +6,8 @@
 // files with the one edit they document, the host's own address in interfaceWhiteList (Fast DDS 2.9 takes no
 // interface name there).
 //
-// Each test has its own test bed (namespace prefix) and domain id (224..229), so they may run in parallel; the test
-// bed is removed by the Testbed destructor, and a leftover of a killed run by the next `up` of the same name.
+// Each test has its own test bed (namespace prefix) and domain id (224..229, 231, 232), so they may run in parallel;
+// the test bed is removed by the Testbed destructor, and a leftover of a killed run by the next `up` of the same name.
 // Where namespaces cannot be made (not root, no iproute2, no veth), every test is skipped with the reason.
 //
 // Expected numbers as in tests/integration/test_components.cpp: J·T³ of the paper's manoeuvre 0.4797 (paper §9),
@@ -26,6 +26,9 @@
 
 #ifndef POINSOT_SOURCE_DIR
 #error "POINSOT_SOURCE_DIR must be defined"
+#endif
+#ifndef POINSOT_TEST_PKI
+#error "POINSOT_TEST_PKI must be defined"
 #endif
 #ifndef POINSOT_NETWORK_CONFIG_DIR
 #error "POINSOT_NETWORK_CONFIG_DIR must be defined"
@@ -102,9 +105,8 @@ std::string dds_config(const std::string& dir, const std::string& host, const st
     throw std::runtime_error(shipped + ": missing, or without the interfaceWhiteList line marked (1)");
   }
   if (backend == "cyclonedds") return shipped;
-  const std::string text = std::regex_replace(
-      original, std::regex(R"(<address>[0-9.]+</address>( *<!-- \(1\) -->))"),
-      "<address>" + kAddress.at(host) + "</address>$1");
+  const std::string text = std::regex_replace(original, std::regex(R"(<address>[0-9.]+</address>( *<!-- \(1\) -->))"),
+                                              "<address>" + kAddress.at(host) + "</address>$1");
   const std::string out = dir + "/" + backend + "-" + variant + "-" + host + ".xml";
   std::ofstream(out) << text;
   return out;
@@ -114,8 +116,8 @@ class Multihost : public DdsTest {
  protected:
   void SetUp() override {
     std::string why;
-    const std::string dir = test_dir(std::string("check-") +
-                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const std::string dir =
+        test_dir(std::string("check-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     if (run(dir, "netns-check", kNetns, {"check"}, &why) != 0) {
       GTEST_SKIP() << "multihost test skipped: " << why;
     }
@@ -129,14 +131,17 @@ struct Vendors {
 
 // Planner, sim (as fast as possible), monitor and requester on four hosts: request → status → profile → flown →
 // judged, all over UDP on the test link.
+// With `security_dir` set, every process runs with DDS Security from that credentials directory (docs/security.md)
+// and its governance and permissions documents unchanged.
 void fly_paper_case(const std::string& test, const std::string& prefix, int domain, const Vendors& v,
-                    const std::string& variant) {
+                    const std::string& variant, const std::string& security_dir = "") {
   const std::string dir = test_dir(test);
   Testbed bed(prefix, dir);
   ASSERT_TRUE(bed.up()) << bed.error();
   const auto args = [&](const std::string& host, const std::string& backend, std::vector<std::string> a) {
     a.insert(a.end(), {"--transport", backend, "--dds-config", dds_config(dir, host, backend, variant), "--domain",
                        std::to_string(domain)});
+    if (!security_dir.empty()) a.insert(a.end(), {"--security-dir", security_dir});
     return a;
   };
   const long rx_before = bed.rx_packets("planner");
@@ -157,19 +162,19 @@ void fly_paper_case(const std::string& test, const std::string& prefix, int doma
   ASSERT_TRUE(wait_for_text(monitor, "planner/planner-1 seen", 60s, false)) << monitor.stderr_text();
   ASSERT_TRUE(wait_for_text(monitor, "sim/sim-1 seen", 60s, false)) << monitor.stderr_text();
   const double discovery_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Process request("request", kIp,
-                  bed.on_host("ctl", bin("poinsot"),
-                              [&] {
-                                std::vector<std::string> a{"request", "--input",
-                                                           std::string(POINSOT_SOURCE_DIR) +
-                                                               "/config/demo_maneuver.jsonl",
-                                                           "--timeout", "60"};
-                                a.insert(a.end(), {"--transport", v.request, "--dds-config",
-                                                   dds_config(dir, "ctl", v.request, variant), "--domain",
-                                                   std::to_string(domain)});
-                                return a;
-                              }()),
-                  dir);
+  Process request(
+      "request", kIp,
+      bed.on_host("ctl", bin("poinsot"),
+                  [&] {
+                    std::vector<std::string> a{"request", "--input",
+                                               std::string(POINSOT_SOURCE_DIR) + "/config/demo_maneuver.jsonl",
+                                               "--timeout", "60"};
+                    a.insert(a.end(), {"--transport", v.request, "--dds-config",
+                                       dds_config(dir, "ctl", v.request, variant), "--domain", std::to_string(domain)});
+                    if (!security_dir.empty()) a.insert(a.end(), {"--security-dir", security_dir});
+                    return a;
+                  }()),
+      dir);
   const auto req_exit = request.wait(90s);
   ASSERT_TRUE(req_exit && req_exit->exited) << request.stderr_text();
   EXPECT_EQ(req_exit->code, 0) << request.stdout_text() << request.stderr_text();
@@ -204,15 +209,20 @@ void fly_paper_case(const std::string& test, const std::string& prefix, int doma
 
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0) << "planner did not exit cleanly on SIGTERM: " << pl.code;
+  if (!security_dir.empty()) {
+    for (const Process* p : {&planner, &sim, &monitor}) {
+      EXPECT_NE(p->stderr_text().find("DDS Security: on"), std::string::npos) << p->name() << p->stderr_text();
+    }
+  }
   const long rx = bed.rx_packets("planner") - rx_before;
   EXPECT_GT(rx, 50) << "the planner's host received almost nothing on its link";
-  std::printf("%s over the link: J_nd %.4f, terminal attitude error sim %.3g arcsec, monitor %.3g arcsec, %d "
-              "telemetry samples, status latency %.2f ms, %ld packets into the planner's host; monitor found planner and sim "
-              "%.2f s after start\n",
-              variant.c_str(), answer["profile"]["J_nd"].get<double>(),
-              reports[0].value("terminal_attitude_error_arcsec", -1.0),
-              verdict["terminal_attitude_error_arcsec"].get<double>(), verdict["telemetry_samples"].get<int>(),
-              answer.value("latency_ms", -1.0), rx, discovery_s);
+  std::printf(
+      "%s over the link: J_nd %.4f, terminal attitude error sim %.3g arcsec, monitor %.3g arcsec, %d "
+      "telemetry samples, status latency %.2f ms, %ld packets into the planner's host; monitor found planner and sim "
+      "%.2f s after start\n",
+      variant.c_str(), answer["profile"]["J_nd"].get<double>(),
+      reports[0].value("terminal_attitude_error_arcsec", -1.0), verdict["terminal_attitude_error_arcsec"].get<double>(),
+      verdict["telemetry_samples"].get<int>(), answer.value("latency_ms", -1.0), rx, discovery_s);
 }
 
 TEST_F(Multihost, FlightFastDdsUnicast) {
@@ -231,6 +241,17 @@ TEST_F(Multihost, FlightMixedMulticast) {
                  "multicast");
 }
 
+// DDS Security over the link: the network variants with the security documents as they are (authentication,
+// access control, encryption), one vendor at a time (mixed-vendor secure handshakes fail: docs/security.md).
+TEST_F(Multihost, FlightSecureFastDdsUnicast) {
+  fly_paper_case("FlightSecureFastDdsUnicast", "pmh231", 231, {"fastdds", "fastdds", "fastdds", "fastdds"}, "unicast",
+                 POINSOT_TEST_PKI);
+}
+TEST_F(Multihost, FlightSecureCycloneMulticast) {
+  fly_paper_case("FlightSecureCycloneMulticast", "pmh232", 232,
+                 {"cyclonedds", "cyclonedds", "cyclonedds", "cyclonedds"}, "multicast", POINSOT_TEST_PKI);
+}
+
 // The planner's host is cut off (link down) in the middle of a burst and comes back: the monitor raises lost
 // liveliness for the planner while it is away, and after the link returns every request has exactly one answer
 // (the requester re-sends unanswered ids; the planner de-duplicates them and answers each id once).
@@ -246,22 +267,21 @@ void planner_cut_off_mid_burst(const std::string& test, const std::string& prefi
     return a;
   };
   // 40 ms per request: the burst lasts ~4 s of planner work, long enough to cut the link in its middle.
-  Process planner("planner", kIp, bed.on_host("planner", bin("poinsot-planner"), args("planner", {"--inject-delay-ms",
-                                                                                                     "40"})),
-                  dir);
+  Process planner("planner", kIp,
+                  bed.on_host("planner", bin("poinsot-planner"), args("planner", {"--inject-delay-ms", "40"})), dir);
   Process monitor("monitor", kIp,
                   bed.on_host("monitor", bin("poinsot-monitor"),
                               args("monitor", {"--output-dir", "", "--status-timeout", "120", "--liveliness-timeout",
                                                "3", "--summary", dir + "/monitor-summary.json"})),
                   dir);
   ASSERT_TRUE(wait_for_text(monitor, "planner/planner-1 seen", 30s, false)) << monitor.stderr_text();
-  Process request("request", kIp,
-                  bed.on_host("ctl", bin("poinsot"),
-                              args("ctl", {"request", "--input",
-                                           std::string(POINSOT_SOURCE_DIR) + "/config/demo_maneuver.jsonl",
-                                           "--repeat", std::to_string(kRequests), "--no-profile", "--resend-period",
-                                           "1", "--timeout", "120", "--summary", dir + "/request-summary.json"})),
-                  dir);
+  Process request(
+      "request", kIp,
+      bed.on_host("ctl", bin("poinsot"),
+                  args("ctl", {"request", "--input", std::string(POINSOT_SOURCE_DIR) + "/config/demo_maneuver.jsonl",
+                               "--repeat", std::to_string(kRequests), "--no-profile", "--resend-period", "1",
+                               "--timeout", "120", "--summary", dir + "/request-summary.json"})),
+      dir);
   // Cut once the planner has answered a few; keep it away well past the monitor's 3 s liveliness timeout, but less
   // than the 10 s participant lease, so that the peers keep each other and the reliable protocol resumes.
   ASSERT_TRUE(wait_for_text(planner, "request paper-6.6-6.7-10 ", 60s, false)) << planner.stderr_text();
@@ -296,18 +316,19 @@ void planner_cut_off_mid_burst(const std::string& test, const std::string& prefi
   // Exactly once on the planner's side: kRequests answered, everything else it received was a duplicate.
   std::smatch m;
   const std::string log = planner.stderr_text();
-  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(received (\d+), answered (\d+) \(rejected 0, failed 0\), )"
-                                                   R"(duplicates (\d+))")))
+  ASSERT_TRUE(std::regex_search(log, m,
+                                std::regex(R"(received (\d+), answered (\d+) \(rejected 0, failed 0\), )"
+                                           R"(duplicates (\d+))")))
       << log;
   EXPECT_EQ(std::stoi(m[2]), kRequests) << log;
   EXPECT_EQ(std::stoi(m[1]), kRequests + std::stoi(m[3])) << log;
   const json ms = json::parse(read_file(dir + "/monitor-summary.json"));
   EXPECT_GE(ms["counts"]["liveliness_lost"].get<int>(), 1);
-  std::printf("%s: planner cut off mid-burst for %.1f s: %d requests, %zu answered (each once), planner received %s "
-              "(%s duplicates), requester re-sends %d, duplicate statuses %d, elapsed %.1f s, latency max %.0f ms\n",
-              backend.c_str(), cut_s, kRequests, ids.size(), m[1].str().c_str(), m[3].str().c_str(),
-              s["resends"].get<int>(), s["duplicate_statuses"].get<int>(), s["elapsed_s"].get<double>(),
-              s["latency_ms_max"].get<double>());
+  std::printf(
+      "%s: planner cut off mid-burst for %.1f s: %d requests, %zu answered (each once), planner received %s "
+      "(%s duplicates), requester re-sends %d, duplicate statuses %d, elapsed %.1f s, latency max %.0f ms\n",
+      backend.c_str(), cut_s, kRequests, ids.size(), m[1].str().c_str(), m[3].str().c_str(), s["resends"].get<int>(),
+      s["duplicate_statuses"].get<int>(), s["elapsed_s"].get<double>(), s["latency_ms_max"].get<double>());
 }
 
 TEST_F(Multihost, PlannerCutOffMidBurstFastDds) {
