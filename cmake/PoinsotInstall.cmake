@@ -102,7 +102,8 @@ install(CODE "
 " COMPONENT runtime)
 
 # Debian packages. Runtime dependencies come from dpkg-shlibdeps (the exact Debian 12 library packages the
-# executables link: libfastrtps2.9, libfastcdr1, libddsc0debian, libspdlog1.10, libyaml-cpp0.7, ...); the
+# executables link: libfastrtps2.9, libfastcdr1, libddsc0debian, libspdlog1.10-fmt9 (provided by libspdlog1.10),
+# libyaml-cpp0.7, ...); the
 # development package names the -dev packages a consumer of the CMake package needs.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME poinsot)
@@ -110,8 +111,10 @@ set(CPACK_PACKAGE_VENDOR "Poinsot project")
 set(CPACK_PACKAGE_CONTACT "Poinsot maintainers <poinsot@invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_INSTALL_PREFIX /usr)  # with CPACK_SET_DESTDIR the install step runs with this prefix
 set(CPACK_SET_DESTDIR ON)  # the absolute /etc/poinsot destination lands in the package, not on this machine
 set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_STRIP_FILES ON)  # RelWithDebInfo binaries: 46 MB package unstripped
 set(CPACK_COMPONENTS_ALL runtime dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

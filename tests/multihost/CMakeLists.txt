@@ -1,6 +1,8 @@
 # Multi-host tests (label multihost; docs/deploy.md): the components on four hosts made of network namespaces
-# (netns.sh), over UDP with the network variants of the DDS configuration. Domains 224..229, one test bed
-# (namespace prefix pmh<domain>) per test; 231 and 232 with DDS Security (their own test PKI, fixture multihost.pki). Need root for `ip netns`; skipped with the reason otherwise.
+# (netns.sh), over UDP with the network variants of the DDS configuration. Domains 224..229, 231, 232, one test bed
+# (namespace prefix pmh<domain>) per test; 228 and 229 with DDS Security (their own test PKI, fixture
+# multihost.pki; the shipped governance covers domains 0..230). Need root for `ip netns`; skipped with the reason
+# otherwise.
 add_executable(test_multihost test_multihost.cpp ${PROJECT_SOURCE_DIR}/tests/integration/process.cpp)
 target_include_directories(test_multihost PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
 target_link_libraries(test_multihost PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json

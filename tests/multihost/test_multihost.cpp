@@ -6,7 +6,8 @@
 // files with the one edit they document, the host's own address in interfaceWhiteList (Fast DDS 2.9 takes no
 // interface name there).
 //
-// Each test has its own test bed (namespace prefix) and domain id (224..229, 231, 232), so they may run in parallel;
+// Each test has its own test bed (namespace prefix) and domain id (224..229, 231, 232; the secure ones 228 and 229: the shipped governance covers
+// domains 0..230), so they may run in parallel;
 // the test bed is removed by the Testbed destructor, and a leftover of a killed run by the next `up` of the same name.
 // Where namespaces cannot be made (not root, no iproute2, no veth), every test is skipped with the reason.
 //
@@ -244,11 +245,11 @@ TEST_F(Multihost, FlightMixedMulticast) {
 // DDS Security over the link: the network variants with the security documents as they are (authentication,
 // access control, encryption), one vendor at a time (mixed-vendor secure handshakes fail: docs/security.md).
 TEST_F(Multihost, FlightSecureFastDdsUnicast) {
-  fly_paper_case("FlightSecureFastDdsUnicast", "pmh231", 231, {"fastdds", "fastdds", "fastdds", "fastdds"}, "unicast",
+  fly_paper_case("FlightSecureFastDdsUnicast", "pmh228", 228, {"fastdds", "fastdds", "fastdds", "fastdds"}, "unicast",
                  POINSOT_TEST_PKI);
 }
 TEST_F(Multihost, FlightSecureCycloneMulticast) {
-  fly_paper_case("FlightSecureCycloneMulticast", "pmh232", 232,
+  fly_paper_case("FlightSecureCycloneMulticast", "pmh229", 229,
                  {"cyclonedds", "cyclonedds", "cyclonedds", "cyclonedds"}, "multicast", POINSOT_TEST_PKI);
 }
 
@@ -332,10 +333,10 @@ void planner_cut_off_mid_burst(const std::string& test, const std::string& prefi
 }
 
 TEST_F(Multihost, PlannerCutOffMidBurstFastDds) {
-  planner_cut_off_mid_burst("PlannerCutOffMidBurstFastDds", "pmh228", 228, "fastdds");
+  planner_cut_off_mid_burst("PlannerCutOffMidBurstFastDds", "pmh231", 231, "fastdds");
 }
 TEST_F(Multihost, PlannerCutOffMidBurstCyclone) {
-  planner_cut_off_mid_burst("PlannerCutOffMidBurstCyclone", "pmh229", 229, "cyclonedds");
+  planner_cut_off_mid_burst("PlannerCutOffMidBurstCyclone", "pmh232", 232, "cyclonedds");
 }
 
 }  // namespace

@@ -108,17 +108,32 @@ package)
   ! grep -q '^/work\|^/tmp' "$scratch/runtime.list" "$scratch/dev.list" || fail "build paths in a package"
   ! grep -rq "$scratch\|_CPack_Packages" <(dpkg-deb --fsys-tarfile "$runtime" | tar -xO --wildcards '*.service') ||
     fail "a unit names a staging path"
+  # The packaged files themselves: the unit runs /usr/bin/... with /etc/poinsot/<instance>.yaml, and the (stripped)
+  # executables still run.
+  dpkg-deb -x "$runtime" "$scratch/root"
+  exec_start=$(sed -n 's/^ExecStart=//p' "$scratch/root/usr/lib/systemd/system/poinsot-planner@.service")
+  [ "$exec_start" = "/usr/bin/poinsot-planner --config /etc/poinsot/%i.yaml" ] || fail "packaged ExecStart: $exec_start"
+  for exe in poinsot-planner poinsot-sim poinsot-monitor; do
+    "$scratch/root/usr/bin/$exe" --help >/dev/null || fail "packaged $exe --help failed"
+  done
+  echo '{"q0":[1,0,0,0],"w0_rad_s":[0,0,0],"qT":[0,0,0,1],"wT_rad_s":[0,0,0],"T_s":10}' |
+    "$scratch/root/usr/bin/poinsot" solve > "$scratch/solve.out" || fail "packaged poinsot solve failed"
+  # Rest-to-rest half turn about z: the eigen-axis closed form J·T³ = 12 θ² = 12 π² = 118.4353.
+  jnd=$(grep -o '"J_nd":[-0-9.e]*' "$scratch/solve.out" | cut -d: -f2)
+  awk -v j="$jnd" 'BEGIN { d = j - 12 * atan2(0, -1)^2; exit !(d < 1e-6 && -d < 1e-6) }' ||
+    fail "packaged poinsot solve: J_nd $jnd, expected 12 pi^2"
   depends=$(dpkg-deb -f "$runtime" Depends)
   echo "poinsot Depends: $depends"
-  for p in libfastrtps2.9 libfastcdr1 libddsc0debian libspdlog1.10 libyaml-cpp0.7; do
-    echo "$depends" | grep -q "\b$p\b" || fail "poinsot does not depend on $p"
+  # Debian 12's names, as dpkg-shlibdeps gives them (libspdlog1.10 provides libspdlog1.10-fmt9).
+  for p in libfastrtps2.9 libfastcdr1 libddsc0debian libspdlog1.10-fmt9 libyaml-cpp0.7; do
+    echo "$depends" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep -qx "$p" || fail "poinsot does not depend on $p"
   done
   dpkg-deb --ctrl-tarfile "$runtime" | tar -t | grep -q conffiles || fail "no conffiles"
   dpkg-deb --ctrl-tarfile "$runtime" | tar -t | grep -q postinst || fail "no postinst (system user)"
   dev_depends=$(dpkg-deb -f "$dev" Depends)
   echo "poinsot-dev Depends: $dev_depends"
   for p in poinsot libeigen3-dev libfastrtps-dev libfastcdr-dev cyclonedds-dev; do
-    echo "$dev_depends" | grep -q "\b$p\b" || fail "poinsot-dev does not depend on $p"
+    echo "$dev_depends" | tr ',' '\n' | sed 's/^ *//; s/ .*//' | grep -qx "$p" || fail "poinsot-dev does not depend on $p"
   done
   echo "packages: $(basename "$runtime") ($(wc -l < "$scratch/runtime.list") entries), $(basename "$dev") ($(wc -l < "$scratch/dev.list") entries)"
   ;;
