@@ -51,13 +51,13 @@ up() {
 
 check() {
   local p="pmhchk$$"
-  if [ "$(id -u)" -ne 0 ]; then echo "multihost: skipped: network namespaces need root (ip netns)" >&2; exit 77; fi
-  if ! command -v ip >/dev/null; then echo "multihost: skipped: no 'ip' (iproute2)" >&2; exit 77; fi
+  if [ "$(id -u)" -ne 0 ]; then echo "network namespaces need root (ip netns)" >&2; exit 77; fi
+  if ! command -v ip >/dev/null; then echo "no 'ip' (iproute2)" >&2; exit 77; fi
   if ! ip netns add "$p" 2>/dev/null; then
-    echo "multihost: skipped: cannot create a network namespace here (ip netns add failed)" >&2; exit 77
+    echo "cannot create a network namespace here (ip netns add failed)" >&2; exit 77
   fi
   if ! ip link add eth0 netns "$p" type veth peer name x0 netns "$p" 2>/dev/null; then
-    ip netns del "$p"; echo "multihost: skipped: cannot create veth pairs here" >&2; exit 77
+    ip netns del "$p"; echo "cannot create veth pairs here" >&2; exit 77
   fi
   ip netns del "$p"
   exit 0

@@ -6,10 +6,10 @@
 // files with the one edit they document, the host's own address in interfaceWhiteList (Fast DDS 2.9 takes no
 // interface name there).
 //
-// Each test has its own test bed (namespace prefix) and domain id (224..229, 231, 232; the secure ones 228 and 229: the shipped governance covers
-// domains 0..230), so they may run in parallel;
-// the test bed is removed by the Testbed destructor, and a leftover of a killed run by the next `up` of the same name.
-// Where namespaces cannot be made (not root, no iproute2, no veth), every test is skipped with the reason.
+// Each test has its own test bed (namespace prefix) and domain id (224..229, 231, 232; the secure ones 228 and 229: the
+// shipped governance covers domains 0..230), so they may run in parallel; the test bed is removed by the Testbed
+// destructor, and a leftover of a killed run by the next `up` of the same name. Where namespaces cannot be made (not
+// root, no iproute2, no veth), every test is skipped with the reason.
 //
 // Expected numbers as in tests/integration/test_components.cpp: J·T³ of the paper's manoeuvre 0.4797 (paper §9),
 // terminal attitude error < 1e-3 arcsec (profile verified to 1e-9, RK4 at 100 Hz).
@@ -100,7 +100,7 @@ class Testbed {
 // deploy it: Cyclone's as shipped, Fast's with this host's address in interfaceWhiteList (the line marked (1)).
 std::string dds_config(const std::string& dir, const std::string& host, const std::string& backend,
                        const std::string& variant) {
-  const std::string shipped = std::string(POINSOT_NETWORK_CONFIG_DIR) + "/" + backend + "-" + variant + ".xml";
+  std::string shipped = std::string(POINSOT_NETWORK_CONFIG_DIR) + "/" + backend + "-" + variant + ".xml";
   const std::string original = read_file(shipped);
   if (original.find("<!-- (1) -->") == std::string::npos && backend == "fastdds") {
     throw std::runtime_error(shipped + ": missing, or without the interfaceWhiteList line marked (1)");
@@ -108,7 +108,7 @@ std::string dds_config(const std::string& dir, const std::string& host, const st
   if (backend == "cyclonedds") return shipped;
   const std::string text = std::regex_replace(original, std::regex(R"(<address>[0-9.]+</address>( *<!-- \(1\) -->))"),
                                               "<address>" + kAddress.at(host) + "</address>$1");
-  const std::string out = dir + "/" + backend + "-" + variant + "-" + host + ".xml";
+  std::string out = dir + "/" + backend + "-" + variant + "-" + host + ".xml";
   std::ofstream(out) << text;
   return out;
 }
@@ -116,13 +116,13 @@ std::string dds_config(const std::string& dir, const std::string& host, const st
 class Multihost : public DdsTest {
  protected:
   void SetUp() override {
+    DdsTest::SetUp();  // first: the /dev/shm check in TearDown runs even for a skipped test
     std::string why;
     const std::string dir =
         test_dir(std::string("check-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     if (run(dir, "netns-check", kNetns, {"check"}, &why) != 0) {
       GTEST_SKIP() << "multihost test skipped: " << why;
     }
-    DdsTest::SetUp();
   }
 };
 
