@@ -93,6 +93,7 @@ install(CODE "
     set(POINSOT_ETC_DIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_SYSCONFDIR}/poinsot\")
   endif()
   set(POINSOT_BIN_DIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}\")
+  set(POINSOT_DOC_DIR \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/doc/poinsot\")
   foreach(POINSOT_COMPONENT planner sim monitor)
     configure_file(\"${POINSOT_UNIT_TEMPLATE}\"
                    \"${CMAKE_CURRENT_BINARY_DIR}/systemd/poinsot-\${POINSOT_COMPONENT}@.service\" @ONLY)

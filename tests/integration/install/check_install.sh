@@ -58,6 +58,15 @@ run)
   [ "$exec_start" = "$prefix/bin/poinsot-planner --config $etc/%i.yaml" ] || fail "unexpected ExecStart: $exec_start"
   grep -q '^Restart=on-failure$' "$unit" || fail "unit does not restart on failure"
   grep -q '^KillSignal=SIGTERM$' "$unit" || fail "unit does not stop with SIGTERM"
+  # systemd's own check of the installed units (syntax, directives, ExecStart executable), where it is installed.
+  if command -v systemd-analyze >/dev/null; then
+    for c in planner sim monitor; do
+      systemd-analyze verify "$prefix/lib/systemd/system/poinsot-$c@$c.service" ||
+        fail "systemd-analyze verify poinsot-$c@$c.service"
+    done
+  else
+    echo "check_install: systemd-analyze not installed, units not verified by systemd"
+  fi
   # The unit's command for instance "planner", outside systemd; from a directory without any config/.
   mkdir -p "$scratch/run" && cd "$scratch/run"
   env -u POINSOT_CONFIG_DIR -u POINSOT_TRANSPORT ${exec_start//%i/planner} 2> planner.err &
