@@ -21,6 +21,7 @@ set(POINSOT_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Poinsot)
 
 # Only the build tree sees the warning flags ($<BUILD_INTERFACE:...> at each use); the interface target itself is
 # exported because static libraries carry their private link items as $<LINK_ONLY:...>.
+set_target_properties(poinsot_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS poinsot_solver poinsot_warnings EXPORT PoinsotSolverTargets COMPONENT dev
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -41,7 +42,8 @@ endif()
 
 # poinsot::client (client/, the requester side as a library) is exported when the target exists. Its include
 # directory is set here in build/install form so that the export does not depend on how client/CMakeLists.txt
-# spells it.
+# spells it (checked at generate time against a stand-in client/ shaped like the one being written; the real one
+# not built here).
 if(TARGET poinsot_client)
   set_property(TARGET poinsot_client PROPERTY INTERFACE_INCLUDE_DIRECTORIES
                $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/client/include> $<INSTALL_INTERFACE:include>)
