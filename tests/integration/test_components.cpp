@@ -3,7 +3,8 @@
 // (the transport loads config/*.xml; nothing here overrides it).
 //
 // Expected numbers and where they come from:
-//  - J·T³ of the paper's manoeuvre (6.6)–(6.7): 0.4797 (paper §9, "modified" J; quasi_optimal, picked by auto).
+//  - J·T³ of the paper's manoeuvre (6.6)–(6.7): 0.47813, the true optimum (NOTES.md §2), which auto picks over the
+//    closed form's 0.4797 (paper §9, "modified" J).
 //  - Terminal attitude error bound 1e-3 arcsec: the planner verifies every profile to 1e-9 (dimensionless boundary
 //    residual, i.e. ~2e-4 arcsec), and RK4 at 100 Hz over 60 s adds O(h⁴) ≈ 1e-8 relative; measured ~7e-9 arcsec.
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ namespace {
 using nlohmann::json;
 using namespace std::chrono_literals;
 
-constexpr double kPaperJnd = 0.4797;
+constexpr double kPaperJnd = 0.47813;
 constexpr double kTerminalBoundArcsec = 1e-3;
 const std::string kPaperRequest =
     R"({"id":"paper-6.6-6.7","q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],)"
@@ -80,7 +81,7 @@ void expect_paper_flight(const FlightResult& r) {
   EXPECT_EQ(r.request_answer.value("status", ""), "ok") << r.request_answer.dump();
   ASSERT_TRUE(r.request_answer.contains("profile") && r.request_answer["profile"].is_object())
       << r.request_answer.dump();
-  EXPECT_NEAR(r.request_answer["profile"]["J_nd"].get<double>(), kPaperJnd, 5e-5);
+  EXPECT_NEAR(r.request_answer["profile"]["J_nd"].get<double>(), kPaperJnd, 5e-6);
   EXPECT_EQ(r.sim_report.value("request_id", ""), "paper-6.6-6.7");
   EXPECT_LT(r.sim_report.value("terminal_attitude_error_arcsec", 1e9), kTerminalBoundArcsec) << r.sim_report.dump();
   EXPECT_LT(r.sim_report.value("terminal_rate_error_rad_s", 1e9), 1e-9);

@@ -163,9 +163,9 @@ TEST_F(Faults, BadInputMatrixOverTheBus) {
       },
       "rejected", "non_unit_quaternion");
   add(
-      "norm-1e-3-off",
+      "norm-2e-3-off",  // beyond the 1e-3 within which a typed quaternion is normalised
       [&](tp::ManeuverRequest& r) {
-        r.q0 = {1.001, 0.0, 0.0, 0.0};
+        r.q0 = {1.002, 0.0, 0.0, 0.0};
       },
       "rejected", "non_unit_quaternion");
   add(

@@ -11,7 +11,7 @@
 // destructor, and a leftover of a killed run by the next `up` of the same name. Where namespaces cannot be made (not
 // root, no iproute2, no veth), every test is skipped with the reason.
 //
-// Expected numbers as in tests/integration/test_components.cpp: J·T³ of the paper's manoeuvre 0.4797 (paper §9),
+// Expected numbers as in tests/integration/test_components.cpp: J·T³ of the paper's manoeuvre 0.47813 (NOTES.md §2),
 // terminal attitude error < 1e-3 arcsec (profile verified to 1e-9, RK4 at 100 Hz).
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ namespace {
 using nlohmann::json;
 using namespace std::chrono_literals;
 
-constexpr double kPaperJnd = 0.4797;
+constexpr double kPaperJnd = 0.47813;
 constexpr double kTerminalBoundArcsec = 1e-3;
 const std::string kIp = "/usr/sbin/ip";
 const std::string kNetns = std::string(POINSOT_SOURCE_DIR) + "/tests/multihost/netns.sh";
@@ -184,7 +184,7 @@ void fly_paper_case(const std::string& test, const std::string& prefix, int doma
   const json& answer = answers[0];
   EXPECT_EQ(answer.value("status", ""), "ok") << answer.dump();
   ASSERT_TRUE(answer.contains("profile") && answer["profile"].is_object()) << answer.dump();
-  EXPECT_NEAR(answer["profile"]["J_nd"].get<double>(), kPaperJnd, 5e-5);
+  EXPECT_NEAR(answer["profile"]["J_nd"].get<double>(), kPaperJnd, 5e-6);
 
   const auto sim_exit = sim.wait(90s);
   ASSERT_TRUE(sim_exit && sim_exit->exited) << sim.stderr_text();

@@ -85,11 +85,11 @@ run)
   [ $rc -eq 0 ] || { cat request.err planner.err >&2; fail "poinsot request exited $rc"; }
   [ $planner_rc -eq 0 ] || { cat planner.err >&2; fail "planner exited $planner_rc on SIGTERM (expected 0)"; }
   grep -q "instance staged-planner" planner.err || { cat planner.err >&2; fail "planner did not read $etc/planner.yaml"; }
-  # The paper's manoeuvre (6.6)-(6.7): J·T³ = 0.4797 (paper §9, quasi-optimal).
+  # The paper's manoeuvre (6.6)-(6.7): J·T³ = 0.47813, the true optimum that auto returns (NOTES.md §2).
   [ "$(grep -c '^{' request.out)" -eq 1 ] || fail "expected one answer"
   grep -q '"status":"ok"' request.out || fail "the answer is not ok"
   jnd=$(grep -o '"J_nd":[-0-9.e]*' request.out | head -n 1 | cut -d: -f2)
-  awk -v j="$jnd" 'BEGIN { exit !(j - 0.4797 < 5e-5 && 0.4797 - j < 5e-5) }' || fail "J_nd $jnd, expected 0.4797"
+  awk -v j="$jnd" 'BEGIN { exit !(j - 0.47813 < 5e-6 && 0.47813 - j < 5e-6) }' || fail "J_nd $jnd, expected 0.47813"
   echo "installed planner answered the paper case: J_nd $jnd"
   ;;
 package)
