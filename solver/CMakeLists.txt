@@ -13,6 +13,10 @@ add_library(poinsot_solver
   src/quasi_optimal.cpp
   src/optimal.cpp
   src/solver.cpp
+  src/vehicle.cpp
+  src/torque_law.cpp
+  src/optimal_torque.cpp
+  src/limits.cpp
 )
 add_library(poinsot::solver ALIAS poinsot_solver)
 set_target_properties(poinsot_solver PROPERTIES OUTPUT_NAME poinsot_solver EXPORT_NAME solver

@@ -34,6 +34,10 @@ std::string_view to_string(ErrorCode code) noexcept {
       return "verification_failed";
     case ErrorCode::unsupported:
       return "unsupported";
+    case ErrorCode::bad_inertia:
+      return "bad_inertia";
+    case ErrorCode::limit_exceeded:
+      return "limit_exceeded";
   }
   return "unknown";
 }
@@ -47,6 +51,7 @@ bool is_rejection(ErrorCode code) noexcept {
     case ErrorCode::unknown_method:
     case ErrorCode::bad_sample_time:
     case ErrorCode::bad_request:
+    case ErrorCode::bad_inertia:
       return true;
     default:
       return false;

@@ -46,6 +46,14 @@ Result<ManeuverSpec> validate(const ManeuverSpec& spec, const SpecLimits& limits
                    limits.max_rate_times_T_rad);
     }
   }
+  if (out.vehicle) {
+    const Result<Vehicle> v = validate_vehicle(*out.vehicle);
+    if (!v.ok()) return v.error();
+    out.vehicle = v.value();
+  }
+  if (const Result<ActuatorLimits> l = validate_limits(out.actuator_limits, out.vehicle.has_value()); !l.ok()) {
+    return l.error();
+  }
   return out;
 }
 

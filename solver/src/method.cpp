@@ -5,12 +5,13 @@
 
 namespace poinsot::solver {
 namespace {
-constexpr std::array<std::pair<Method, std::string_view>, 5> kNames{{
+constexpr std::array<std::pair<Method, std::string_view>, 6> kNames{{
     {Method::auto_select, "auto"},
     {Method::eigenaxis, "eigenaxis"},
     {Method::regular_precession, "regular_precession"},
     {Method::quasi_optimal, "quasi_optimal"},
     {Method::optimal, "optimal"},
+    {Method::optimal_torque, "optimal_torque"},
 }};
 }  // namespace
 

@@ -67,6 +67,21 @@ Profile::Profile(Method method, double T_s, const ExtremalLaw& law) noexcept
   compute_peaks();
 }
 
+Profile::Profile(Method method, double T_s, const TorqueLaw& law) noexcept : method_(method), T_s_(T_s), law_(law) {
+  // ∫|ε|² by 8-node Gauss–Legendre on each knot interval: the law's own series gives ∫|M|², not ∫|ε|².
+  constexpr std::array<double, 4> x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  constexpr std::array<double, 4> w{0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  constexpr double h = 1.0 / (TorqueLaw::kKnots - 1);
+  for (int k = 0; k + 1 < TorqueLaw::kKnots; ++k) {
+    const double mid = (k + 0.5) * h;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      J_nd_ += 0.5 * h * w[i] * (law.at(mid - 0.5 * h * x[i]).eps.squaredNorm() +
+                                 law.at(mid + 0.5 * h * x[i]).eps.squaredNorm());
+    }
+  }
+  compute_peaks();
+}
+
 void Profile::compute_peaks() noexcept {
   peak_eps_nd_ = 0.0;
   peak_w_nd_ = 0.0;
@@ -82,6 +97,14 @@ void Profile::compute_peaks() noexcept {
                                peak_w_nd_ = std::sqrt(sampled_max(w_sq));
                                peak_eps_nd_ = std::sqrt(sampled_max(eps_sq));
                                eps_sq_bound_nd_ = sampled_max(bound);
+                             },
+                             [this](const TorqueLaw& law) {
+                               for (std::size_t k = 0; k < law.knots.size(); ++k) {
+                                 const KinematicState st = law.at(static_cast<double>(k) / (TorqueLaw::kKnots - 1));
+                                 peak_w_nd_ = std::max(peak_w_nd_, st.w.norm());
+                                 peak_eps_nd_ = std::max(peak_eps_nd_, st.eps.norm());
+                               }
+                               eps_sq_bound_nd_ = peak_eps_nd_ * peak_eps_nd_;
                              },
                              [this](const ExtremalLaw& law) {
                                for (std::size_t k = 0; k < law.knots.size(); ++k) {
@@ -114,6 +137,7 @@ LawParameters Profile::parameters() const noexcept {
                                p.values[p.count++] = law.alpha2;
                                for (double v : law.c) p.values[p.count++] = v;
                              },
+                             [&p](const TorqueLaw&) { p.kind = LawKind::torque; },
                              [&p](const ExtremalLaw& law) {
                                p.kind = LawKind::extremal;
                                put_quat(p, law.q0);
@@ -150,6 +174,8 @@ Result<Profile> Profile::from_parameters(Method method, double T_s, const LawPar
       law.build();
       return Profile(method, T_s, law);
     }
+    case LawKind::torque:
+      return Error(ErrorCode::unsupported, "a torque law travels as TorqueLawParameters, not LawParameters");
   }
   return Error(ErrorCode::bad_request, "unknown law kind %d", static_cast<int>(p.kind));
 }

@@ -49,6 +49,13 @@ struct RateOf<ExtremalLaw> {
   const ExtremalLaw& law;
 };
 
+template <>
+struct RateOf<TorqueLaw> {
+  explicit RateOf(const TorqueLaw& l) : law(l) {}
+  Vec3 operator()(double t) const noexcept { return law.state(t).w; }
+  const TorqueLaw& law;
+};
+
 }  // namespace
 
 double BoundaryCheck::max() const noexcept {

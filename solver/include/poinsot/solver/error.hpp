@@ -21,6 +21,7 @@ enum class ErrorCode {
   unknown_method,       ///< method name not recognised
   bad_sample_time,      ///< a requested sample time outside [0, T]
   bad_request,          ///< malformed request (unparseable, missing field, wrong shape)
+  bad_inertia,          ///< inertia not finite, not symmetric, not positive definite or violating the triangle rule
   // Valid input the method cannot solve (answer "failed").
   not_applicable,       ///< an exact special case whose conditions the boundary values do not meet
   no_root,              ///< the closed-form equations have no root for these boundary conditions
@@ -29,6 +30,7 @@ enum class ErrorCode {
   time_budget,          ///< the caller's time budget was exhausted
   verification_failed,  ///< a profile was found but failed the independent boundary check
   unsupported,          ///< the method is not available in this build
+  limit_exceeded,       ///< the profile exceeds an actuator/sensor limit (or no T up to T_max meets them)
 };
 
 /// Stable machine-readable name ("non_finite", "no_root", ...), used on every interface.

@@ -3,6 +3,9 @@
 
 #include "poinsot/solver/error.hpp"
 #include "poinsot/solver/quaternion.hpp"
+#include "poinsot/solver/vehicle.hpp"
+
+#include <optional>
 
 namespace poinsot::solver {
 
@@ -14,6 +17,9 @@ struct ManeuverSpec {
   Quat qT{1.0, 0.0, 0.0, 0.0};   ///< attitude at t = T (qT and −qT are the same attitude)
   Vec3 wT_rad_s{0.0, 0.0, 0.0};  ///< body rate at t = T [rad/s]
   double T_s = 1.0;              ///< manoeuvre duration [s]
+  /// The vehicle, when known: answers then carry the feedforward torque, and optimal_torque can be asked for.
+  std::optional<Vehicle> vehicle{};
+  ActuatorLimits actuator_limits{};  ///< checked over the whole profile by solve() (none by default)
 };
 
 /// Sanity bounds applied by validate(). They reject requests no spacecraft can fly and keep every iteration

@@ -12,9 +12,10 @@ enum class Method {
   regular_precession,  ///< exact regular precession, paper §5
   quasi_optimal,       ///< the paper's generalised conical law, §7–8
   optimal,             ///< the true optimum: Pontryagin boundary-value problem by shooting, §4 and §6
+  optimal_torque,      ///< the dynamic optimum, min ∫|M|² with Euler's equations (needs the inertia), NOTES.md §6
 };
 
-/// "auto", "eigenaxis", "regular_precession", "quasi_optimal", "optimal".
+/// "auto", "eigenaxis", "regular_precession", "quasi_optimal", "optimal", "optimal_torque".
 [[nodiscard]] std::string_view to_string(Method m) noexcept;
 [[nodiscard]] std::optional<Method> method_from_string(std::string_view name) noexcept;
 

@@ -11,23 +11,26 @@
 #include "poinsot/solver/error.hpp"
 #include "poinsot/solver/extremal_law.hpp"
 #include "poinsot/solver/method.hpp"
+#include "poinsot/solver/torque_law.hpp"
 
 namespace poinsot::solver {
 
-using Law = std::variant<ConicalLaw, ExtremalLaw>;
+using Law = std::variant<ConicalLaw, ExtremalLaw, TorqueLaw>;
 
 /// Calls f with the law held. Unlike std::visit it has no throwing path: a Law is never valueless, since neither
 /// alternative can throw while being copied.
 template <class F>
 decltype(auto) visit_law(const Law& law, F&& f) noexcept {
   if (const auto* conical = std::get_if<ConicalLaw>(&law)) return f(*conical);
+  if (const auto* torque = std::get_if<TorqueLaw>(&law)) return f(*torque);
   return f(*std::get_if<ExtremalLaw>(&law));
 }
 
 /// The law in a compact, transport-friendly form (about a hundred bytes):
 ///  conical:  [λ0 (4), α1, α2, c1..c8]            (14 numbers)
 ///  extremal: [λ0 (4), ω0 (3), ε0 (3), c (3)]      (13 numbers, dimensionless)
-enum class LawKind { conical = 0, extremal = 1 };
+///  torque:   does not fit (19 numbers, TorqueLaw::parameters()); parameters() gives kind torque and count 0.
+enum class LawKind { conical = 0, extremal = 1, torque = 2 };
 struct LawParameters {
   static constexpr std::size_t kMax = 16;
   LawKind kind = LawKind::conical;
@@ -41,6 +44,8 @@ class Profile {
 
   Profile(Method method, double T_s, const ConicalLaw& law) noexcept;
   Profile(Method method, double T_s, const ExtremalLaw& law) noexcept;
+  /// A dynamic optimum; J, J_nd and the peaks are kinematic (∫|ε|², |ε|, |ω|) as for every law.
+  Profile(Method method, double T_s, const TorqueLaw& law) noexcept;
 
   /// Rebuilds a profile from its compact form (as carried by a ReferenceProfile message).
   [[nodiscard]] static Result<Profile> from_parameters(Method method, double T_s, const LawParameters& p) noexcept;

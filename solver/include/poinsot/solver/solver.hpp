@@ -6,6 +6,7 @@
 #include "poinsot/solver/maneuver_spec.hpp"
 #include "poinsot/solver/method.hpp"
 #include "poinsot/solver/optimal.hpp"
+#include "poinsot/solver/optimal_torque.hpp"
 #include "poinsot/solver/profile.hpp"
 #include "poinsot/solver/quasi_optimal.hpp"
 #include "poinsot/solver/regular_precession.hpp"
@@ -21,12 +22,35 @@ struct SolveOptions {
   RegularPrecessionOptions regular_precession{};
   QuasiOptimalOptions quasi_optimal{};
   OptimalOptions optimal{};
+  OptimalTorqueOptions optimal_torque{};
 };
 
 /// Validates the spec, solves it with options.method and checks the result with check_boundary(). An ok result
 /// always verified to options.verify_tolerance; anything else is a coded Error (is_rejection() tells bad input
 /// from an unsolvable one). "auto": eigenaxis or regular_precession where they apply, else quasi_optimal, else
 /// optimal. Allocation-free; thread-safe (no shared state).
+///
+/// With a vehicle or actuator limits in the spec (solve_for_vehicle): optimal_torque is available, "auto" returns
+/// the candidate cheapest in ∫|M|² dt (torque_cost), and a profile exceeding a limit is limit_exceeded.
 [[nodiscard]] Result<Profile> solve(const ManeuverSpec& spec, const SolveOptions& options = {}) noexcept;
+
+/// solve() for a spec with a vehicle or limits (solve() forwards there). Allocation-free.
+[[nodiscard]] Result<Profile> solve_for_vehicle(const ManeuverSpec& spec, const SolveOptions& options) noexcept;
+
+/// The shortest T for which options.method's profile meets every limit in spec.actuator_limits (spec.T_s ignored).
+struct MinTOptions {
+  double T_max_s = 3600.0;         ///< longest T considered
+  double relative_tolerance = 1e-3;  ///< the returned T is within this of the smallest feasible T
+  double scan_ratio = 1.15;        ///< geometric scan step from below (the feasible set need not be an interval)
+  double scan_span = 1e-6;         ///< the scan starts at T_max·scan_span (or the rate bound's T, if smaller)
+};
+struct MinTResult {
+  Profile profile;
+  LimitKind binding = LimitKind::none;  ///< the limit violated just below the returned T
+  LimitCheck check{};                   ///< the limits at the returned T
+  int solves = 0;
+};
+[[nodiscard]] Result<MinTResult> solve_min_T(const ManeuverSpec& spec, const SolveOptions& options,
+                                             const MinTOptions& min_T = {}) noexcept;
 
 }  // namespace poinsot::solver

@@ -1,0 +1,58 @@
+// The optimum of the dynamic problem (NOTES.md §6): minimise ∫|M|² dt subject to 2Λ' = Λ∘ω and Euler's
+// equations I·ω' + ω × Iω = M, with the kinematic problem's boundary conditions (either sign of ΛT).
+//
+// Shooting on the six unknowns M(0), μ(0) (body axes at t = 0); conditions vect(Λ(1) ∘ Λ̃T) = 0 and ω(1) = ωT.
+// Newton with line search, the Jacobian from forward-mode derivatives carried through the same Taylor steps.
+// Seeds: the kinematic optimum (solve_optimal) turned into the dynamic costates it implies (exact for I = k·E),
+// then continuation in the inertia from the sphere of the same trace to I. Every extremal found is checked by an
+// independent RK4 integration of the kinematics and Euler's equations driven by the law's torque; the lowest
+// ∫|M|² is returned. Inertia and time dimensionless (inertia / (trace/3), t / T).
+#pragma once
+
+#include "poinsot/solver/error.hpp"
+#include "poinsot/solver/maneuver_spec.hpp"
+#include "poinsot/solver/optimal.hpp"
+#include "poinsot/solver/torque_law.hpp"
+
+namespace poinsot::solver {
+
+struct OptimalTorqueOptions {
+  int max_newton_iterations = 40;     ///< per seed and per continuation step
+  int max_continuation_steps = 48;    ///< along the inertia homotopy
+  double time_budget_s = 0.5;         ///< wall-clock budget for the whole call (kinematic seed included)
+  double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
+  double verify_tolerance = 1e-9;     ///< independent check: terminal residuals accepted
+  /// Inertia anisotropy (largest / smallest principal moment) from which the homotopy is also run when the direct
+  /// seed converged: far from a sphere the kinematic optimum's costates can lead Newton to a costlier extremal.
+  double homotopy_anisotropy = 1.5;
+  OptimalOptions kinematic{};  ///< for the kinematic optimum that seeds the search
+};
+
+struct OptimalTorqueReport {
+  int newton_iterations = 0;
+  int seeds_tried = 0;
+  int extremals_found = 0;
+  int continuation_steps = 0;
+  double residual = 0.0;        ///< Newton's terminal residual of the returned extremal (max-norm)
+  double check_residual = 0.0;  ///< the independent check's terminal residual
+};
+
+/// The dynamic optimum, or a coded error (no_convergence, time_budget, verification_failed, ...).
+/// inertia_nd: symmetric positive definite, dimensionless. Allocation-free.
+[[nodiscard]] Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3& inertia_nd,
+                                                     const OptimalTorqueOptions& opt = {},
+                                                     OptimalTorqueReport* report = nullptr) noexcept;
+
+struct DynamicCheck {
+  double attitude = 0.0;  ///< |vect(Λ(1) ∘ Λ̃T)| of the integrated attitude
+  double wT = 0.0;        ///< |ω(1) − ωT| of the integrated rate
+  double w0 = 0.0;        ///< |ω_law(0) − ω0|
+  int steps = 0;
+  [[nodiscard]] double max() const noexcept;
+};
+
+/// Independent check: RK4 (step count scaled to the peak rate, 100 per radian, at least 128) of 2Λ' = Λ∘ω and
+/// I·ω' = M(t) − ω × Iω from (Λ0, ω0) with M(t) from the law only, compared with ΛT, ωT. Allocation-free.
+[[nodiscard]] DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) noexcept;
+
+}  // namespace poinsot::solver

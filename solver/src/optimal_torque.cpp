@@ -1,0 +1,365 @@
+#include "poinsot/solver/optimal_torque.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "torque_taylor.hpp"
+
+namespace poinsot::solver {
+namespace {
+
+namespace tt = torque_taylor;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kShootTolerance = 1e-16;
+constexpr int kMaxShootSteps = 4000;
+constexpr double kDivergence = 1e8;
+constexpr int kMaxHalvings = 12;
+// The independent check: RK4 global error ≈ (h·|ω|)^4; 200 steps per radian keep it near 1e-11 on the paper's
+// cases, two orders below the 1e-9 it must certify.
+constexpr double kCheckStepsPerRadian = 200.0;
+constexpr int kCheckMinSteps = 256;
+constexpr int kCheckMaxSteps = 40000;
+
+struct Evaluation {
+  bool ok = false;
+  Vec6 F = Vec6::Zero();
+  Mat6 dF = Mat6::Zero();
+  double norm = std::numeric_limits<double>::infinity();
+};
+
+// Integrates from z = (M(0), μ(0)) to t = 1 carrying the six derivatives and forms the residuals and Jacobian.
+Evaluation evaluate(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z) noexcept {
+  using tt::Dual;
+  tt::State<Dual> x{};
+  const double init[tt::kDim] = {bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
+                                 z[0],      z[1],      z[2],      z[3],      z[4],      z[5],      0.0};
+  for (int i = 0; i < tt::kDim; ++i) x[static_cast<std::size_t>(i)].v = init[i];
+  for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(tt::kM + i)].d[static_cast<std::size_t>(i)] = 1.0;
+  tt::Work<Dual> work;
+  Evaluation e;
+  e.ok = tt::integrate<Dual, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work);
+  const double b0 = bc.qT.w();
+  const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
+  auto attitude = [&](double a0, const Vec3& a) -> Vec3 { return a0 * b + b0 * a + a.cross(b); };
+  auto q_of = [&](auto get) { return std::pair<double, Vec3>{get(x[tt::kQ]), Vec3{get(x[tt::kQ + 1]), get(x[tt::kQ + 2]), get(x[tt::kQ + 3])}}; };
+  {
+    const auto [a0, a] = q_of([](const Dual& d) { return d.v; });
+    e.F.head<3>() = attitude(a0, a);
+    e.F.tail<3>() = Vec3{x[tt::kW].v, x[tt::kW + 1].v, x[tt::kW + 2].v} - bc.wT;
+  }
+  for (std::size_t m = 0; m < 6; ++m) {
+    const auto [a0, a] = q_of([m](const Dual& d) { return d.d[m]; });
+    e.dF.col(static_cast<Eigen::Index>(m)).head<3>() = attitude(a0, a);
+    e.dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{x[tt::kW].d[m], x[tt::kW + 1].d[m], x[tt::kW + 2].d[m]};
+  }
+  e.ok = e.ok && e.F.allFinite() && e.dF.allFinite();
+  if (e.ok) e.norm = e.F.lpNorm<Eigen::Infinity>();
+  return e;
+}
+
+enum class Outcome { converged, failed, iteration_limit, time_budget };
+
+struct Budget {
+  Clock::time_point deadline;
+  [[nodiscard]] bool exhausted() const noexcept { return Clock::now() > deadline; }
+};
+
+struct NewtonResult {
+  Outcome outcome = Outcome::failed;
+  Vec6 z = Vec6::Zero();
+  double residual = std::numeric_limits<double>::infinity();
+};
+
+NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Vec6& seed, double tolerance,
+                    int max_iterations, const Budget& budget, int& iterations) noexcept {
+  NewtonResult r;
+  r.z = seed;
+  Evaluation e = evaluate(bc, body, r.z);
+  if (!e.ok) return r;
+  for (int it = 0;; ++it) {
+    r.residual = e.norm;
+    if (e.norm <= tolerance) {
+      r.outcome = Outcome::converged;
+      return r;
+    }
+    if (it >= max_iterations) {
+      r.outcome = Outcome::iteration_limit;
+      return r;
+    }
+    if (budget.exhausted()) {
+      r.outcome = Outcome::time_budget;
+      return r;
+    }
+    ++iterations;
+    const Eigen::FullPivLU<Mat6> lu(e.dF);
+    if (!lu.isInvertible()) return r;
+    const Vec6 dz = -lu.solve(e.F);
+    if (!dz.allFinite()) return r;
+    double lambda = 1.0;
+    Evaluation trial;
+    bool accepted = false;
+    for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
+      if (h > 0 && budget.exhausted()) {
+        r.outcome = Outcome::time_budget;
+        return r;
+      }
+      trial = evaluate(bc, body, r.z + lambda * dz);
+      if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      if (e.norm <= 100.0 * tolerance) r.outcome = Outcome::converged;
+      return r;
+    }
+    r.z += lambda * dz;
+    if (!(r.z.norm() < kDivergence)) return r;
+    e = trial;
+  }
+}
+
+// The dynamic costates of the kinematic extremal (ε0, p0 = vect(Λ̃0 ∘ c ∘ Λ0)) for inertia I: M(0) = Iε + ω × Iω,
+// and μ(0) from M'(0) = Iε' + ε × Iω + ω × Iε with ε' = −p/4. Exact for I = k·E.
+Vec6 kinematic_seed(const BoundaryConditions& bc, const ExtremalLaw& kin, const Mat3& I) noexcept {
+  const Vec3 w = bc.w0;
+  const Vec3 eps = kin.eps0;
+  const Vec3 deps = -0.25 * conj_sandwich(bc.q0, kin.c);
+  const Vec3 M = I * eps + w.cross(I * w);
+  const Vec3 dM = I * deps + eps.cross(I * w) + w.cross(I * eps);
+  const Vec3 mu = 2.0 * ((I * w).cross(M) - I * (w.cross(M) + dM));
+  Vec6 z;
+  z << M, mu;
+  return z;
+}
+
+struct Search {
+  TorqueLaw best{};
+  std::array<Vec6, 8> found{};
+  const BoundaryConditions& bc;
+  const OptimalTorqueOptions& opt;
+  Mat3 inertia;
+  Budget budget;
+  OptimalTorqueReport rep{};
+  int n_found = 0;
+  bool have_best = false;
+  bool hit_iteration_limit = false;
+  bool hit_time_budget = false;
+  bool failed_verification = false;
+  double best_check = 0.0;
+  double best_residual = 0.0;
+
+  void note(Outcome o) noexcept {
+    if (o == Outcome::iteration_limit) hit_iteration_limit = true;
+    if (o == Outcome::time_budget) hit_time_budget = true;
+  }
+
+  bool seen(const Vec6& z) const noexcept {
+    for (int i = 0; i < n_found; ++i) {
+      if ((found[static_cast<std::size_t>(i)] - z).norm() <= 1e-7 * (1.0 + z.norm())) return true;
+    }
+    return false;
+  }
+
+  void accept(const Vec6& z, double residual) noexcept {
+    if (seen(z)) return;
+    if (n_found < static_cast<int>(found.size())) found[static_cast<std::size_t>(n_found++)] = z;
+    TorqueLaw law;
+    law.q0 = bc.q0;
+    law.w0 = bc.w0;
+    law.M0 = z.head<3>();
+    law.c = sandwich(bc.q0, z.tail<3>());
+    law.inertia = inertia;
+    if (!law.build()) {
+      failed_verification = true;
+      return;
+    }
+    const DynamicCheck check = check_dynamics(law, bc);
+    if (!(check.max() <= opt.verify_tolerance)) {
+      failed_verification = true;
+      return;
+    }
+    ++rep.extremals_found;
+    if (!have_best || law.J < best.J) {
+      best = law;
+      have_best = true;
+      best_check = check.max();
+      best_residual = residual;
+    }
+  }
+
+  bool try_seed(const tt::Body& body, const Vec6& seed) noexcept {
+    ++rep.seeds_tried;
+    const NewtonResult r =
+        newton(bc, body, seed, opt.residual_tolerance, opt.max_newton_iterations, budget, rep.newton_iterations);
+    note(r.outcome);
+    if (r.outcome != Outcome::converged) return false;
+    accept(r.z, r.residual);
+    return true;
+  }
+
+  // From the sphere of the same trace (where the kinematic seed is exact) to the requested inertia.
+  bool homotopy(const Vec6& seed_sphere) noexcept {
+    ++rep.seeds_tried;
+    const Mat3 sphere = Mat3::Identity() * (inertia.trace() / 3.0);
+    double s = 0.0, s_prev = 0.0, ds = 0.25;
+    Vec6 z = seed_sphere, z_prev = seed_sphere;
+    bool have_prev = false;
+    // s = 0 first, so that the kinematic extremal is polished on the sphere.
+    {
+      const tt::Body b0{sphere, sphere.inverse()};
+      const NewtonResult r = newton(bc, b0, z, 1e-10, opt.max_newton_iterations, budget, rep.newton_iterations);
+      if (r.outcome != Outcome::converged) {
+        note(r.outcome);
+        return false;
+      }
+      z = z_prev = r.z;
+    }
+    for (int step = 0; step < opt.max_continuation_steps; ++step) {
+      if (budget.exhausted()) {
+        hit_time_budget = true;
+        return false;
+      }
+      const double s_new = std::min(1.0, s + ds);
+      const Mat3 I = (1.0 - s_new) * sphere + s_new * inertia;
+      const tt::Body body{I, I.inverse()};
+      const Vec6 pred = have_prev ? Vec6(z + (s_new - s) / (s - s_prev) * (z - z_prev)) : z;
+      const double tol = s_new < 1.0 ? 1e-8 : opt.residual_tolerance;
+      ++rep.continuation_steps;
+      const NewtonResult r = newton(bc, body, pred, tol, opt.max_newton_iterations, budget, rep.newton_iterations);
+      if (r.outcome == Outcome::time_budget) {
+        hit_time_budget = true;
+        return false;
+      }
+      if (r.outcome == Outcome::converged) {
+        z_prev = z;
+        s_prev = s;
+        z = r.z;
+        s = s_new;
+        have_prev = true;
+        if (s >= 1.0) {
+          accept(z, r.residual);
+          return true;
+        }
+        ds = std::min(0.5, 1.5 * ds);
+      } else {
+        ds *= 0.5;
+        if (ds < 1.0 / 1024.0) return false;
+      }
+    }
+    hit_iteration_limit = true;
+    return false;
+  }
+};
+
+}  // namespace
+
+double DynamicCheck::max() const noexcept {
+  return std::max({attitude, wT, w0});
+}
+
+DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) noexcept {
+  DynamicCheck r;
+  double peak = 0.0;
+  for (const TorqueState& s : law.knots) peak = std::max(peak, s.w.norm());
+  const double wanted = std::ceil(kCheckStepsPerRadian * std::max(1.0, peak));
+  const int n =
+      static_cast<int>(std::clamp(wanted, static_cast<double>(kCheckMinSteps), static_cast<double>(kCheckMaxSteps)));
+  const double h = 1.0 / n;
+  const Mat3& I = law.inertia;
+  const Mat3 Iinv = I.inverse();
+  struct X {
+    Eigen::Vector4d q;  // w, x, y, z
+    Vec3 w;
+  };
+  auto rate = [&](const X& x, const Vec3& M) {
+    const Quat q{x.q[0], x.q[1], x.q[2], x.q[3]};
+    return X{kinematics_rate(q, x.w), euler_rate(I, Iinv, x.w, M)};
+  };
+  auto add = [](const X& x, const X& d, double s) { return X{x.q + s * d.q, x.w + s * d.w}; };
+  X x{Eigen::Vector4d{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z()}, bc.w0};
+  Vec3 M_prev = law.state(0.0).M;
+  for (int i = 0; i < n; ++i) {
+    const double t = i * h;
+    const Vec3 M_mid = law.state(t + 0.5 * h).M;
+    const Vec3 M_next = law.state(std::min(1.0, t + h)).M;
+    const X k1 = rate(x, M_prev);
+    const X k2 = rate(add(x, k1, 0.5 * h), M_mid);
+    const X k3 = rate(add(x, k2, 0.5 * h), M_mid);
+    const X k4 = rate(add(x, k3, h), M_next);
+    x.q += h / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+    x.w += h / 6.0 * (k1.w + 2.0 * k2.w + 2.0 * k3.w + k4.w);
+    M_prev = M_next;
+  }
+  r.steps = n;
+  const Quat q1 = Quat{x.q[0], x.q[1], x.q[2], x.q[3]}.normalized();
+  r.attitude = attitude_residual(q1, bc.qT);
+  r.wT = (x.w - bc.wT).norm();
+  r.w0 = (law.knots[0].w - bc.w0).norm();
+  if (!std::isfinite(r.attitude) || !std::isfinite(r.wT) || !std::isfinite(r.w0)) {
+    r.attitude = r.wT = r.w0 = std::numeric_limits<double>::infinity();
+  }
+  return r;
+}
+
+Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3& inertia_nd,
+                                       const OptimalTorqueOptions& opt, OptimalTorqueReport* report) noexcept {
+  if (!inertia_nd.allFinite() || Eigen::LLT<Mat3>(inertia_nd).info() != Eigen::Success) {
+    return Error(ErrorCode::bad_inertia, "optimal_torque: the inertia is not symmetric positive definite");
+  }
+  const Mat3 I = 0.5 * (inertia_nd + inertia_nd.transpose());
+  const Mat3 Iinv = I.inverse();
+  const auto budget_ns = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(std::clamp(opt.time_budget_s, 0.0, 1e6)));
+  const Clock::time_point deadline = Clock::now() + budget_ns;
+
+  OptimalOptions kopt = opt.kinematic;
+  kopt.time_budget_s = std::min(kopt.time_budget_s, opt.time_budget_s);
+  const Result<ExtremalLaw> kin = solve_optimal(bc, kopt);
+  if (!kin.ok()) {
+    return Error(kin.error().code(), "optimal_torque: the kinematic seed failed: %.140s", kin.error().message().data());
+  }
+
+  Search search{.bc = bc, .opt = opt, .inertia = I, .budget = Budget{deadline}};
+  const tt::Body body{I, Iinv};
+  const bool direct = search.try_seed(body, kinematic_seed(bc, kin.value(), I));
+
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
+  const double anisotropy = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
+  if (!direct || !search.have_best || anisotropy > opt.homotopy_anisotropy) {
+    const Mat3 sphere = Mat3::Identity() * (I.trace() / 3.0);
+    search.homotopy(kinematic_seed(bc, kin.value(), sphere));
+  }
+
+  if (report) {
+    *report = search.rep;
+    report->residual = search.best_residual;
+    report->check_residual = search.best_check;
+  }
+  if (search.have_best) return search.best;
+  const OptimalTorqueReport& r = search.rep;
+  if (search.hit_time_budget) {
+    return Error(ErrorCode::time_budget, "optimal_torque: time budget of %.3g s exhausted after %d Newton iterations",
+                 opt.time_budget_s, r.newton_iterations);
+  }
+  if (search.failed_verification) {
+    return Error(ErrorCode::verification_failed,
+                 "optimal_torque: an extremal was found but failed the independent Euler-equation check");
+  }
+  if (search.hit_iteration_limit) {
+    return Error(ErrorCode::iteration_limit, "optimal_torque: no convergence within %d Newton iterations per seed",
+                 opt.max_newton_iterations);
+  }
+  return Error(ErrorCode::no_convergence, "optimal_torque: Newton did not converge from %d seeds (%d iterations)",
+               r.seeds_tried, r.newton_iterations);
+}
+
+}  // namespace poinsot::solver
