@@ -19,13 +19,14 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kShootTolerance = 1e-16;
+constexpr double kJacobianTolerance = 1e-10;
 constexpr int kMaxShootSteps = 4000;
 constexpr double kDivergence = 1e8;
 constexpr int kMaxHalvings = 12;
-// The independent check: RK4 global error ≈ (h·|ω|)^4; 200 steps per radian keep it near 1e-11 on the paper's
-// cases, two orders below the 1e-9 it must certify.
-constexpr double kCheckStepsPerRadian = 200.0;
-constexpr int kCheckMinSteps = 256;
+// The independent check: RK4 with Richardson extrapolation; 60 steps per radian of the peak rate leave its own
+// error near 1e-12 on the paper's cases and the Shuttle-like turns, far below the 1e-9 it must certify.
+constexpr double kCheckStepsPerRadian = 60.0;
+constexpr int kCheckMinSteps = 128;
 constexpr int kCheckMaxSteps = 40000;
 
 struct Evaluation {
@@ -35,8 +36,24 @@ struct Evaluation {
   double norm = std::numeric_limits<double>::infinity();
 };
 
-// Integrates from z = (M(0), μ(0)) to t = 1 carrying the six derivatives and forms the residuals and Jacobian.
-Evaluation evaluate(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z) noexcept {
+// Residuals at z = (M(0), μ(0)): the trajectory to t = 1 at rounding level (plain doubles).
+Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z) noexcept {
+  tt::State<double> x{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
+                      z[0],      z[1],      z[2],      z[3],      z[4],      z[5],      0.0};
+  tt::Work<double> work;
+  Evaluation e;
+  e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work);
+  const Quat q1{x[tt::kQ], x[tt::kQ + 1], x[tt::kQ + 2], x[tt::kQ + 3]};
+  e.F.head<3>() = vect(q1 * bc.qT.conjugate());
+  e.F.tail<3>() = Vec3{x[tt::kW], x[tt::kW + 1], x[tt::kW + 2]} - bc.wT;
+  e.ok = e.ok && e.F.allFinite();
+  if (e.ok) e.norm = e.F.lpNorm<Eigen::Infinity>();
+  return e;
+}
+
+// The Jacobian of the residuals: the six derivatives carried through the Taylor steps (forward mode), at a looser
+// tolerance than the residuals, which only slows Newton's last step by a factor near 1 + 1e-10.
+bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z, Mat6& dF) noexcept {
   using tt::Dual;
   tt::State<Dual> x{};
   const double init[tt::kDim] = {bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
@@ -44,25 +61,17 @@ Evaluation evaluate(const BoundaryConditions& bc, const tt::Body& body, const Ve
   for (int i = 0; i < tt::kDim; ++i) x[static_cast<std::size_t>(i)].v = init[i];
   for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(tt::kM + i)].d[static_cast<std::size_t>(i)] = 1.0;
   tt::Work<Dual> work;
-  Evaluation e;
-  e.ok = tt::integrate<Dual, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work);
+  if (!tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, kMaxShootSteps, work)) return false;
+  // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1): its derivative is the same map applied to δΛ(1).
   const double b0 = bc.qT.w();
   const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
   auto attitude = [&](double a0, const Vec3& a) -> Vec3 { return a0 * b + b0 * a + a.cross(b); };
-  auto q_of = [&](auto get) { return std::pair<double, Vec3>{get(x[tt::kQ]), Vec3{get(x[tt::kQ + 1]), get(x[tt::kQ + 2]), get(x[tt::kQ + 3])}}; };
-  {
-    const auto [a0, a] = q_of([](const Dual& d) { return d.v; });
-    e.F.head<3>() = attitude(a0, a);
-    e.F.tail<3>() = Vec3{x[tt::kW].v, x[tt::kW + 1].v, x[tt::kW + 2].v} - bc.wT;
-  }
   for (std::size_t m = 0; m < 6; ++m) {
-    const auto [a0, a] = q_of([m](const Dual& d) { return d.d[m]; });
-    e.dF.col(static_cast<Eigen::Index>(m)).head<3>() = attitude(a0, a);
-    e.dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{x[tt::kW].d[m], x[tt::kW + 1].d[m], x[tt::kW + 2].d[m]};
+    const Vec3 dq{x[tt::kQ + 1].d[m], x[tt::kQ + 2].d[m], x[tt::kQ + 3].d[m]};
+    dF.col(static_cast<Eigen::Index>(m)).head<3>() = attitude(x[tt::kQ].d[m], dq);
+    dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{x[tt::kW].d[m], x[tt::kW + 1].d[m], x[tt::kW + 2].d[m]};
   }
-  e.ok = e.ok && e.F.allFinite() && e.dF.allFinite();
-  if (e.ok) e.norm = e.F.lpNorm<Eigen::Infinity>();
-  return e;
+  return dF.allFinite();
 }
 
 enum class Outcome { converged, failed, iteration_limit, time_budget };
@@ -82,7 +91,7 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
                     int max_iterations, const Budget& budget, int& iterations) noexcept {
   NewtonResult r;
   r.z = seed;
-  Evaluation e = evaluate(bc, body, r.z);
+  Evaluation e = residuals(bc, body, r.z);
   if (!e.ok) return r;
   for (int it = 0;; ++it) {
     r.residual = e.norm;
@@ -99,6 +108,7 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
       return r;
     }
     ++iterations;
+    if (!jacobian(bc, body, r.z, e.dF)) return r;
     const Eigen::FullPivLU<Mat6> lu(e.dF);
     if (!lu.isInvertible()) return r;
     const Vec6 dz = -lu.solve(e.F);
@@ -111,7 +121,7 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
         r.outcome = Outcome::time_budget;
         return r;
       }
-      trial = evaluate(bc, body, r.z + lambda * dz);
+      trial = residuals(bc, body, r.z + lambda * dz);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
@@ -139,6 +149,24 @@ Vec6 kinematic_seed(const BoundaryConditions& bc, const ExtremalLaw& kin, const 
   Vec6 z;
   z << M, mu;
   return z;
+}
+
+// ∫|Iε + ω × Iω|² of a kinematic extremal (8-node Gauss–Legendre per knot interval).
+double torque_cost_of(const ExtremalLaw& law, const Mat3& I) noexcept {
+  constexpr std::array<double, 4> x{0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  constexpr std::array<double, 4> w{0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  constexpr double h = 1.0 / (ExtremalLaw::kKnots - 1);
+  double J = 0.0;
+  for (int k = 0; k + 1 < ExtremalLaw::kKnots; ++k) {
+    const double mid = (k + 0.5) * h;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      for (double sign : {-1.0, 1.0}) {
+        const KinematicState s = law.at(mid + sign * 0.5 * h * x[i]);
+        J += 0.5 * h * w[i] * (I * s.eps + s.w.cross(I * s.w)).squaredNorm();
+      }
+    }
+  }
+  return J;
 }
 
 struct Search {
@@ -271,8 +299,8 @@ DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) 
   double peak = 0.0;
   for (const TorqueState& s : law.knots) peak = std::max(peak, s.w.norm());
   const double wanted = std::ceil(kCheckStepsPerRadian * std::max(1.0, peak));
-  const int n =
-      static_cast<int>(std::clamp(wanted, static_cast<double>(kCheckMinSteps), static_cast<double>(kCheckMaxSteps)));
+  int n = static_cast<int>(std::clamp(wanted, static_cast<double>(kCheckMinSteps), static_cast<double>(kCheckMaxSteps)));
+  n += n % 2;
   const double h = 1.0 / n;
   const Mat3& I = law.inertia;
   const Mat3 Iinv = I.inverse();
@@ -285,20 +313,32 @@ DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) 
     return X{kinematics_rate(q, x.w), euler_rate(I, Iinv, x.w, M)};
   };
   auto add = [](const X& x, const X& d, double s) { return X{x.q + s * d.q, x.w + s * d.w}; };
-  X x{Eigen::Vector4d{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z()}, bc.w0};
+  auto rk4 = [&](X& x, const Vec3& M0, const Vec3& Mm, const Vec3& M1, double step) {
+    const X k1 = rate(x, M0);
+    const X k2 = rate(add(x, k1, 0.5 * step), Mm);
+    const X k3 = rate(add(x, k2, 0.5 * step), Mm);
+    const X k4 = rate(add(x, k3, step), M1);
+    x.q += step / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+    x.w += step / 6.0 * (k1.w + 2.0 * k2.w + 2.0 * k3.w + k4.w);
+  };
+  // A fine run (step h) and a coarse one (step 2h) in lockstep: the coarse run's nodes are fine-grid points, so
+  // the torque is evaluated once per node; Richardson's (16 x_h − x_2h)/15 removes the h⁴ term.
+  const X start{Eigen::Vector4d{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z()}, bc.w0};
+  X fine = start, coarse = start;
   Vec3 M_prev = law.state(0.0).M;
+  Vec3 M_coarse_start = M_prev;
   for (int i = 0; i < n; ++i) {
     const double t = i * h;
     const Vec3 M_mid = law.state(t + 0.5 * h).M;
-    const Vec3 M_next = law.state(std::min(1.0, t + h)).M;
-    const X k1 = rate(x, M_prev);
-    const X k2 = rate(add(x, k1, 0.5 * h), M_mid);
-    const X k3 = rate(add(x, k2, 0.5 * h), M_mid);
-    const X k4 = rate(add(x, k3, h), M_next);
-    x.q += h / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
-    x.w += h / 6.0 * (k1.w + 2.0 * k2.w + 2.0 * k3.w + k4.w);
+    const Vec3 M_next = law.state(i + 1 == n ? 1.0 : t + h).M;
+    rk4(fine, M_prev, M_mid, M_next, h);
+    if (i % 2 == 1) {
+      rk4(coarse, M_coarse_start, M_prev, M_next, 2.0 * h);
+      M_coarse_start = M_next;
+    }
     M_prev = M_next;
   }
+  const X x{fine.q + (fine.q - coarse.q) / 15.0, fine.w + (fine.w - coarse.w) / 15.0};
   r.steps = n;
   const Quat q1 = Quat{x.q[0], x.q[1], x.q[2], x.q[3]}.normalized();
   r.attitude = attitude_residual(q1, bc.qT);
@@ -332,19 +372,30 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
   const tt::Body body{I, Iinv};
   const bool direct = search.try_seed(body, kinematic_seed(bc, kin.value(), I));
 
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
-  const double anisotropy = eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff();
-  if (!direct || !search.have_best || anisotropy > opt.homotopy_anisotropy) {
+  // The kinematic optimum flown by this body is a feasible profile: an extremal costing more is not the minimum,
+  // and far from a sphere the kinematic costates can lead Newton there. Then the inertia homotopy is tried too.
+  const double kinematic_cost = torque_cost_of(kin.value(), I);
+  if (!direct || !search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9)) {
     const Mat3 sphere = Mat3::Identity() * (I.trace() / 3.0);
     search.homotopy(kinematic_seed(bc, kin.value(), sphere));
   }
+  if (report) report->kinematic_torque_cost = kinematic_cost;
 
   if (report) {
+    const double k = report->kinematic_torque_cost;
     *report = search.rep;
+    report->kinematic_torque_cost = k;
     report->residual = search.best_residual;
     report->check_residual = search.best_check;
   }
-  if (search.have_best) return search.best;
+  if (search.have_best && search.best.J <= kinematic_cost * (1.0 + 1e-9)) return search.best;
+  if (search.have_best) {
+    // A verified extremal, but not the minimum: returning it as the optimum would be wrong.
+    return Error(ErrorCode::no_convergence,
+                 "optimal_torque: only extremals costlier than the kinematic optimum flown by this body were found "
+                 "(%.6g vs %.6g, dimensionless); auto returns the cheaper profile",
+                 search.best.J, kinematic_cost);
+  }
   const OptimalTorqueReport& r = search.rep;
   if (search.hit_time_budget) {
     return Error(ErrorCode::time_budget, "optimal_torque: time budget of %.3g s exhausted after %d Newton iterations",

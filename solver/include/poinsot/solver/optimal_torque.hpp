@@ -4,7 +4,8 @@
 // Shooting on the six unknowns M(0), μ(0) (body axes at t = 0); conditions vect(Λ(1) ∘ Λ̃T) = 0 and ω(1) = ωT.
 // Newton with line search, the Jacobian from forward-mode derivatives carried through the same Taylor steps.
 // Seeds: the kinematic optimum (solve_optimal) turned into the dynamic costates it implies (exact for I = k·E),
-// then continuation in the inertia from the sphere of the same trace to I. Every extremal found is checked by an
+// then, when that fails or lands on an extremal costing more than the kinematic optimum flown by the same body,
+// continuation in the inertia from the sphere of the same trace to I. Every extremal found is checked by an
 // independent RK4 integration of the kinematics and Euler's equations driven by the law's torque; the lowest
 // ∫|M|² is returned. Inertia and time dimensionless (inertia / (trace/3), t / T).
 #pragma once
@@ -22,9 +23,6 @@ struct OptimalTorqueOptions {
   double time_budget_s = 0.5;         ///< wall-clock budget for the whole call (kinematic seed included)
   double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
   double verify_tolerance = 1e-9;     ///< independent check: terminal residuals accepted
-  /// Inertia anisotropy (largest / smallest principal moment) from which the homotopy is also run when the direct
-  /// seed converged: far from a sphere the kinematic optimum's costates can lead Newton to a costlier extremal.
-  double homotopy_anisotropy = 1.5;
   OptimalOptions kinematic{};  ///< for the kinematic optimum that seeds the search
 };
 
@@ -35,6 +33,7 @@ struct OptimalTorqueReport {
   int continuation_steps = 0;
   double residual = 0.0;        ///< Newton's terminal residual of the returned extremal (max-norm)
   double check_residual = 0.0;  ///< the independent check's terminal residual
+  double kinematic_torque_cost = 0.0;  ///< ∫|M|² of the kinematic optimum flown by the same body (dimensionless)
 };
 
 /// The dynamic optimum, or a coded error (no_convergence, time_budget, verification_failed, ...).
@@ -51,7 +50,8 @@ struct DynamicCheck {
   [[nodiscard]] double max() const noexcept;
 };
 
-/// Independent check: RK4 (step count scaled to the peak rate, 100 per radian, at least 128) of 2Λ' = Λ∘ω and
+/// Independent check: RK4 with Richardson extrapolation (60 steps per radian of peak rate, at least 128) of
+/// 2Λ' = Λ∘ω and
 /// I·ω' = M(t) − ω × Iω from (Λ0, ω0) with M(t) from the law only, compared with ΛT, ωT. Allocation-free.
 [[nodiscard]] DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) noexcept;
 
