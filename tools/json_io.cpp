@@ -113,6 +113,130 @@ json quat_json(const solver::Quat& q) {
   return json::array({q.w(), q.x(), q.y(), q.z()});
 }
 
+// ---- Vehicle, limits and minimum T (issue 11) ----------------------------------------------------------------
+
+bool read_min_T(const json& j, SolveRequest& r, Error& err) {
+  r.min_T = true;
+  if (const auto it = j.find("T_max_s"); it != j.end()) {
+    if (!read_number(*it, r.T_max_s)) {
+      err = Error(ErrorCode::bad_request, "field \"T_max_s\" is not a number");
+      return false;
+    }
+  }
+  if (!j.contains("limits")) {
+    err = Error(ErrorCode::bad_request, "\"T_s\": \"min\" needs \"limits\"");
+    return false;
+  }
+  return true;
+}
+
+// "inertia_kg_m2": [I1, I2, I3] (principal moments in body axes) or [[3], [3], [3]] (the full tensor).
+bool read_inertia(const json& v, solver::Mat3& I, Error& err) {
+  if (v.is_array() && v.size() == 3 && !v[0].is_array()) {
+    std::array<double, 3> m{};
+    if (!read_array(json{{"inertia_kg_m2", v}}, "inertia_kg_m2", m, err)) return false;
+    I = solver::Vec3{m[0], m[1], m[2]}.asDiagonal();
+    return true;
+  }
+  if (v.is_array() && v.size() == 3) {
+    for (int row = 0; row < 3; ++row) {
+      std::array<double, 3> m{};
+      if (!read_array(json{{"inertia_kg_m2", v[static_cast<std::size_t>(row)]}}, "inertia_kg_m2", m, err)) {
+        err = Error(ErrorCode::bad_request, "field \"inertia_kg_m2\" row %d must be an array of 3 numbers", row);
+        return false;
+      }
+      for (int col = 0; col < 3; ++col) I(row, col) = m[static_cast<std::size_t>(col)];
+    }
+    return true;
+  }
+  err = Error(ErrorCode::bad_request, "field \"inertia_kg_m2\" must be [I1,I2,I3] or a 3x3 array of arrays");
+  return false;
+}
+
+bool read_limits(const json& v, solver::ActuatorLimits& l, Error& err) {
+  if (!v.is_object()) {
+    err = Error(ErrorCode::bad_request, "field \"limits\" must be an object");
+    return false;
+  }
+  for (const auto& [key, value] : v.items()) {
+    if (key == "torque_Nm") {
+      double t = 0.0;
+      if (read_number(value, t)) {
+        l.torque_Nm = solver::Vec3::Constant(t);
+      } else {
+        std::array<double, 3> m{};
+        if (!read_array(v, "torque_Nm", m, err)) {
+          err = Error(ErrorCode::bad_request, "limits.torque_Nm must be a number or an array of 3 numbers");
+          return false;
+        }
+        l.torque_Nm = {m[0], m[1], m[2]};
+      }
+    } else if (key == "rate_rad_s" || key == "accel_rad_s2") {
+      double x = 0.0;
+      if (!read_number(value, x)) {
+        err = Error(ErrorCode::bad_request, "limits.%s is not a number", key.c_str());
+        return false;
+      }
+      (key == "rate_rad_s" ? l.rate_rad_s : l.accel_rad_s2) = x;
+    } else {
+      err = Error(ErrorCode::bad_request, "unknown field \"limits.%.40s\" (torque_Nm, rate_rad_s, accel_rad_s2)",
+                  key.c_str());
+      return false;
+    }
+    const double given = key == "torque_Nm" ? l.torque_Nm.minCoeff() : key == "rate_rad_s" ? l.rate_rad_s : l.accel_rad_s2;
+    if (std::isfinite(given) && !(given > 0.0)) {
+      err = Error(ErrorCode::bad_request, "limits.%s must be > 0", key.c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
+bool read_vehicle(const json& j, solver::ManeuverSpec& spec, Error& err) {
+  if (const auto it = j.find("inertia_kg_m2"); it != j.end()) {
+    solver::Mat3 I;
+    if (!read_inertia(*it, I, err)) return false;
+    spec.vehicle = solver::Vehicle{I};
+  }
+  if (const auto it = j.find("limits"); it != j.end()) {
+    if (!read_limits(*it, spec.actuator_limits, err)) return false;
+  }
+  return true;
+}
+
+void add_vehicle_request_fields(json& j, const SolveRequest& r) {
+  if (r.spec.vehicle) {
+    const solver::Mat3& I = r.spec.vehicle->inertia_kg_m2;
+    if (I.isDiagonal()) {
+      j["inertia_kg_m2"] = json::array({I(0, 0), I(1, 1), I(2, 2)});
+    } else {
+      j["inertia_kg_m2"] = json::array({vec_json(I.row(0).transpose()), vec_json(I.row(1).transpose()),
+                                        vec_json(I.row(2).transpose())});
+    }
+  }
+  const solver::ActuatorLimits& l = r.spec.actuator_limits;
+  if (l.any()) {
+    json lj = json::object();
+    if (l.torque_Nm.maxCoeff() > 0.0) lj["torque_Nm"] = vec_json(l.torque_Nm);
+    if (l.rate_rad_s > 0.0) lj["rate_rad_s"] = l.rate_rad_s;
+    if (l.accel_rad_s2 > 0.0) lj["accel_rad_s2"] = l.accel_rad_s2;
+    j["limits"] = std::move(lj);
+  }
+  if (r.min_T) {
+    j["T_s"] = "min";
+    j["T_max_s"] = r.T_max_s;
+  }
+}
+
+json torque_parameters_json(const solver::TorqueLaw& law) {
+  json inertia = json::array();
+  for (int row = 0; row < 3; ++row) inertia.push_back(vec_json(law.inertia.row(row).transpose()));
+  return {{"M0_nd", vec_json(law.M0)},
+          {"c_nd", vec_json(law.c)},
+          {"inertia_nd", std::move(inertia)},
+          {"inertia_scale_kg_m2", law.scale_kg_m2}};
+}
+
 }  // namespace
 
 solver::Result<SolveRequest> parse_request(std::string_view line) {
@@ -136,12 +260,20 @@ solver::Result<SolveRequest> request_from_json(const json& j) {
   const auto T = j.find("T_s");
   if (T == j.end()) return Error(ErrorCode::bad_request, "missing field \"T_s\"");
   double T_s = 0.0;
-  if (!read_number(*T, T_s)) return Error(ErrorCode::bad_request, "field \"T_s\" is not a number");
+  if (T->is_string() && T->get_ref<const std::string&>() == "min") {
+    if (!read_min_T(j, r, err)) return err;
+    T_s = r.T_max_s;
+  } else if (!read_number(*T, T_s)) {
+    return Error(ErrorCode::bad_request, "field \"T_s\" is not a number (or \"min\")");
+  } else if (j.contains("T_max_s")) {
+    return Error(ErrorCode::bad_request, "field \"T_max_s\" needs \"T_s\": \"min\"");
+  }
   r.spec.q0 = solver::from_wxyz(q0);
   r.spec.qT = solver::from_wxyz(qT);
   r.spec.w0_rad_s = {w0[0], w0[1], w0[2]};
   r.spec.wT_rad_s = {wT[0], wT[1], wT[2]};
   r.spec.T_s = T_s;
+  if (!read_vehicle(j, r.spec, err)) return err;
 
   if (const auto m = j.find("method"); m != j.end()) {
     if (!m->is_string()) return Error(ErrorCode::unknown_method, "field \"method\" must be a string");
@@ -155,6 +287,7 @@ solver::Result<SolveRequest> request_from_json(const json& j) {
   }
   if (const auto s = j.find("sample_times_s"); s != j.end()) {
     if (!s->is_array()) return Error(ErrorCode::bad_request, "field \"sample_times_s\" must be an array");
+    if (r.min_T) return Error(ErrorCode::bad_request, "sample_times_s needs a fixed T_s (not \"min\")");
     for (const auto& t : *s) {
       double ts = 0.0;
       if (!read_number(t, ts)) return Error(ErrorCode::bad_request, "sample_times_s holds a non-number");
@@ -173,6 +306,7 @@ json request_to_json(const SolveRequest& r) {
          {"T_s", r.spec.T_s},          {"method", std::string(solver::to_string(r.method))}};
   if (!r.sample_times_s.empty()) j["sample_times_s"] = r.sample_times_s;
   if (r.id) j["id"] = *r.id;
+  add_vehicle_request_fields(j, r);
   return j;
 }
 
@@ -185,6 +319,7 @@ json parameters_to_json(const solver::Profile& p) {
   if (const auto* law = std::get_if<solver::ConicalLaw>(&p.law())) {
     return {{"alpha1", law->alpha1}, {"alpha2", law->alpha2}, {"c", law->c}};
   }
+  if (const auto* law = std::get_if<solver::TorqueLaw>(&p.law())) return torque_parameters_json(*law);
   const auto& law = std::get<solver::ExtremalLaw>(p.law());
   return {{"eps0_nd", vec_json(law.eps0)}, {"c_nd", vec_json(law.c)}};
 }
@@ -210,6 +345,19 @@ json profile_to_json(const solver::Profile& p, const std::vector<double>& sample
     j["samples"] = std::move(samples);
   }
   return j;
+}
+
+void add_vehicle_fields(json& answer, const solver::Profile& p, const solver::Vehicle& vehicle) {
+  const solver::TorqueSummary t = solver::torque_summary(p, vehicle);
+  answer["J_torque"] = t.J_torque;
+  answer["peak_torque_Nm"] = vec_json(t.peak_axis_Nm);
+  answer["peak_torque_norm_Nm"] = t.peak_norm_Nm;
+  if (const auto it = answer.find("samples"); it != answer.end()) {
+    for (auto& sample : *it) {
+      const solver::KinematicState s = p.at(sample["t_s"].get<double>());
+      sample["torque_Nm"] = vec_json(solver::feedforward_torque(vehicle.inertia_kg_m2, s.w, s.eps));
+    }
+  }
 }
 
 }  // namespace poinsot::tools

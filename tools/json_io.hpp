@@ -17,6 +17,8 @@ struct SolveRequest {
   solver::Method method = solver::Method::auto_select;
   std::vector<double> sample_times_s;
   std::optional<nlohmann::json> id;  ///< echoed back unchanged when present
+  bool min_T = false;                ///< "T_s": "min": the shortest T meeting spec.actuator_limits
+  double T_max_s = 3600.0;           ///< "T_max_s": longest T the minimum-T search considers
 };
 
 /// Parses one input line. Errors carry the codes the contract lists (bad_request, unknown_method, ...);
@@ -34,6 +36,10 @@ struct SolveRequest {
 
 /// The full "ok" answer: method, J, J_nd, parameters, residual, peaks, samples at the requested times.
 [[nodiscard]] nlohmann::json profile_to_json(const solver::Profile& p, const std::vector<double>& sample_times_s);
+
+/// With a vehicle: "J_torque" [N²·m²·s], "peak_torque_Nm" [3] (max |M_i| per body axis), "peak_torque_norm_Nm"
+/// (max |M|), and "torque_Nm" [3] in each of answer["samples"] (M = I·ε + ω × Iω). Nothing without a vehicle.
+void add_vehicle_fields(nlohmann::json& answer, const solver::Profile& p, const solver::Vehicle& vehicle);
 
 /// The method's parameters: {"alpha1","alpha2","c":[c1..c8]} or {"eps0_nd","c_nd","w0_nd"}.
 [[nodiscard]] nlohmann::json parameters_to_json(const solver::Profile& p);

@@ -88,5 +88,36 @@ TEST(NoAllocation, EveryMethodSolveAndEvaluate) {
   }
 }
 
+TEST(NoAllocation, VehicleTorqueLimitsAndMinimumT) {
+  ManeuverSpec spec = test::to_spec(test::case_6_8(), 60.0);
+  spec.vehicle = Vehicle{Mat3(Vec3(4853000.0, 23601000.0, 26278000.0).asDiagonal())};
+  double sink = 0.0;
+  for (Method m : {Method::auto_select, Method::optimal, Method::optimal_torque}) {
+    const long n = allocations_during([&] {
+      const Result<Profile> r = solve(spec, SolveOptions{.method = m});
+      if (r.ok()) {
+        const TorqueSummary t = torque_summary(r.value(), *spec.vehicle);
+        sink += t.J_torque + t.peak_norm_Nm;
+        sink += check_limits(r.value(), &*spec.vehicle, ActuatorLimits{Vec3::Constant(1e3), 0.1, 0.01}).worst_ratio;
+        if (const auto* law = std::get_if<TorqueLaw>(&r->law())) sink += law->parameters().values[0];
+      } else {
+        sink += static_cast<double>(r.error().message().size());
+      }
+    });
+    EXPECT_EQ(n, 0) << "method " << to_string(m);
+  }
+  ManeuverSpec limited = spec;
+  limited.actuator_limits.torque_Nm = Vec3::Constant(2000.0);
+  limited.actuator_limits.rate_rad_s = 0.05;
+  const long n = allocations_during([&] {
+    const Result<Profile> fixed = solve(limited);  // limit_exceeded or ok, either way without allocating
+    sink += fixed.ok() ? fixed->J() : static_cast<double>(fixed.error().message().size());
+    const Result<MinTResult> r = solve_min_T(limited, SolveOptions{.method = Method::optimal_torque});
+    sink += r.ok() ? r->profile.T_s() : static_cast<double>(r.error().message().size());
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
 }  // namespace
 }  // namespace poinsot::solver
