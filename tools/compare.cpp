@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "compare_torque.hpp"
 #include "json_io.hpp"
 
 namespace poinsot::tools {
@@ -37,6 +38,8 @@ direction and magnitude uniform in [0, --rate-max] rad per manoeuvre time, T = -
 The gap is (J_quasi − J_opt)/J_opt over the manoeuvres both methods solve. Rate bins use max(|ω0|, |ωT|)·T.
 Times are thread CPU time per solver::solve call (validation, solve, independent verification): on a shared,
 loaded machine wall time would mostly measure waiting for the CPU.
+With --inertia I1,I2,I3 the study is instead the torque energy ∫|M|² dt of the kinematic optimum (optimal) flown
+by that body against the dynamic optimum (optimal_torque): saving = 1 − J_torque(optimal_torque)/J_torque(optimal).
 Exit status: 0 on success (whatever the methods answered), 2 on a command-line or I/O error.)";
 
 struct CompareArgs {
@@ -48,6 +51,7 @@ struct CompareArgs {
   double angle_max_deg = 180.0;
   double rate_max = 1.5;
   double T_s = 60.0;
+  std::vector<double> inertia;  ///< --inertia I1,I2,I3: the torque-energy study instead (compare_torque.cpp)
 };
 
 struct Outcome {
@@ -282,6 +286,9 @@ int run_compare(const CompareArgs& a) {
   } else {
     specs = generate(a);
   }
+  if (!a.inertia.empty()) {
+    return run_compare_torque(std::cout, std::move(specs), {a.inertia[0], a.inertia[1], a.inertia[2]}, a.csv);
+  }
   std::vector<Row> rows;
   rows.reserve(specs.size());
   for (const ManeuverSpec& s : specs) {
@@ -327,6 +334,10 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option("--T-s", a->T_s, "Manoeuvre duration of the sweep [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--inertia", a->inertia,
+                  "Principal moments I1,I2,I3 [kg m^2]: compare the torque energy of optimal with optimal_torque")
+      ->delimiter(',')
+      ->expected(3);
   cmd->final_callback([a]() { throw CLI::RuntimeError(run_compare(*a)); });
 }
 

@@ -21,6 +21,8 @@ constexpr const char* kPlotHelp =
     R"(The manoeuvre is the first request line of --input (the `poinsot solve` format; "method" is ignored), or
 by default the paper's case (6.6)–(6.7) with ΛT = Λ0 ∘ exp{e·27.5°/2}, e the axis (9.1), T = 1.
 Both methods go through solver::solve (verified); a method that fails leaves its column with the error code.
+With "inertia_kg_m2" in the request the right column is optimal_torque instead of quasi_optimal, and a fourth
+row shows the feedforward torque M = I*eps + w x I*w [N m] of both profiles.
 Output type from the extension: .png (pngcairo) or .svg. Needs gnuplot on PATH.
 Exit status: 0 when the picture was written, 1 when neither method solved the manoeuvre, 2 on a command-line,
 I/O or gnuplot error.)";
@@ -47,7 +49,7 @@ ManeuverSpec paper_case() {
 
 struct Column {
   std::string title;
-  std::string data;  // "t w1 w2 w3 l0 l1 l2 l3 e1 e2 e3" rows
+  std::string data;  // "t w1 w2 w3 l0 l1 l2 l3 e1 e2 e3" rows, then "M1 M2 M3" with a vehicle
   bool ok = false;
 };
 
@@ -64,7 +66,12 @@ Column sample(const ManeuverSpec& spec, Method m, int n) {
     return c;
   }
   c.ok = true;
-  std::snprintf(head, sizeof head, "%s, J·T³ = %.5f", solver::to_string(m).data(), r->J_nd());
+  if (spec.vehicle) {
+    std::snprintf(head, sizeof head, "%s, J·T³ = %.5f, ∫|M|² dt = %.6g N²m²s", solver::to_string(m).data(), r->J_nd(),
+                  solver::torque_cost(r.value(), *spec.vehicle));
+  } else {
+    std::snprintf(head, sizeof head, "%s, J·T³ = %.5f", solver::to_string(m).data(), r->J_nd());
+  }
   c.title = head;
   std::ostringstream d;
   d.precision(10);
@@ -72,7 +79,12 @@ Column sample(const ManeuverSpec& spec, Method m, int n) {
     const double t = spec.T_s * i / (n - 1);
     const solver::KinematicState s = r->at(t);
     d << t << ' ' << s.w.x() << ' ' << s.w.y() << ' ' << s.w.z() << ' ' << s.q.w() << ' ' << s.q.x() << ' ' << s.q.y()
-      << ' ' << s.q.z() << ' ' << s.eps.x() << ' ' << s.eps.y() << ' ' << s.eps.z() << '\n';
+      << ' ' << s.q.z() << ' ' << s.eps.x() << ' ' << s.eps.y() << ' ' << s.eps.z();
+    if (spec.vehicle) {
+      const solver::Vec3 M = solver::feedforward_torque(spec.vehicle->inertia_kg_m2, s.w, s.eps);
+      d << ' ' << M.x() << ' ' << M.y() << ' ' << M.z();
+    }
+    d << '\n';
   }
   c.data = d.str();
   return c;
@@ -101,8 +113,9 @@ std::string script(const PlotArgs& a, const ManeuverSpec& spec, const Column (&c
     << " font 'DejaVu Sans,11'\n";
   g << "set output '" << a.output << "'\n";
   for (int i = 0; i < 2; ++i) g << "$d" << i << " << EOD\n" << cols[i].data << "EOD\n";
-  g << "set multiplot layout 3,2 columnsfirst title 'Manoeuvre of T = " << spec.T_s
-    << " s: optimal (left) and quasi-optimal (right)'\n";
+  const char* right = spec.vehicle ? "optimal\\_torque" : "quasi-optimal";
+  g << "set multiplot layout " << (spec.vehicle ? 4 : 3) << ",2 columnsfirst title 'Manoeuvre of T = " << spec.T_s
+    << " s: optimal (left) and " << right << " (right)'\n";
   g << "set grid\nset key outside right\nset offsets graph 0, 0, 0.05, 0.05\nset xrange [0:" << spec.T_s << "]\n";
   const char* units_w = spec.T_s == 1.0 ? "" : " [rad/s]";
   const char* units_e = spec.T_s == 1.0 ? "" : " [rad/s^2]";
@@ -138,6 +151,14 @@ std::string script(const PlotArgs& a, const ManeuverSpec& spec, const Column (&c
     panel(c.title + ": angular velocity", std::string("{/Symbol w}_i") + units_w, series(2, 3, "w", 1));
     panel("attitude quaternion", "{/Symbol l}_i", series(5, 4, "l", 0));
     panel("angular acceleration", std::string("{/Symbol e}_i") + units_e, series(9, 3, "e", 1));
+    if (spec.vehicle) {
+      std::string torque;
+      for (int j = 0; j < 3; ++j) {
+        torque += (j > 0 ? ", " : "") + d + " u 1:" + std::to_string(12 + j) + " w l lw 2 t 'M_" +
+                  std::to_string(j + 1) + "'";
+      }
+      panel("feedforward torque I{/Symbol e} + {/Symbol w} x I{/Symbol w}", "M_i [N m]", torque);
+    }
   }
   g << "unset multiplot\n";
   return g.str();
@@ -161,7 +182,9 @@ int run_plot(const PlotArgs& a) {
     }
     spec = r->spec;
   }
-  const Column cols[2] = {sample(spec, Method::optimal, a.samples), sample(spec, Method::quasi_optimal, a.samples)};
+  // With an inertia the right column is the dynamic optimum, and both show the feedforward torque.
+  const Method right = spec.vehicle ? Method::optimal_torque : Method::quasi_optimal;
+  const Column cols[2] = {sample(spec, Method::optimal, a.samples), sample(spec, right, a.samples)};
   const std::string g = script(a, spec, cols);
   FILE* pipe = popen("gnuplot", "w");
   if (!pipe) {
