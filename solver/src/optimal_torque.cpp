@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "torque_taylor.hpp"
 
@@ -234,6 +235,50 @@ struct Search {
     return true;
   }
 
+  // From rest to rest at Λ0 (z = 0 is its extremal: no torque, no motion) to the requested conditions, with the
+  // requested inertia throughout: rotation s·θ1 about the axis θ1 of Λ̃0 ∘ ΛT, rates s·ω0, s·ωT.
+  bool bc_continuation(const tt::Body& body, const Vec3& theta1) noexcept {
+    ++rep.seeds_tried;
+    const double angle = theta1.norm();
+    const Vec3 axis = angle > 0.0 ? Vec3(theta1 / angle) : Vec3::UnitZ();
+    double s = 0.0, s_prev = 0.0, ds = 0.25;
+    Vec6 z = Vec6::Zero(), z_prev = Vec6::Zero();
+    bool have_prev = false;
+    for (int step = 0; step < opt.max_continuation_steps; ++step) {
+      if (budget.exhausted()) {
+        hit_time_budget = true;
+        return false;
+      }
+      const double s_new = std::min(1.0, s + ds);
+      const BoundaryConditions bs{bc.q0, s_new * bc.w0, bc.q0 * exp_unit(axis, s_new * angle), s_new * bc.wT};
+      const Vec6 pred = have_prev ? Vec6(z + (s_new - s) / (s - s_prev) * (z - z_prev)) : z;
+      const double tol = s_new < 1.0 ? 1e-8 : opt.residual_tolerance;
+      ++rep.continuation_steps;
+      const NewtonResult r = newton(bs, body, pred, tol, opt.max_newton_iterations, budget, rep.newton_iterations);
+      if (r.outcome == Outcome::time_budget) {
+        hit_time_budget = true;
+        return false;
+      }
+      if (r.outcome == Outcome::converged) {
+        z_prev = z;
+        s_prev = s;
+        z = r.z;
+        s = s_new;
+        have_prev = true;
+        if (s >= 1.0) {
+          accept(z, r.residual);
+          return true;
+        }
+        ds = std::min(0.5, 1.5 * ds);
+      } else {
+        ds *= 0.5;
+        if (ds < 1.0 / 1024.0) return false;
+      }
+    }
+    hit_iteration_limit = true;
+    return false;
+  }
+
   // From the sphere of the same trace (where the kinematic seed is exact) to the requested inertia.
   bool homotopy(const Vec6& seed_sphere) noexcept {
     ++rep.seeds_tried;
@@ -378,6 +423,15 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
   if (!direct || !search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9)) {
     const Mat3 sphere = Mat3::Identity() * (I.trace() / 3.0);
     search.homotopy(kinematic_seed(bc, kin.value(), sphere));
+  }
+  // Last resort: continuation in the boundary conditions, the short way and the long way round.
+  for (int way = 0; way < 2 && (!search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9)); ++way) {
+    Quat rel = bc.q0.conjugate() * bc.qT;
+    if (rel.w() < 0.0) rel.coeffs() = -rel.coeffs();
+    const double sn = rel.vec().norm();
+    const Vec3 axis = sn > 1e-12 ? Vec3(rel.vec() / sn) : Vec3::UnitZ();
+    const double phi = 2.0 * std::atan2(sn, rel.w());
+    search.bc_continuation(body, (way == 0 ? phi : phi - 2.0 * std::numbers::pi) * axis);
   }
   if (report) report->kinematic_torque_cost = kinematic_cost;
 
