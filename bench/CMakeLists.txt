@@ -11,6 +11,11 @@ add_executable(bench_optimal bench_optimal.cpp)
 target_include_directories(bench_optimal PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
 target_link_libraries(bench_optimal PRIVATE poinsot::solver benchmark::benchmark poinsot::warnings)
 
+# optimal_torque and the minimum-T search (bench/README.md, section "optimal_torque").
+add_executable(bench_dynamics bench_dynamics.cpp)
+target_include_directories(bench_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
+target_link_libraries(bench_dynamics PRIVATE poinsot::solver benchmark::benchmark poinsot::warnings)
+
 # Bus benchmarks (bench/run_bus_bench.sh): raw DDS ping-pong per vendor pairing, and the 100-spacecraft load
 # generator. Both need the DDS vendors, so only with the transport.
 if(POINSOT_BUILD_TRANSPORT AND TARGET poinsot::transport)

@@ -174,8 +174,8 @@ TorqueLaw dynamic_optimum(const BoundaryConditions& bc, int task) {
   return r.ok() ? r.value() : TorqueLaw{};
 }
 
-// The printed rows carry 4–5 digits and a shared error of the printed solutions (NOTES.md §5): states agree to
-// 3e-4, accelerations to 1e-3 (measured: 2e-4 and 7e-4 at worst).
+// The printed rows carry 4–5 digits and a shared error of the printed solutions (NOTES.md §5): states and ε(0.5)
+// agree to 3e-4, ε(0) and ε(1) to 1e-3 (measured: 2.2e-4 and 8.6e-4 at worst; docs/dynamics.md).
 constexpr double kStateTolerance = 3e-4;
 constexpr double kEpsTolerance = 1e-3;
 
@@ -186,13 +186,20 @@ void expect_row(const TorqueLaw& law, const std::array<double, 7>& row, const ch
   for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(ours[i], row[i], kStateTolerance) << what << " component " << i;
 }
 
+// ε(0.5) agrees to the state tolerance; ε(0) and ε(1) are shifted oppositely by up to 9e-4, the signature of the
+// printed solutions' small terminal-attitude error (NOTES.md §5): their differences must cancel.
 void expect_eps_row(const TorqueLaw& law, const std::array<double, 9>& row, const char* what) {
+  std::array<Vec3, 3> d;
   for (int k = 0; k < 3; ++k) {
     const Vec3 e = law.at(0.5 * k).eps;
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(e[i], row[static_cast<std::size_t>(3 * k + i)], kEpsTolerance) << what << " t=" << 0.5 * k << " " << i;
+      d[static_cast<std::size_t>(k)][i] = e[i] - row[static_cast<std::size_t>(3 * k + i)];
+      EXPECT_NEAR(e[i], row[static_cast<std::size_t>(3 * k + i)], k == 1 ? kStateTolerance : kEpsTolerance)
+          << what << " t=" << 0.5 * k << " " << i;
     }
   }
+  // 5e-4: the ends' shifts reach 8.6e-4 and cancel to 4e-4 at worst (Table 2's 4-digit rows).
+  EXPECT_LE((d[0] + d[2]).lpNorm<Eigen::Infinity>(), 5e-4) << what << ": ends not shifted oppositely";
 }
 
 TEST(OptimalTorque, PaperTables1And2DynamicRows) {
