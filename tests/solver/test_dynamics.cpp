@@ -249,16 +249,26 @@ TEST(OptimalTorque, ShuttleRestToRestTurnIsMuchCheaper) {
   // A 130° rest-to-rest turn of the Shuttle-like body about a generic axis: the dynamic optimum uses the cheap
   // minor axis. Every answer is verified; auto must pick it (cheapest in ∫|M|²).
   const Vec3 I{0.197, 1.217, 1.217};
-  const Vec3 axis = Vec3{0.3, -0.8, 0.52}.normalized();
+  const Vec3 axis = Vec3{1.0, 1.0, 0.0}.normalized();
   const BoundaryConditions bc{test::paper_q0(), Vec3::Zero(), test::paper_q0() * exp_unit(axis, test::deg(130)),
                               Vec3::Zero()};
   const ManeuverSpec spec = with_vehicle(bc, 1.0, I);
   const double dyn = torque_cost(solved(spec, Method::optimal_torque), vehicle(I));
   const double kin = torque_cost(solved(spec, Method::optimal), vehicle(I));
-  EXPECT_LT(dyn, 0.9 * kin);
+  EXPECT_LT(dyn, 0.62 * kin);  // measured 0.595
   const Profile a = solved(spec, Method::auto_select);
   EXPECT_EQ(a.method(), Method::optimal_torque);
   EXPECT_NEAR(torque_cost(a, vehicle(I)) / dyn, 1.0, 1e-12);
+}
+
+TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
+  // About a principal axis ω × Iω = 0 along the eigen-axis cubic, so M = I_k·θ'' and the kinematic optimum is also
+  // the dynamic one: J_torque = I_k²·12Φ² (T = 1).
+  const Vec3 I{0.197, 1.217, 1.217};
+  const double phi = test::deg(130);
+  const BoundaryConditions bc{test::paper_q0(), Vec3::Zero(), test::paper_q0() * exp_axis(1, phi), Vec3::Zero()};
+  const Profile p = solved(with_vehicle(bc, 1.0, I), Method::optimal_torque);
+  EXPECT_NEAR(torque_cost(p, vehicle(I)) / (I.y() * I.y() * 12.0 * phi * phi), 1.0, 1e-9);
 }
 
 TEST(OptimalTorque, IndependentCheckAndParametersRoundTrip) {
