@@ -28,8 +28,7 @@ solver::ManeuverSpec spec(int bc, int task) {
 
 // Arguments: boundary conditions (0: (6.6)–(6.7), 1: (6.8)), task 0..4.
 void OptimalTorque_Shooting(benchmark::State& state) {
-  const solver::BoundaryConditions bc =
-      state.range(0) == 0 ? poinsot::test::paper_case() : poinsot::test::case_6_8();
+  const solver::BoundaryConditions bc = state.range(0) == 0 ? poinsot::test::paper_case() : poinsot::test::case_6_8();
   const solver::Mat3 I = kTask[static_cast<std::size_t>(state.range(1))].asDiagonal();
   const solver::Mat3 In = I / (I.trace() / 3.0);
   for (auto _ : state) benchmark::DoNotOptimize(solver::solve_optimal_torque(bc, In));
@@ -43,8 +42,9 @@ BENCHMARK(OptimalTorque_Shooting)
 // solve() with the method given, plus the torque summary every answer with a vehicle carries.
 void Solve_WithVehicle(benchmark::State& state) {
   const solver::ManeuverSpec s = spec(0, static_cast<int>(state.range(1)));
-  const Method m = state.range(0) == 0 ? Method::optimal : state.range(0) == 1 ? Method::optimal_torque
-                                                                              : Method::auto_select;
+  const Method m = state.range(0) == 0   ? Method::optimal
+                   : state.range(0) == 1 ? Method::optimal_torque
+                                         : Method::auto_select;
   state.SetLabel(std::string(solver::to_string(m)));
   for (auto _ : state) {
     const auto r = solver::solve(s, solver::SolveOptions{.method = m});

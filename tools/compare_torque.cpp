@@ -92,8 +92,9 @@ int run_compare_torque(std::ostream& out, std::vector<solver::ManeuverSpec> spec
       out << "poinsot compare: cannot write " << csv << "\n";
       return 2;
     }
-    std::fprintf(f, "index,angle_deg,optimal_status,optimal_J_torque,optimal_time_us,optimal_torque_status,"
-                    "optimal_torque_J_torque,optimal_torque_time_us,saving\n");
+    std::fprintf(f,
+                 "index,angle_deg,optimal_status,optimal_J_torque,optimal_time_us,optimal_torque_status,"
+                 "optimal_torque_J_torque,optimal_torque_time_us,saving\n");
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       std::fprintf(f, "%zu,%.10g,%s,%.10g,%.1f,%s,%.10g,%.1f,%.10g\n", i, r.angle_deg,
@@ -134,9 +135,9 @@ int run_compare_torque(std::ostream& out, std::vector<solver::ManeuverSpec> spec
   out << "- Manoeuvres: " << rows.size() << "; solved (verified): optimal " << kin_ok << " (" << pct(kin_ok / n)
       << "), optimal_torque " << dyn_ok << " (" << pct(dyn_ok / n) << ")\n";
   out << "- optimal_torque failures: " << (failures.empty() ? "none" : failures) << "\n";
-  out << "- Saving 1 − J_torque(optimal_torque)/J_torque(optimal) over the " << savings.size()
-      << " both solve: median " << pct(quantile(savings, 0.5)) << ", p95 " << pct(quantile(savings, 0.95))
-      << ", max " << pct(savings.empty() ? std::nan("") : *std::max_element(savings.begin(), savings.end()))
+  out << "- Saving 1 − J_torque(optimal_torque)/J_torque(optimal) over the " << savings.size() << " both solve: median "
+      << pct(quantile(savings, 0.5)) << ", p95 " << pct(quantile(savings, 0.95)) << ", max "
+      << pct(savings.empty() ? std::nan("") : *std::max_element(savings.begin(), savings.end()))
       << "; cases where optimal_torque costs more (must be 0): " << worse << "\n";
   char times[160];
   std::snprintf(times, sizeof times, "median %.1f µs (optimal) and %.1f µs (optimal_torque)", quantile(t_kin, 0.5),

@@ -183,7 +183,9 @@ bool read_limits(const json& v, solver::ActuatorLimits& l, Error& err) {
                   key.c_str());
       return false;
     }
-    const double given = key == "torque_Nm" ? l.torque_Nm.minCoeff() : key == "rate_rad_s" ? l.rate_rad_s : l.accel_rad_s2;
+    const double given = key == "torque_Nm"    ? l.torque_Nm.minCoeff()
+                         : key == "rate_rad_s" ? l.rate_rad_s
+                                               : l.accel_rad_s2;
     if (std::isfinite(given) && !(given > 0.0)) {
       err = Error(ErrorCode::bad_request, "limits.%s must be > 0", key.c_str());
       return false;
@@ -210,8 +212,8 @@ void add_vehicle_request_fields(json& j, const SolveRequest& r) {
     if (I.isDiagonal()) {
       j["inertia_kg_m2"] = json::array({I(0, 0), I(1, 1), I(2, 2)});
     } else {
-      j["inertia_kg_m2"] = json::array({vec_json(I.row(0).transpose()), vec_json(I.row(1).transpose()),
-                                        vec_json(I.row(2).transpose())});
+      j["inertia_kg_m2"] =
+          json::array({vec_json(I.row(0).transpose()), vec_json(I.row(1).transpose()), vec_json(I.row(2).transpose())});
     }
   }
   const solver::ActuatorLimits& l = r.spec.actuator_limits;

@@ -91,8 +91,9 @@ Result<MinTResult> solve_min_T(const ManeuverSpec& raw, const SolveOptions& opti
   }
   if (!found) {
     if (lo_trial.solved) {
-      return Error(ErrorCode::limit_exceeded, "no T <= %.6g s meets the limits: at T = %.6g s %s peaks at %.6g (limit %.6g)",
-                   T_hi, lo, to_string(lo_trial.check.worst), lo_trial.check.worst_peak, lo_trial.check.worst_limit);
+      return Error(ErrorCode::limit_exceeded,
+                   "no T <= %.6g s meets the limits: at T = %.6g s %s peaks at %.6g (limit %.6g)", T_hi, lo,
+                   to_string(lo_trial.check.worst), lo_trial.check.worst_peak, lo_trial.check.worst_limit);
     }
     return Error(ErrorCode::limit_exceeded, "no T <= %.6g s meets the limits; the last solve failed: %.100s", T_hi,
                  last_error.message().data());

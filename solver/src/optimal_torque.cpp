@@ -344,7 +344,8 @@ DynamicCheck check_dynamics(const TorqueLaw& law, const BoundaryConditions& bc) 
   double peak = 0.0;
   for (const TorqueState& s : law.knots) peak = std::max(peak, s.w.norm());
   const double wanted = std::ceil(kCheckStepsPerRadian * std::max(1.0, peak));
-  int n = static_cast<int>(std::clamp(wanted, static_cast<double>(kCheckMinSteps), static_cast<double>(kCheckMaxSteps)));
+  int n =
+      static_cast<int>(std::clamp(wanted, static_cast<double>(kCheckMinSteps), static_cast<double>(kCheckMaxSteps)));
   n += n % 2;
   const double h = 1.0 / n;
   const Mat3& I = law.inertia;

@@ -75,8 +75,8 @@ Profile::Profile(Method method, double T_s, const TorqueLaw& law) noexcept : met
   for (int k = 0; k + 1 < TorqueLaw::kKnots; ++k) {
     const double mid = (k + 0.5) * h;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      J_nd_ += 0.5 * h * w[i] * (law.at(mid - 0.5 * h * x[i]).eps.squaredNorm() +
-                                 law.at(mid + 0.5 * h * x[i]).eps.squaredNorm());
+      J_nd_ += 0.5 * h * w[i] *
+               (law.at(mid - 0.5 * h * x[i]).eps.squaredNorm() + law.at(mid + 0.5 * h * x[i]).eps.squaredNorm());
     }
   }
   compute_peaks();

@@ -99,7 +99,8 @@ Result<Profile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& o
     kinematic.actuator_limits = {};
     result = solve(kinematic, options);
     Result<Profile> dynamic = solve_with(Method::optimal_torque, spec.value(), bc, options);
-    if (dynamic.ok() && (!result.ok() || torque_cost(dynamic.value(), *vehicle) <= torque_cost(result.value(), *vehicle))) {
+    if (dynamic.ok() &&
+        (!result.ok() || torque_cost(dynamic.value(), *vehicle) <= torque_cost(result.value(), *vehicle))) {
       result = std::move(dynamic);
     }
   }

@@ -17,8 +17,8 @@ constexpr int kMaxStepsPerKnot = 256;
 constexpr double kKnotSpacing = 1.0 / (TorqueLaw::kKnots - 1);
 
 tt::State<double> pack(const TorqueState& s) noexcept {
-  return {s.q.w(), s.q.x(), s.q.y(), s.q.z(), s.w.x(), s.w.y(), s.w.z(), s.M.x(), s.M.y(), s.M.z(),
-          s.mu.x(), s.mu.y(), s.mu.z(), 0.0};
+  return {s.q.w(), s.q.x(), s.q.y(), s.q.z(),  s.w.x(),  s.w.y(),  s.w.z(),
+          s.M.x(), s.M.y(), s.M.z(), s.mu.x(), s.mu.y(), s.mu.z(), 0.0};
 }
 
 TorqueState unpack(const tt::State<double>& x) noexcept {
@@ -74,8 +74,8 @@ KinematicState TorqueLaw::at(double t) const noexcept {
 
 TorqueLawParameters TorqueLaw::parameters() const noexcept {
   TorqueLawParameters p;
-  p.values = {q0.w(),        q0.x(),        q0.y(),        q0.z(),        w0.x(),        w0.y(),        w0.z(),
-              M0.x(),        M0.y(),        M0.z(),        c.x(),         c.y(),         c.z(),         inertia(0, 0),
+  p.values = {q0.w(),        q0.x(),        q0.y(),        q0.z(),        w0.x(),       w0.y(), w0.z(),
+              M0.x(),        M0.y(),        M0.z(),        c.x(),         c.y(),        c.z(),  inertia(0, 0),
               inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2)};
   return p;
 }

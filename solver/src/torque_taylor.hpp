@@ -130,10 +130,9 @@ inline void next_coefficient(const Body& body, Series<S>& x, std::array<std::arr
   n[kQ + 1] = (0.5 * inv) * qx;
   n[kQ + 2] = (0.5 * inv) * qy;
   n[kQ + 3] = (0.5 * inv) * qz;
-  const std::array<S, 3> wdot =
-      mat_vec(body.Iinv, c[kM] - wL[0], c[kM + 1] - wL[1], c[kM + 2] - wL[2]);
-  const std::array<S, 3> mdot = mat_vec(body.Iinv, LM[0] - 0.5 * c[kU], LM[1] - 0.5 * c[kU + 1],
-                                        LM[2] - 0.5 * c[kU + 2]);
+  const std::array<S, 3> wdot = mat_vec(body.Iinv, c[kM] - wL[0], c[kM + 1] - wL[1], c[kM + 2] - wL[2]);
+  const std::array<S, 3> mdot =
+      mat_vec(body.Iinv, LM[0] - 0.5 * c[kU], LM[1] - 0.5 * c[kU + 1], LM[2] - 0.5 * c[kU + 2]);
   for (int i = 0; i < 3; ++i) {
     n[kW + i] = inv * wdot[static_cast<std::size_t>(i)];
     n[kM + i] = inv * (mdot[static_cast<std::size_t>(i)] - wM[static_cast<std::size_t>(i)]);

@@ -40,7 +40,7 @@ TEST(Vehicle, ValidationRejectsBadInertia) {
     return v.ok() ? std::string("ok") : std::string(to_string(v.error().code()));
   };
   EXPECT_EQ(code(Vec3(1, 2, 2.5).asDiagonal()), "ok");
-  EXPECT_EQ(code(Vec3(1, 1, 2).asDiagonal()), "ok");        // the triangle inequality's limit (a flat plate)
+  EXPECT_EQ(code(Vec3(1, 1, 2).asDiagonal()), "ok");              // the triangle inequality's limit (a flat plate)
   EXPECT_EQ(code(Vec3(1, 1, 2.01).asDiagonal()), "bad_inertia");  // no rigid body has it
   EXPECT_EQ(code(Vec3(1, -1, 1).asDiagonal()), "bad_inertia");
   EXPECT_EQ(code(Mat3::Zero()), "bad_inertia");
@@ -217,7 +217,7 @@ TEST(OptimalTorque, PaperTables3And4DynamicRows) {
 TEST(OptimalTorque, PaperRowLabelsAreShiftedWhereNotesSaySo) {
   // The label finding, asserted: Table 2's row labelled "2" is far from task 2's optimum and close to task 1's.
   const BoundaryConditions bc = test::paper_case();
-  const std::array<double, 9>& labelled_2 = kTable2[0].eps;
+  const std::array<double, 9> labelled_2 = kTable2[0].eps;
   auto distance = [&](int task) {
     const TorqueLaw law = dynamic_optimum(bc, task);
     double d = 0.0;
@@ -358,7 +358,7 @@ TEST(Limits, NeverExceededOnARandomSweep) {
 TEST(Limits, MinimumTIsWithinATenthOfAPercent) {
   struct Case {
     BoundaryConditions bc;
-    Method method;
+    Method method = Method::auto_select;
     ActuatorLimits limits;
   };
   const ActuatorLimits torque{Vec3{0.02, 0.02, 0.02}, 0.0, 0.0};

@@ -115,8 +115,12 @@ TEST(SolveVehicle, TorqueAtEverySampleIsEulersEquation) {
 TEST(SolveVehicle, PlaneRotationTorqueEnergyIsClosedForm) {
   // Rest to rest by 90° about z in 60 s, I3 = 300: M = I3·θ'', J_torque = I3²·12Φ²/T³, peak I3·6Φ/T² at the ends.
   const double phi = M_PI / 2, T = 60, I3 = 300;
-  json r{{"q0", {1, 0, 0, 0}},       {"w0_rad_s", {0, 0, 0}},        {"qT", {std::cos(phi / 2), 0, 0, std::sin(phi / 2)}},
-         {"wT_rad_s", {0, 0, 0}},    {"T_s", T},                     {"inertia_kg_m2", {100, 200, I3}}};
+  json r{{"q0", {1, 0, 0, 0}},
+         {"w0_rad_s", {0, 0, 0}},
+         {"qT", {std::cos(phi / 2), 0, 0, std::sin(phi / 2)}},
+         {"wT_rad_s", {0, 0, 0}},
+         {"T_s", T},
+         {"inertia_kg_m2", {100, 200, I3}}};
   const std::vector<json> a = solve_lines({r});
   ASSERT_EQ(a[0]["status"], "ok");
   EXPECT_NEAR(a[0]["J_torque"].get<double>() / (I3 * I3 * 12 * phi * phi / (T * T * T)), 1.0, 1e-12);
@@ -177,6 +181,7 @@ TEST(SolveVehicle, BadVehicleAndLimitFieldsAreRejected) {
       {with({{"method", "optimal_torque"}}), "bad_request"},  // needs the inertia
   };
   std::vector<json> requests;
+  requests.reserve(cases.size());
   for (const auto& c : cases) requests.push_back(c.first);
   const std::vector<json> a = solve_lines(requests);
   ASSERT_EQ(a.size(), cases.size());

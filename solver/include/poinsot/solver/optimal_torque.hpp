@@ -23,7 +23,7 @@ struct OptimalTorqueOptions {
   double time_budget_s = 0.5;         ///< wall-clock budget for the whole call (kinematic seed included)
   double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
   double verify_tolerance = 1e-9;     ///< independent check: terminal residuals accepted
-  OptimalOptions kinematic{};  ///< for the kinematic optimum that seeds the search
+  OptimalOptions kinematic{};         ///< for the kinematic optimum that seeds the search
 };
 
 struct OptimalTorqueReport {
@@ -31,8 +31,8 @@ struct OptimalTorqueReport {
   int seeds_tried = 0;
   int extremals_found = 0;
   int continuation_steps = 0;
-  double residual = 0.0;        ///< Newton's terminal residual of the returned extremal (max-norm)
-  double check_residual = 0.0;  ///< the independent check's terminal residual
+  double residual = 0.0;               ///< Newton's terminal residual of the returned extremal (max-norm)
+  double check_residual = 0.0;         ///< the independent check's terminal residual
   double kinematic_torque_cost = 0.0;  ///< ∫|M|² of the kinematic optimum flown by the same body (dimensionless)
 };
 

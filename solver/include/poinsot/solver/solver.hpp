@@ -39,10 +39,10 @@ struct SolveOptions {
 
 /// The shortest T for which options.method's profile meets every limit in spec.actuator_limits (spec.T_s ignored).
 struct MinTOptions {
-  double T_max_s = 3600.0;         ///< longest T considered
+  double T_max_s = 3600.0;           ///< longest T considered
   double relative_tolerance = 1e-3;  ///< the returned T is within this of the smallest feasible T
-  double scan_ratio = 1.15;        ///< geometric scan step from below (the feasible set need not be an interval)
-  double scan_span = 1e-6;         ///< the scan starts at T_max·scan_span (or the rate bound's T, if smaller)
+  double scan_ratio = 1.15;          ///< geometric scan step from below (the feasible set need not be an interval)
+  double scan_span = 1e-6;           ///< the scan starts at T_max·scan_span (or the rate bound's T, if smaller)
 };
 struct MinTResult {
   Profile profile;

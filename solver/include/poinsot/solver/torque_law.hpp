@@ -37,10 +37,10 @@ struct TorqueLaw {
 
   Quat q0{1.0, 0.0, 0.0, 0.0};
   Vec3 w0{0.0, 0.0, 0.0};
-  Vec3 M0{0.0, 0.0, 0.0};  ///< M(0)
-  Vec3 c{0.0, 0.0, 0.0};   ///< constant attitude costate (inertial)
+  Vec3 M0{0.0, 0.0, 0.0};           ///< M(0)
+  Vec3 c{0.0, 0.0, 0.0};            ///< constant attitude costate (inertial)
   Mat3 inertia = Mat3::Identity();  ///< dimensionless (physical / scale), symmetric positive definite
-  double scale_kg_m2 = 1.0;          ///< inertia scale: I_phys = inertia · scale_kg_m2
+  double scale_kg_m2 = 1.0;         ///< inertia scale: I_phys = inertia · scale_kg_m2
 
   std::array<TorqueState, kKnots> knots{};  ///< filled by build()
   double J = 0.0;                           ///< ∫0^1 |M|² dt (dimensionless), from the series, filled by build()

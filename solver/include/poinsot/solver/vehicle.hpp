@@ -55,8 +55,8 @@ struct TorqueSummary {
 
 /// Actuator and sensor limits. A zero or negative entry means "no limit".
 struct ActuatorLimits {
-  Vec3 torque_Nm{0, 0, 0};  ///< per body axis, |M_i| ≤ torque_Nm[i] (needs a vehicle)
-  double rate_rad_s = 0.0;  ///< |ω| ≤ rate_rad_s
+  Vec3 torque_Nm{0, 0, 0};    ///< per body axis, |M_i| ≤ torque_Nm[i] (needs a vehicle)
+  double rate_rad_s = 0.0;    ///< |ω| ≤ rate_rad_s
   double accel_rad_s2 = 0.0;  ///< |ε| ≤ accel_rad_s2
   [[nodiscard]] bool any() const noexcept {
     return torque_Nm.maxCoeff() > 0.0 || rate_rad_s > 0.0 || accel_rad_s2 > 0.0;
