@@ -7,6 +7,7 @@
 // verification and the limit check over the whole profile.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "poinsot/solver/solver.hpp"
 
@@ -127,8 +128,8 @@ Result<MinTResult> solve_min_T(const ManeuverSpec& raw, const SolveOptions& opti
   Trial t;
   Result<Profile> p = attempt(hi, t);
   if (!p.ok() || !t.feasible) return Error(ErrorCode::limit_exceeded, "the minimum-T profile could not be rebuilt");
-  MinTResult out{p.value(), lo_trial.solved ? lo_trial.check.worst : hi_trial.check.worst, t.check, solves};
-  return out;
+  const LimitKind binding = lo_trial.solved ? lo_trial.check.worst : hi_trial.check.worst;
+  return MinTResult{std::move(p).value(), binding, t.check, solves};
 }
 
 }  // namespace poinsot::solver

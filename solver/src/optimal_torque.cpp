@@ -41,7 +41,7 @@ struct Evaluation {
 Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z) noexcept {
   tt::State<double> x{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
                       z[0],      z[1],      z[2],      z[3],      z[4],      z[5],      0.0};
-  tt::Work<double> work;
+  tt::Work<double> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   Evaluation e;
   e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work);
   const Quat q1{x[tt::kQ], x[tt::kQ + 1], x[tt::kQ + 2], x[tt::kQ + 3]};
@@ -61,7 +61,7 @@ bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z,
                                  z[0],      z[1],      z[2],      z[3],      z[4],      z[5],      0.0};
   for (int i = 0; i < tt::kDim; ++i) x[static_cast<std::size_t>(i)].v = init[i];
   for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(tt::kM + i)].d[static_cast<std::size_t>(i)] = 1.0;
-  tt::Work<Dual> work;
+  tt::Work<Dual> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   if (!tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, kMaxShootSteps, work)) return false;
   // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1): its derivative is the same map applied to δΛ(1).
   const double b0 = bc.qT.w();

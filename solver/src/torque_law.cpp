@@ -36,7 +36,7 @@ bool TorqueLaw::build() noexcept {
   const tt::Body body = body_of(inertia);
   TorqueState s0{q0, w0, M0, conj_sandwich(q0, c)};
   tt::State<double> x = pack(s0);
-  tt::Work<double> work;
+  tt::Work<double> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   knots[0] = s0;
   J = 0.0;
   for (std::size_t k = 1; k < knots.size(); ++k) {
@@ -59,7 +59,7 @@ TorqueState TorqueLaw::state(double t) const noexcept {
   if (h == 0.0) return knots[k];
   const tt::Body body = body_of(inertia);
   tt::State<double> x = pack(knots[k]);
-  tt::Work<double> work;
+  tt::Work<double> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   if (!tt::integrate<double, false>(body, x, h, kTolerance, kMaxStepsPerKnot, work)) {
     return knots[k];
   }

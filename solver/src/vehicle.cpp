@@ -127,7 +127,7 @@ Result<Vehicle> validate_vehicle(const Vehicle& vehicle) noexcept {
   Vehicle out;
   out.inertia_kg_m2 = 0.5 * (I + I.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(out.inertia_kg_m2, Eigen::EigenvaluesOnly);
-  const Vec3 m = eig.eigenvalues();  // ascending
+  const Vec3& m = eig.eigenvalues();  // ascending
   if (!(m[0] > 0.0)) {
     return Error(ErrorCode::bad_inertia,
                  "inertia_kg_m2 is not positive definite (principal moments %.6g, %.6g, %.6g kg*m^2)", m[0], m[1],

@@ -366,9 +366,14 @@ TEST(Limits, MinimumTIsWithinATenthOfAPercent) {
   const ActuatorLimits accel{Vec3::Zero(), 0.0, 1e-3};
   const ActuatorLimits all{Vec3{0.02, 0.03, 0.02}, 0.05, 1e-3};
   const BoundaryConditions rest{test::paper_q0(), Vec3::Zero(), test::paper_end_attitude(90), Vec3::Zero()};
+  // The paper's boundary rates in rad/s (non-zero ends: the peaks are not monotonic in T).
+  const BoundaryConditions moving{test::paper_q0(), test::paper_w0() * 0.01, test::paper_end_attitude(27.5),
+                                  test::paper_wT() * 0.01};
+  const ActuatorLimits moving_limits{Vec3{0.002, 0.002, 0.002}, 0.0, 2e-5};
   for (const Case& c : {Case{rest, Method::optimal, torque}, Case{rest, Method::auto_select, rate},
                         Case{rest, Method::optimal_torque, torque}, Case{rest, Method::auto_select, accel},
-                        Case{rest, Method::auto_select, all}}) {
+                        Case{rest, Method::auto_select, all}, Case{moving, Method::optimal, moving_limits},
+                        Case{moving, Method::auto_select, moving_limits}}) {
     ManeuverSpec s = with_vehicle(c.bc, 1.0, {10, 12, 8});
     s.actuator_limits = c.limits;
     const SolveOptions o{.method = c.method};
