@@ -26,6 +26,9 @@ struct Trial {
 
 }  // namespace
 
+// Result's accessors are reached only after ok(), so the std::get inside them cannot throw; the analysis cannot
+// see that through the lambda and the loops.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 Result<MinTResult> solve_min_T(const ManeuverSpec& raw, const SolveOptions& options, const MinTOptions& m) noexcept {
   if (!(std::isfinite(m.T_max_s) && m.T_max_s > 0.0)) {
     return Error(ErrorCode::bad_duration, "T_max_s must be finite and > 0, got %g", m.T_max_s);

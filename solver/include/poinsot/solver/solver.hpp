@@ -50,6 +50,7 @@ struct MinTResult {
   LimitCheck check{};                   ///< the limits at the returned T
   int solves = 0;
 };
+// NOLINTNEXTLINE(bugprone-exception-escape): see limits.cpp
 [[nodiscard]] Result<MinTResult> solve_min_T(const ManeuverSpec& spec, const SolveOptions& options,
                                              const MinTOptions& min_T = {}) noexcept;
 
