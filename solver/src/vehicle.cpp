@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kSymmetryTolerance = 1e-9;  // relative to the largest entry
 constexpr double kTriangleTolerance = 1e-9;  // relative to the sum of the moments
+// Smallest / largest principal moment accepted: below it I⁻¹ would dominate every torque computation (spacecraft
+// are within 1e-2; the bound only keeps the numerics finite).
+constexpr double kMinMomentRatio = 1e-6;
 
 // Peaks: components |M_x|, |M_y|, |M_z|, |M|, |ω|, |ε| of a profile, in physical units.
 constexpr int kPeakComponents = 6;
@@ -132,6 +135,12 @@ Result<Vehicle> validate_vehicle(const Vehicle& vehicle) noexcept {
     return Error(ErrorCode::bad_inertia,
                  "inertia_kg_m2 is not positive definite (principal moments %.6g, %.6g, %.6g kg*m^2)", m[0], m[1],
                  m[2]);
+  }
+  if (m[0] < kMinMomentRatio * m[2]) {
+    return Error(ErrorCode::bad_inertia,
+                 "principal moments %.6g, %.6g, %.6g kg*m^2: the smallest is below %.0e of the largest (a thin rod, "
+                 "which Euler's equations cannot steer about its axis)",
+                 m[0], m[1], m[2], kMinMomentRatio);
   }
   if (m[2] > m[0] + m[1] + kTriangleTolerance * m.sum()) {
     return Error(ErrorCode::bad_inertia,

@@ -43,6 +43,8 @@ TEST(Vehicle, ValidationRejectsBadInertia) {
   EXPECT_EQ(code(Vec3(1, 1, 2).asDiagonal()), "ok");              // the triangle inequality's limit (a flat plate)
   EXPECT_EQ(code(Vec3(1, 1, 2.01).asDiagonal()), "bad_inertia");  // no rigid body has it
   EXPECT_EQ(code(Vec3(1, -1, 1).asDiagonal()), "bad_inertia");
+  EXPECT_EQ(code(Vec3(1e-7, 1, 1).asDiagonal()), "bad_inertia");  // a thin rod: numerically singular
+  EXPECT_EQ(code(Vec3(1e-5, 1, 1).asDiagonal()), "ok");
   EXPECT_EQ(code(Mat3::Zero()), "bad_inertia");
   Mat3 asym = Vec3(2, 2, 2).asDiagonal();
   asym(0, 1) = 0.1;

@@ -24,7 +24,8 @@ struct Vehicle {
 };
 
 /// Checks an inertia tensor: finite, symmetric (to 1e-9 relative), positive definite, principal moments obeying
-/// the triangle inequality (each ≤ the sum of the other two, to 1e-9 relative). bad_inertia otherwise.
+/// the triangle inequality (each ≤ the sum of the other two, to 1e-9 relative), the smallest at least 1e-6 of the
+/// largest. bad_inertia otherwise.
 [[nodiscard]] Result<Vehicle> validate_vehicle(const Vehicle& vehicle) noexcept;
 
 /// The inertia scale used to make the dynamic problem dimensionless: trace / 3 [kg·m²]. With t' = t/T and
