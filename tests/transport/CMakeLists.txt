@@ -18,7 +18,8 @@ add_executable(poinsot_transport_wire_check wire_check.cpp)
 target_link_libraries(poinsot_transport_wire_check PRIVATE poinsot_transport_test_support poinsot::warnings)
 
 # Mapping tests need the generated types of both vendors, which the backends keep private.
-add_executable(poinsot_transport_unit_tests test_mapping.cpp test_messages.cpp test_inproc.cpp)
+add_executable(poinsot_transport_unit_tests test_mapping.cpp test_messages.cpp test_inproc.cpp test_topic_traits.cpp)
+target_compile_definitions(poinsot_transport_unit_tests PRIVATE POINSOT_IDL_FILE="${POINSOT_ROOT}/idl/poinsot.idl")
 # Mapping tests include the backends' private headers and generated types; the code itself is in poinsot::transport.
 set(_backend_includes $<TARGET_PROPERTY:poinsot_transport_fastdds,INTERFACE_INCLUDE_DIRECTORIES>
     $<TARGET_PROPERTY:poinsot_transport_cyclonedds,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -222,24 +222,8 @@ int run(int argc, char** argv) {
     emit({{"kind", "error"}, {"message", p.error().message()}});
     return 1;
   }
-  int rc = 1;
-  switch (a.topic) {
-    case pt::TopicId::maneuver_request:
-      rc = run<pt::ManeuverRequest>(a, **p, progress);
-      break;
-    case pt::TopicId::maneuver_status:
-      rc = run<pt::ManeuverStatus>(a, **p, progress);
-      break;
-    case pt::TopicId::reference_profile:
-      rc = run<pt::ReferenceProfile>(a, **p, progress);
-      break;
-    case pt::TopicId::attitude_telemetry:
-      rc = run<pt::AttitudeTelemetry>(a, **p, progress);
-      break;
-    case pt::TopicId::heartbeat:
-      rc = run<pt::Heartbeat>(a, **p, progress);
-      break;
-  }
+  const int rc = pt::visit_topic(
+      a.topic, [&]<class T>(std::type_identity<T>) { return run<T>(a, **p, progress); }, 1);
   nlohmann::json events;
   for (std::size_t k = 0; k < pt::kEventKindCount; ++k) {
     const auto kind = static_cast<pt::EventKind>(k);

@@ -145,8 +145,9 @@ EndpointContext& ctx(void* arg) {
   return *static_cast<EndpointContext*>(arg);
 }
 
-template <class Domain_, class Wire>
+template <class Domain_>
 void take_all(EndpointContext& c, dds_entity_t reader) {
+  using Wire = typename cyclonedds::Vendor<Domain_>::Wire;
   void* samples[1] = {nullptr};
   dds_sample_info_t info[1];
   while (c.alive) {
@@ -232,50 +233,39 @@ ListenerPtr reader_listener(EndpointContext* c) {
   return l;
 }
 
-template <class Domain_, class Wire>
-Status write_sample(dds_entity_t writer, const Domain_& msg) {
-  Wire wire{};
-  if constexpr (std::is_same_v<Domain_, ReferenceProfile>) {
-    std::vector<poinsot_ProfileSample> storage;
-    cyclonedds::to_wire(msg, wire, storage);
-    const dds_return_t rc = dds_write(writer, &wire);
-    if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_write: " + retcode(rc));
-  } else {
-    cyclonedds::to_wire(msg, wire);
-    const dds_return_t rc = dds_write(writer, &wire);
-    if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_write: " + retcode(rc));
+// A wire sample built from a domain message, with what its sequences point into (Vendor::Storage).
+template <class Domain_>
+struct OutgoingSample {
+  using V = cyclonedds::Vendor<Domain_>;
+  typename V::Wire wire{};
+  typename V::Storage storage{};
+  explicit OutgoingSample(const Domain_& msg) {
+    if constexpr (std::is_same_v<typename V::Storage, cyclonedds::NoStorage>) {
+      cyclonedds::to_wire(msg, wire);
+    } else {
+      cyclonedds::to_wire(msg, wire, storage);
+    }
   }
-  return {};
-}
+};
 
-// Unregistering needs the key fields only, but the wire sample is built whole (simplest, and rare).
-template <class Domain_, class Wire>
-Status unregister_sample(dds_entity_t writer, const Domain_& msg) {
-  Wire wire{};
-  dds_return_t rc = 0;
-  if constexpr (std::is_same_v<Domain_, ReferenceProfile>) {
-    std::vector<poinsot_ProfileSample> storage;
-    cyclonedds::to_wire(msg, wire, storage);
-    rc = dds_unregister_instance(writer, &wire);
-  } else {
-    cyclonedds::to_wire(msg, wire);
-    rc = dds_unregister_instance(writer, &wire);
-  }
-  if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_unregister_instance: " + retcode(rc));
-  return {};
-}
-
-template <class Domain_, class Wire>
+template <class Domain_>
 class CycloneWriter final : public WriterImpl {
  public:
   CycloneWriter(std::shared_ptr<Core> core, dds_entity_t w, std::unique_ptr<EndpointContext> c)
       : core_(std::move(core)), writer_(w), ctx_(std::move(c)) {}
   ~CycloneWriter() override { dds_delete(writer_); }  // waits for running listener callbacks
   Status write(const void* msg) override {
-    return write_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg));
+    const OutgoingSample<Domain_> out(*static_cast<const Domain_*>(msg));
+    const dds_return_t rc = dds_write(writer_, &out.wire);
+    if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_write: " + retcode(rc));
+    return {};
   }
+  // Unregistering needs the key fields only, but the wire sample is built whole (simplest, and rare).
   Status unregister_instance(const void* msg) override {
-    return unregister_sample<Domain_, Wire>(writer_, *static_cast<const Domain_*>(msg));
+    const OutgoingSample<Domain_> out(*static_cast<const Domain_*>(msg));
+    const dds_return_t rc = dds_unregister_instance(writer_, &out.wire);
+    if (rc < 0) return Error(ErrorCode::write_failed, "Cyclone DDS dds_unregister_instance: " + retcode(rc));
+    return {};
   }
   // Cyclone 0.10 has no per-instance acknowledgement query, and dds_wait_for_acks (every sample of the writer) is
   // never satisfied while a reader stays matched, even idle (measured: retirement never happened). So: true, as
@@ -319,49 +309,24 @@ class CycloneParticipant final : public ParticipantImpl {
  public:
   explicit CycloneParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}
 
+  // Generic over the topic traits: the topic's message type picks its C type and descriptor (cyclonedds::Vendor).
   Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
-    switch (topic.id) {
-      case TopicId::maneuver_request:
-        return make_writer<ManeuverRequest, poinsot_ManeuverRequest>(topic, options, &poinsot_ManeuverRequest_desc);
-      case TopicId::maneuver_status:
-        return make_writer<ManeuverStatus, poinsot_ManeuverStatus>(topic, options, &poinsot_ManeuverStatus_desc);
-      case TopicId::reference_profile:
-        return make_writer<ReferenceProfile, poinsot_ReferenceProfile>(topic, options, &poinsot_ReferenceProfile_desc);
-      case TopicId::attitude_telemetry:
-        return make_writer<AttitudeTelemetry, poinsot_AttitudeTelemetry>(topic, options,
-                                                                         &poinsot_AttitudeTelemetry_desc);
-      case TopicId::heartbeat:
-        return make_writer<Heartbeat, poinsot_Heartbeat>(topic, options, &poinsot_Heartbeat_desc);
-    }
-    return Error(ErrorCode::invalid_argument, "unknown topic");
+    return visit_topic(
+        topic.id, [&]<class T>(std::type_identity<T>) { return make_writer<T>(topic, options); },
+        Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
   }
 
   Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
                                                     ErasedCallback cb) override {
-    switch (topic.id) {
-      case TopicId::maneuver_request:
-        return make_reader<ManeuverRequest, poinsot_ManeuverRequest>(topic, options, std::move(cb),
-                                                                     &poinsot_ManeuverRequest_desc);
-      case TopicId::maneuver_status:
-        return make_reader<ManeuverStatus, poinsot_ManeuverStatus>(topic, options, std::move(cb),
-                                                                   &poinsot_ManeuverStatus_desc);
-      case TopicId::reference_profile:
-        return make_reader<ReferenceProfile, poinsot_ReferenceProfile>(topic, options, std::move(cb),
-                                                                       &poinsot_ReferenceProfile_desc);
-      case TopicId::attitude_telemetry:
-        return make_reader<AttitudeTelemetry, poinsot_AttitudeTelemetry>(topic, options, std::move(cb),
-                                                                         &poinsot_AttitudeTelemetry_desc);
-      case TopicId::heartbeat:
-        return make_reader<Heartbeat, poinsot_Heartbeat>(topic, options, std::move(cb), &poinsot_Heartbeat_desc);
-    }
-    return Error(ErrorCode::invalid_argument, "unknown topic");
+    return visit_topic(
+        topic.id, [&]<class T>(std::type_identity<T>) { return make_reader<T>(topic, options, std::move(cb)); },
+        Result<std::unique_ptr<ReaderImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
   }
 
  private:
-  template <class Domain_, class Wire>
-  Result<std::unique_ptr<WriterImpl>> make_writer(const TopicSpec& spec, const EndpointOptions& options,
-                                                  const dds_topic_descriptor_t* desc) {
-    auto t = core_->topic(spec, desc);
+  template <class Domain_>
+  Result<std::unique_ptr<WriterImpl>> make_writer(const TopicSpec& spec, const EndpointOptions& options) {
+    auto t = core_->topic(spec, cyclonedds::Vendor<Domain_>::descriptor());
     if (!t) return t.error();
     auto c = std::make_unique<EndpointContext>();
     c->sink = core_->sink;
@@ -373,19 +338,19 @@ class CycloneParticipant final : public ParticipantImpl {
       return Error(ErrorCode::entity_creation_failed,
                    "Cyclone DDS refused a writer on " + std::string(spec.topic_name) + ": " + retcode(w));
     }
-    return std::unique_ptr<WriterImpl>(std::make_unique<CycloneWriter<Domain_, Wire>>(core_, w, std::move(c)));
+    return std::unique_ptr<WriterImpl>(std::make_unique<CycloneWriter<Domain_>>(core_, w, std::move(c)));
   }
 
-  template <class Domain_, class Wire>
+  template <class Domain_>
   Result<std::unique_ptr<ReaderImpl>> make_reader(const TopicSpec& spec, const EndpointOptions& options,
-                                                  ErasedCallback cb, const dds_topic_descriptor_t* desc) {
-    auto t = core_->topic(spec, desc);
+                                                  ErasedCallback cb) {
+    auto t = core_->topic(spec, cyclonedds::Vendor<Domain_>::descriptor());
     if (!t) return t.error();
     auto c = std::make_unique<EndpointContext>();
     c->sink = core_->sink;
     c->topic = spec.id;
     c->callback = std::move(cb);
-    c->take_all = &take_all<Domain_, Wire>;
+    c->take_all = &take_all<Domain_>;
     QosPtr qos = make_qos(options.qos.value_or(spec.qos));
     ListenerPtr l = reader_listener(c.get());
     const dds_entity_t r = dds_create_reader(core_->participant, *t, qos.get(), l.get());

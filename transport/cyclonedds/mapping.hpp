@@ -13,6 +13,28 @@
 
 namespace poinsot::transport::cyclonedds {
 
+/// What a message without sequences needs besides its wire sample while it is written: nothing.
+struct NoStorage {};
+
+/// The generated C type and topic descriptor of each topic's message, for the backend's generic code (idlc names
+/// them after the IDL struct, which the domain struct shares), and `Storage`: what the wire sample's sequences point
+/// into while it is written (to_wire takes it as a third argument when it is not NoStorage).
+template <class T>
+struct Vendor;
+#define POINSOT_CYCLONE_VENDOR(Name, StorageType)                                                  \
+  template <>                                                                                      \
+  struct Vendor<Name> {                                                                            \
+    using Wire = poinsot_##Name;                                                                   \
+    using Storage = StorageType;                                                                   \
+    static const dds_topic_descriptor_t* descriptor() noexcept { return &poinsot_##Name##_desc; } \
+  }
+POINSOT_CYCLONE_VENDOR(ManeuverRequest, NoStorage);
+POINSOT_CYCLONE_VENDOR(ManeuverStatus, NoStorage);
+POINSOT_CYCLONE_VENDOR(ReferenceProfile, std::vector<poinsot_ProfileSample>);
+POINSOT_CYCLONE_VENDOR(AttitudeTelemetry, NoStorage);
+POINSOT_CYCLONE_VENDOR(Heartbeat, NoStorage);
+#undef POINSOT_CYCLONE_VENDOR
+
 void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out);
 void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out);
 /// out.samples points into `storage` (not owned: _release = false); keep storage alive while `out` is used.

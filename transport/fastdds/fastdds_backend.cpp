@@ -24,7 +24,6 @@
 #include "../src/backend.hpp"
 #include "fastdds_qos.hpp"
 #include "fastdds_security.hpp"
-#include "fastdds_types/poinsotPubSubTypes.h"
 #include "mapping.hpp"
 
 namespace poinsot::transport::detail {
@@ -257,52 +256,25 @@ class FastParticipant final : public ParticipantImpl {
  public:
   explicit FastParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}
 
+  // Generic over the topic traits: the topic's message type picks its generated type (fastdds::Vendor).
   Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
-    switch (topic.id) {
-      case TopicId::maneuver_request:
-        return make_writer<ManeuverRequest, ::poinsot::ManeuverRequest, ::poinsot::ManeuverRequestPubSubType>(topic,
-                                                                                                              options);
-      case TopicId::maneuver_status:
-        return make_writer<ManeuverStatus, ::poinsot::ManeuverStatus, ::poinsot::ManeuverStatusPubSubType>(topic,
-                                                                                                           options);
-      case TopicId::reference_profile:
-        return make_writer<ReferenceProfile, ::poinsot::ReferenceProfile, ::poinsot::ReferenceProfilePubSubType>(
-            topic, options);
-      case TopicId::attitude_telemetry:
-        return make_writer<AttitudeTelemetry, ::poinsot::AttitudeTelemetry, ::poinsot::AttitudeTelemetryPubSubType>(
-            topic, options);
-      case TopicId::heartbeat:
-        return make_writer<Heartbeat, ::poinsot::Heartbeat, ::poinsot::HeartbeatPubSubType>(topic, options);
-    }
-    return Error(ErrorCode::invalid_argument, "unknown topic");
+    return visit_topic(
+        topic.id, [&]<class T>(std::type_identity<T>) { return make_writer<T>(topic, options); },
+        Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
   }
 
   Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
                                                     ErasedCallback cb) override {
-    switch (topic.id) {
-      case TopicId::maneuver_request:
-        return make_reader<ManeuverRequest, ::poinsot::ManeuverRequest, ::poinsot::ManeuverRequestPubSubType>(
-            topic, options, std::move(cb));
-      case TopicId::maneuver_status:
-        return make_reader<ManeuverStatus, ::poinsot::ManeuverStatus, ::poinsot::ManeuverStatusPubSubType>(
-            topic, options, std::move(cb));
-      case TopicId::reference_profile:
-        return make_reader<ReferenceProfile, ::poinsot::ReferenceProfile, ::poinsot::ReferenceProfilePubSubType>(
-            topic, options, std::move(cb));
-      case TopicId::attitude_telemetry:
-        return make_reader<AttitudeTelemetry, ::poinsot::AttitudeTelemetry, ::poinsot::AttitudeTelemetryPubSubType>(
-            topic, options, std::move(cb));
-      case TopicId::heartbeat:
-        return make_reader<Heartbeat, ::poinsot::Heartbeat, ::poinsot::HeartbeatPubSubType>(topic, options,
-                                                                                            std::move(cb));
-    }
-    return Error(ErrorCode::invalid_argument, "unknown topic");
+    return visit_topic(
+        topic.id, [&]<class T>(std::type_identity<T>) { return make_reader<T>(topic, options, std::move(cb)); },
+        Result<std::unique_ptr<ReaderImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
   }
 
  private:
-  template <class Domain, class Wire, class PubSub>
+  template <class Domain>
   Result<std::unique_ptr<WriterImpl>> make_writer(const TopicSpec& spec, const EndpointOptions& options) {
-    auto t = core_->topic(spec, dds::TypeSupport(new PubSub()));
+    using Wire = typename fastdds::Vendor<Domain>::Wire;
+    auto t = core_->topic(spec, dds::TypeSupport(new typename fastdds::Vendor<Domain>::PubSub()));
     if (!t) return t.error();
     dds::DataWriterQos qos = fastdds::writer_qos(spec, options.qos, *core_->publisher);
     auto listener = std::make_unique<WriterListener>(core_->sink, spec.id);
@@ -313,10 +285,11 @@ class FastParticipant final : public ParticipantImpl {
     return std::unique_ptr<WriterImpl>(std::make_unique<FastWriter<Domain, Wire>>(core_, w, std::move(listener)));
   }
 
-  template <class Domain, class Wire, class PubSub>
+  template <class Domain>
   Result<std::unique_ptr<ReaderImpl>> make_reader(const TopicSpec& spec, const EndpointOptions& options,
                                                   ErasedCallback cb) {
-    auto t = core_->topic(spec, dds::TypeSupport(new PubSub()));
+    using Wire = typename fastdds::Vendor<Domain>::Wire;
+    auto t = core_->topic(spec, dds::TypeSupport(new typename fastdds::Vendor<Domain>::PubSub()));
     if (!t) return t.error();
     dds::DataReaderQos qos = fastdds::reader_qos(spec, options.qos, *core_->subscriber);
     auto listener = std::make_unique<ReaderListener<Domain, Wire>>(core_->sink, spec.id, std::move(cb));

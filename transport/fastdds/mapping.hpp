@@ -7,9 +7,27 @@
 #pragma once
 
 #include "fastdds_types/poinsot.h"  // generated into the build tree
+#include "fastdds_types/poinsotPubSubTypes.h"
 #include "poinsot/transport/messages.hpp"
 
 namespace poinsot::transport::fastdds {
+
+/// The generated type and type support of each topic's message, for the backend's generic code. fastddsgen names
+/// them after the IDL struct, which the domain struct shares.
+template <class T>
+struct Vendor;
+#define POINSOT_FASTDDS_VENDOR(Name)           \
+  template <>                                  \
+  struct Vendor<Name> {                        \
+    using Wire = ::poinsot::Name;              \
+    using PubSub = ::poinsot::Name##PubSubType; \
+  }
+POINSOT_FASTDDS_VENDOR(ManeuverRequest);
+POINSOT_FASTDDS_VENDOR(ManeuverStatus);
+POINSOT_FASTDDS_VENDOR(ReferenceProfile);
+POINSOT_FASTDDS_VENDOR(AttitudeTelemetry);
+POINSOT_FASTDDS_VENDOR(Heartbeat);
+#undef POINSOT_FASTDDS_VENDOR
 
 void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out);
 void to_wire(const ManeuverStatus& in, ::poinsot::ManeuverStatus& out);

@@ -13,45 +13,23 @@
 namespace poinsot::transport::detail {
 namespace {
 
-// What the bus needs to know about a message type it only sees as void*.
+// What the bus needs to know about a message type it only sees as void*: its instance key (from the topic traits)
+// and a copy for the transient-local history.
 struct TypeOps {
   std::string (*key)(const void*);
   std::shared_ptr<const void> (*clone)(const void*);
 };
 
-template <class T>
-std::shared_ptr<const void> clone_as(const void* p) {
-  return std::make_shared<const T>(*static_cast<const T*>(p));
-}
-
 TypeOps ops_for(TopicId id) {
-  switch (id) {
-    case TopicId::maneuver_request:
-      return {[](const void* p) {
-                const auto& m = *static_cast<const ManeuverRequest*>(p);
-                return m.spacecraft_id + '\n' + m.request_id;
-              },
-              &clone_as<ManeuverRequest>};
-    case TopicId::maneuver_status:
-      return {[](const void* p) {
-                const auto& m = *static_cast<const ManeuverStatus*>(p);
-                return m.spacecraft_id + '\n' + m.request_id;
-              },
-              &clone_as<ManeuverStatus>};
-    case TopicId::reference_profile:
-      return {[](const void* p) { return static_cast<const ReferenceProfile*>(p)->spacecraft_id; },
-              &clone_as<ReferenceProfile>};
-    case TopicId::attitude_telemetry:
-      return {[](const void* p) { return static_cast<const AttitudeTelemetry*>(p)->spacecraft_id; },
-              &clone_as<AttitudeTelemetry>};
-    case TopicId::heartbeat:
-      return {[](const void* p) {
-                const auto& m = *static_cast<const Heartbeat*>(p);
-                return m.component_name + '\n' + m.instance_name;
-              },
-              &clone_as<Heartbeat>};
-  }
-  return {nullptr, nullptr};
+  return visit_topic(
+      id,
+      []<class T>(std::type_identity<T>) {
+        return TypeOps{[](const void* p) { return instance_key(*static_cast<const T*>(p)); },
+                       [](const void* p) -> std::shared_ptr<const void> {
+                         return std::make_shared<const T>(*static_cast<const T*>(p));
+                       }};
+      },
+      TypeOps{nullptr, nullptr});
 }
 
 struct ReaderState {

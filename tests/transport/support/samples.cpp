@@ -201,19 +201,8 @@ nlohmann::json to_json(const Heartbeat& m) {
 }
 
 nlohmann::json sample_json(TopicId topic, int index) {
-  switch (topic) {
-    case TopicId::maneuver_request:
-      return to_json(make_sample<ManeuverRequest>(index));
-    case TopicId::maneuver_status:
-      return to_json(make_sample<ManeuverStatus>(index));
-    case TopicId::reference_profile:
-      return to_json(make_sample<ReferenceProfile>(index));
-    case TopicId::attitude_telemetry:
-      return to_json(make_sample<AttitudeTelemetry>(index));
-    case TopicId::heartbeat:
-      return to_json(make_sample<Heartbeat>(index));
-  }
-  return {};
+  return visit_topic(
+      topic, [&]<class T>(std::type_identity<T>) { return to_json(make_sample<T>(index)); }, nlohmann::json{});
 }
 
 }  // namespace poinsot::transport::testing

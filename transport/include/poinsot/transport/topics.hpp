@@ -1,20 +1,42 @@
-// The one table of topics: name, type, QoS profile name and QoS. docs/transport.md shows the same table;
-// config/fastdds_profiles.xml carries the Fast DDS profiles of the same names (a unit test checks they agree), and
-// the Cyclone backend applies the QoS from this table in code (Cyclone 0.10 has no QoS in its XML).
+// The topics, each described once by its traits: DDS topic name, type name, QoS profile name, key fields and QoS.
+// The backends dispatch on these traits (for_each_topic / visit_topic) instead of per-topic code; the in-process
+// backend takes its instance keys from them. Adding a topic: docs/transport.md "Adding a topic".
+// docs/transport.md shows the same table; config/fastdds_profiles.xml carries the Fast DDS profiles of the same
+// names (a unit test checks they agree, another that the key fields are the IDL's @key fields), and the Cyclone
+// backend applies the QoS from here in code (Cyclone 0.10 has no QoS in its XML).
 //
-// Contract: constant data; all functions are thread-safe, non-blocking and allocation-free.
+// QoS choices, in one place:
+//  - requests: each request is its own instance (key spacecraft_id + request_id), so keep-last never drops a
+//    distinct request; depth 100 covers a re-sent request_id. Volatile: a planner that starts later must not
+//    execute stale commands.
+//  - statuses: transient-local, one instance per request, so a requester that (re)joins late still sees its answer.
+//    Keep-last 1: the planner's retirement (unregistering old statuses to bound memory) replaces the answer in the
+//    history, so the planner retires only what every reader has acknowledged (Writer::acknowledged). Depth 2 kept
+//    the answer behind its unregistration, which Fast DDS 2.9 cannot clean up: notifying the unregistration
+//    removes the older answer mid-loop, and StatefulWriter::check_acked_status then skips changes (the history
+//    leaks) or spins forever holding the writer's mutex (planner wedged; docs/transport.md).
+//  - profiles: transient-local keep-last 1 per spacecraft: a late joiner gets the current plan, never an old one.
+//  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
+//  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
+//
+// Contract: constant data; all functions are thread-safe, non-blocking and allocation-free (instance_key allocates).
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <tuple>
+#include <type_traits>
 
 #include "poinsot/transport/messages.hpp"
 
 namespace poinsot::transport {
 
+/// Index into the topic table; the order of TopicTypes below.
 enum class TopicId : std::uint8_t {
   maneuver_request,
   maneuver_status,
@@ -22,7 +44,6 @@ enum class TopicId : std::uint8_t {
   attitude_telemetry,
   heartbeat
 };
-inline constexpr std::size_t kTopicCount = 5;
 
 enum class Reliability : std::uint8_t { best_effort, reliable };
 enum class Durability : std::uint8_t { volatile_durability, transient_local };
@@ -40,42 +61,128 @@ struct QosSpec {
 
 struct TopicSpec {
   TopicId id;
+  std::string_view name;          ///< short name for logs and tools, e.g. "maneuver_request"
   std::string_view topic_name;    ///< DDS topic name, e.g. "poinsot/maneuver_request"
   std::string_view type_name;     ///< "poinsot::ManeuverRequest", identical for both vendors
   std::string_view profile_name;  ///< Fast DDS data_writer/data_reader profile base name ("<name>.writer"/".reader")
-  std::string_view key_fields;    ///< for documentation and logs
+  std::string_view key_fields;    ///< the IDL's @key fields, in order (checked against idl/poinsot.idl)
   QosSpec qos;
 };
 
-[[nodiscard]] const TopicSpec& topic_spec(TopicId id) noexcept;
-[[nodiscard]] std::span<const TopicSpec> all_topics() noexcept;
-[[nodiscard]] std::string_view to_string(TopicId id) noexcept;  ///< "maneuver_request", ...
+/// One specialization per topic: `spec` (the table row) and `key` (the key members, in the order of key_fields).
+template <class T>
+struct TopicTraits;
+
+namespace qos_detail {
+using std::chrono::milliseconds;
+inline constexpr QosSpec kCommand{Reliability::reliable, Durability::volatile_durability, 100, std::nullopt,
+                                  std::nullopt, milliseconds{100}};
+inline constexpr QosSpec kState{Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt,
+                                milliseconds{100}};
+inline constexpr QosSpec kStream{Reliability::best_effort, Durability::volatile_durability, 10, milliseconds{1000},
+                                 std::nullopt, milliseconds{100}};
+inline constexpr QosSpec kHeartbeat{Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000},
+                                    milliseconds{3000}, milliseconds{100}};
+}  // namespace qos_detail
+
+template <>
+struct TopicTraits<ManeuverRequest> {
+  static constexpr TopicSpec spec{TopicId::maneuver_request,  "maneuver_request",         "poinsot/maneuver_request",
+                                  "poinsot::ManeuverRequest", "poinsot.maneuver_request", "spacecraft_id, request_id",
+                                  qos_detail::kCommand};
+  static constexpr auto key = std::tuple{&ManeuverRequest::spacecraft_id, &ManeuverRequest::request_id};
+};
+template <>
+struct TopicTraits<ManeuverStatus> {
+  static constexpr TopicSpec spec{TopicId::maneuver_status,  "maneuver_status",         "poinsot/maneuver_status",
+                                  "poinsot::ManeuverStatus", "poinsot.maneuver_status", "spacecraft_id, request_id",
+                                  qos_detail::kState};
+  static constexpr auto key = std::tuple{&ManeuverStatus::spacecraft_id, &ManeuverStatus::request_id};
+};
+template <>
+struct TopicTraits<ReferenceProfile> {
+  static constexpr TopicSpec spec{TopicId::reference_profile,  "reference_profile",         "poinsot/reference_profile",
+                                  "poinsot::ReferenceProfile", "poinsot.reference_profile", "spacecraft_id",
+                                  qos_detail::kState};
+  static constexpr auto key = std::tuple{&ReferenceProfile::spacecraft_id};
+};
+template <>
+struct TopicTraits<AttitudeTelemetry> {
+  static constexpr TopicSpec spec{TopicId::attitude_telemetry,  "attitude_telemetry",         "poinsot/attitude_telemetry",
+                                  "poinsot::AttitudeTelemetry", "poinsot.attitude_telemetry", "spacecraft_id",
+                                  qos_detail::kStream};
+  static constexpr auto key = std::tuple{&AttitudeTelemetry::spacecraft_id};
+};
+template <>
+struct TopicTraits<Heartbeat> {
+  static constexpr TopicSpec spec{TopicId::heartbeat,  "heartbeat",         "poinsot/heartbeat",
+                                  "poinsot::Heartbeat", "poinsot.heartbeat", "component_name, instance_name",
+                                  qos_detail::kHeartbeat};
+  static constexpr auto key = std::tuple{&Heartbeat::component_name, &Heartbeat::instance_name};
+};
+
+template <class... Ts>
+struct TypeList {};
+/// Every topic's message type, in TopicId order: what the backends instantiate their generic code for.
+using TopicTypes = TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat>;
+
+namespace detail {
+template <class... Ts>
+constexpr std::array<TopicSpec, sizeof...(Ts)> table(TypeList<Ts...> /*types*/) {
+  return {TopicTraits<Ts>::spec...};
+}
+template <class... Ts>
+constexpr bool in_id_order(TypeList<Ts...> /*types*/) {
+  std::size_t i = 0;
+  return ((static_cast<std::size_t>(TopicTraits<Ts>::spec.id) == i++) && ...);
+}
+}  // namespace detail
+
+inline constexpr auto kTopicTable = detail::table(TopicTypes{});
+inline constexpr std::size_t kTopicCount = kTopicTable.size();
+static_assert(detail::in_id_order(TopicTypes{}), "TopicTypes must list the topics in TopicId order");
+
+/// The topic each message type travels on.
+template <class T>
+inline constexpr TopicId topic_of_v = TopicTraits<T>::spec.id;
+template <class T>
+struct DefaultTopic {  // older spelling of topic_of_v
+  static constexpr TopicId value = topic_of_v<T>;
+};
+
+[[nodiscard]] constexpr const TopicSpec& topic_spec(TopicId id) noexcept {
+  return kTopicTable[static_cast<std::size_t>(id)];
+}
+[[nodiscard]] constexpr std::span<const TopicSpec> all_topics() noexcept {
+  return kTopicTable;
+}
+[[nodiscard]] constexpr std::string_view to_string(TopicId id) noexcept {
+  return static_cast<std::size_t>(id) < kTopicCount ? topic_spec(id).name : "unknown";
+}
 [[nodiscard]] std::optional<TopicId> topic_from_string(std::string_view name) noexcept;
 
-/// The topic each message type travels on by default.
+/// Calls `f(std::type_identity<T>{})` for the message type T of topic `id` and returns its result; `otherwise`
+/// when no topic has that id. This is how generic code reaches the typed world from a TopicId.
+template <class R, class F>
+R visit_topic(TopicId id, F&& f, R otherwise) {
+  return [&]<class... Ts>(TypeList<Ts...> /*types*/) {
+    std::optional<R> out;
+    (void)((topic_of_v<Ts> == id ? (out.emplace(f(std::type_identity<Ts>{})), true) : false) || ...);
+    return out ? std::move(*out) : std::move(otherwise);
+  }(TopicTypes{});
+}
+
+/// The instance a sample belongs to: its key fields joined by '\n' (which no bounded id contains in practice; only
+/// the in-process backend uses it, DDS computes its own key hash). Allocates.
 template <class T>
-struct DefaultTopic;
-template <>
-struct DefaultTopic<ManeuverRequest> {
-  static constexpr TopicId value = TopicId::maneuver_request;
-};
-template <>
-struct DefaultTopic<ManeuverStatus> {
-  static constexpr TopicId value = TopicId::maneuver_status;
-};
-template <>
-struct DefaultTopic<ReferenceProfile> {
-  static constexpr TopicId value = TopicId::reference_profile;
-};
-template <>
-struct DefaultTopic<AttitudeTelemetry> {
-  static constexpr TopicId value = TopicId::attitude_telemetry;
-};
-template <>
-struct DefaultTopic<Heartbeat> {
-  static constexpr TopicId value = TopicId::heartbeat;
-};
-template <class T>
-inline constexpr TopicId topic_of_v = DefaultTopic<T>::value;
+[[nodiscard]] std::string instance_key(const T& msg) {
+  return std::apply(
+      [&](auto... member) {
+        std::string k;
+        ((k.append(msg.*member).push_back('\n')), ...);
+        return k;
+      },
+      TopicTraits<T>::key);
+}
 
 }  // namespace poinsot::transport
