@@ -39,6 +39,7 @@ endif()
 
 if(POINSOT_BUILD_TRANSPORT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/CMakeLists.txt)
   add_subdirectory(transport)
+  add_subdirectory(client)
 endif()
 add_subdirectory(tools)
 if(POINSOT_BUILD_TRANSPORT)

@@ -1,28 +1,23 @@
 // `poinsot request`: publishes manoeuvre requests to a running planner over DDS, waits for each status (and
 // profile), prints one JSON answer per request, in input order.
 //
-// Delivery: requests are volatile, so a request written while no planner listens, or to a planner that is killed
-// before answering, is lost. The tool therefore re-sends every request that has no status yet, with the same
-// request_id, until --timeout (policy in run_request); the planner answers each id once (it de-duplicates).
-// That is how a killed-and-restarted planner still answers every request (docs/planner.md).
+// Delivery (probe, re-send with the same id, one answer per id) is poinsot::client's (client/requester.hpp); this
+// file is the command line and the JSON in and out.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
 #include "json_io.hpp"
+#include "poinsot/client/requester.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::tools {
@@ -72,21 +67,12 @@ struct RequestArgs {
   std::string security_log;
 };
 
+// One input line: a request to send, or a line answered locally.
 struct Pending {
   std::optional<json> id;
   std::optional<tp::ManeuverRequest> request;  ///< empty when the line was rejected locally
   json local_answer;
-  std::size_t order = 0;  ///< send order among requests of the same spacecraft
-  Clock::time_point first_sent{};
-  Clock::time_point last_sent{};
-  int sends = 0;
-};
-
-struct Received {
-  std::optional<tp::ManeuverStatus> status;
-  Clock::time_point status_at{};
-  int statuses = 0;
-  std::optional<tp::ReferenceProfile> profile;
+  client::Requester::Handle handle = 0;  ///< when `request` is set
 };
 
 bool read_inputs(const RequestArgs& a, std::vector<std::string>& lines) {
@@ -116,7 +102,6 @@ T field_or(const json& j, const char* key, T fallback) {
 
 std::vector<Pending> build_requests(const RequestArgs& a, const std::vector<std::string>& lines) {
   std::vector<Pending> out;
-  std::map<std::string, std::size_t> per_spacecraft;
   const std::string requester = a.requester.empty() ? "poinsot-request-" + std::to_string(getpid()) : a.requester;
   std::size_t n = 0;
   for (const std::string& line : lines) {
@@ -147,7 +132,6 @@ std::vector<Pending> build_requests(const RequestArgs& a, const std::vector<std:
       r.method = std::string(solver::to_string(parsed->method));
       r.epoch_s = j.is_object() ? field_or<double>(j, "epoch_s", a.epoch_s) : a.epoch_s;
       r.sample_period_s = j.is_object() ? field_or<double>(j, "sample_period_s", a.sample_period_s) : a.sample_period_s;
-      p.order = per_spacecraft[r.spacecraft_id]++;
       p.request = std::move(r);
       out.push_back(std::move(p));
     }
@@ -166,22 +150,55 @@ json profile_json(const tp::ReferenceProfile& p) {
           {"T_s", p.T_s}};
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
-  return v[std::min(i, v.size() - 1)];
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// One answer line; counts it into `summary`'s tallies. Under the requester's lock.
+json answer_line(const Pending& p, const client::Requester::View& v, bool wait_profile, json& tally, int& exit_code,
+                 std::vector<double>& latencies_ms) {
+  json out;
+  if (p.id) out["id"] = *p.id;
+  if (!p.request) {
+    out.update(p.local_answer);
+    tally["local_rejected"] = tally["local_rejected"].get<int>() + 1;
+    exit_code = std::max(exit_code, 1);
+    return out;
+  }
+  const client::Tracked& t = v.requests[p.handle];
+  out["request_id"] = p.request->request_id;
+  out["spacecraft_id"] = p.request->spacecraft_id;
+  out["sends"] = t.sends;
+  if (!t.status) {
+    out["status"] = "timeout";
+    out["statuses_received"] = 0;
+    tally["timeout"] = tally["timeout"].get<int>() + 1;
+    exit_code = 3;
+    return out;
+  }
+  const tp::ManeuverStatus& s = *t.status;
+  out["status"] = std::string(tp::to_string(s.code));
+  if (s.code != tp::StatusCode::ok) out["error"] = {{"code", s.error_code}, {"message", s.error_message}};
+  out["solve_time_us"] = s.solve_time_us;
+  const double latency_ms = std::chrono::duration<double, std::milli>(t.status_at - t.first_sent).count();
+  out["latency_ms"] = latency_ms;
+  latencies_ms.push_back(latency_ms);
+  out["statuses_received"] = t.statuses;
+  tally["duplicate_statuses"] = tally["duplicate_statuses"].get<int>() + (t.statuses - 1);
+  if (t.profile) {
+    out["profile"] = profile_json(*t.profile);
+  } else {
+    const bool complete = !wait_profile || v.superseded(p.handle);
+    out["profile"] = (s.code == tp::StatusCode::ok && complete) ? json("superseded") : json(nullptr);
+  }
+  const std::string code(tp::to_string(s.code));
+  tally[code] = tally[code].get<int>() + 1;
+  if (s.code != tp::StatusCode::ok) exit_code = std::max(exit_code, 1);
+  return out;
 }
 
 int run_request(const RequestArgs& a) {
-  // Ctrl-C must delete the participant (a killed DDS process leaves files in /dev/shm): take the signals
-  // synchronously and poll for them in the wait loop below. No thread exists yet at this point.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-
+  client::Interrupts interrupts;  // before any thread: Ctrl-C must still delete the participant
   std::vector<std::string> lines;
   if (!read_inputs(a, lines)) {
     std::cerr << "poinsot request: cannot open " << a.input << "\n";
@@ -189,240 +206,90 @@ int run_request(const RequestArgs& a) {
   }
   std::vector<Pending> pending = build_requests(a, lines);
 
-  tp::Backend backend = tp::Backend::fastdds;
-  {
-    auto b = a.transport.empty() ? tp::backend_from_env(tp::Backend::fastdds) : tp::backend_from_string(a.transport);
-    if (!b) {
-      std::cerr << "poinsot request: " << b.error().message() << "\n";
-      return 2;
-    }
-    backend = *b;
-  }
-  tp::ParticipantOptions po;
-  po.domain_id = a.domain_id;
-  po.name = "poinsot-request";
-  po.config_file = a.dds_config;
-  if (!a.security_dir.empty()) {
-    po.security = tp::security_from_dir(a.security_dir, a.security_identity);
-    po.security.log_file = a.security_log;
-    std::cerr << "poinsot request: DDS Security on (identity " << po.security.identity_cert << ")\n";
-  }
-  auto participant = tp::make_participant(backend, po);
-  if (!participant) {
-    std::cerr << "poinsot request: " << participant.error().message() << "\n";
+  auto backend = a.transport.empty() ? tp::backend_from_env(tp::Backend::fastdds) : tp::backend_from_string(a.transport);
+  if (!backend) {
+    std::cerr << "poinsot request: " << backend.error().message() << "\n";
     return 2;
   }
-
-  std::mutex m;
-  std::map<std::string, Received> received;                 // by spacecraft_id + '\x1f' + request_id
-  std::map<std::string, std::size_t> index;                 // same key -> position in `pending`
-  std::map<std::string, std::size_t> newest_profile_order;  // per spacecraft: latest of our requests with a profile
-  std::uint64_t status_samples = 0;
-  for (std::size_t i = 0; i < pending.size(); ++i) {
-    if (pending[i].request) index[pending[i].request->spacecraft_id + '\x1f' + pending[i].request->request_id] = i;
+  client::RequesterOptions ro;
+  ro.backend = *backend;
+  ro.participant.domain_id = a.domain_id;
+  ro.participant.name = "poinsot-request";
+  ro.participant.config_file = a.dds_config;
+  ro.participant.security = client::security_from_flags(a.security_dir, a.security_identity, a.security_log);
+  if (ro.participant.security.enabled()) {
+    std::cerr << "poinsot request: DDS Security on (identity " << ro.participant.security.identity_cert << ")\n";
   }
-  const auto key_of = [](const std::string& sc, const std::string& rid) { return sc + '\x1f' + rid; };
-
-  auto status_reader =
-      (*participant)->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status, [&](const tp::ManeuverStatus& s) {
-        std::lock_guard lock(m);
-        const std::string key = key_of(s.spacecraft_id, s.request_id);
-        if (!index.contains(key)) return;  // someone else's request (statuses are transient-local)
-        ++status_samples;
-        Received& r = received[key];
-        ++r.statuses;
-        if (!r.status) {
-          r.status = s;
-          r.status_at = Clock::now();
-        }
-      });
-  auto profile_reader =
-      (*participant)
-          ->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile, [&](const tp::ReferenceProfile& p) {
-            std::lock_guard lock(m);
-            const std::string key = key_of(p.spacecraft_id, p.request_id);
-            const auto it = index.find(key);
-            if (it == index.end()) return;
-            received[key].profile = p;
-            auto& newest = newest_profile_order[p.spacecraft_id];
-            newest = std::max(newest, pending[it->second].order + 1);
-          });
-  auto writer = (*participant)->create_writer<tp::ManeuverRequest>();
-  if (!status_reader || !profile_reader || !writer) {
-    std::cerr << "poinsot request: cannot create the DDS endpoints\n";
+  ro.on_write_error = [](const tp::ManeuverRequest& r, const tp::Error& e) {
+    std::cerr << "poinsot request: write " << r.request_id << ": " << e.message() << "\n";
+  };
+  auto requester = client::Requester::create(std::move(ro));
+  if (!requester) {
+    std::cerr << "poinsot request: " << requester.error().message() << "\n";
     return 2;
   }
-  // Volatile requests written before a planner matched are lost; wait for one (re-sending covers the rest).
-  const bool matched =
-      writer->wait_for_matched(1, std::chrono::milliseconds(static_cast<long>(a.wait_planner_s * 1000.0)));
-  if (!matched) std::cerr << "poinsot request: no planner matched after " << a.wait_planner_s << " s; sending anyway\n";
+  client::Requester& req = **requester;
+  for (Pending& p : pending) {
+    if (p.request) p.handle = req.add(*p.request);
+  }
+  if (!req.wait_for_planner(seconds(a.wait_planner_s))) {
+    std::cerr << "poinsot request: no planner matched after " << a.wait_planner_s << " s; sending anyway\n";
+  }
 
   const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.timeout_s));
-  const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(a.resend_period_s));
-  std::uint64_t resends = 0, write_errors = 0;
-  const auto send = [&](Pending& p) {
-    const auto now = Clock::now();
-    if (p.sends == 0) p.first_sent = now;
-    p.last_sent = now;
-    ++p.sends;
-    if (auto s = writer->write(*p.request); !s) {
-      ++write_errors;
-      std::cerr << "poinsot request: write " << p.request->request_id << ": " << s.error().message() << "\n";
-    }
-  };
-  // A writer can report "matched" before the planner's reader has matched it back; samples written in that window
-  // are historical to the planner's volatile reader and are dropped (Fast DDS drops them all, Cyclone mostly not).
-  // Nothing we can observe closes that window, so the first request is a probe: re-sent with a doubling period
-  // (20 ms up to the resend period, same id: the planner answers it once) until any status of ours arrives, and
-  // only then are the others written. A burst is then never written into the void, and a single request costs
-  // tens of milliseconds instead of a re-send period when its first write is lost.
-  const auto probe_it = std::find_if(pending.begin(), pending.end(), [](const Pending& p) { return p.request; });
-  Pending* const probe = probe_it == pending.end() ? nullptr : &*probe_it;
+  const auto deadline = start + seconds(a.timeout_s);
+  const client::ResendPolicy policy{seconds(a.resend_period_s), true};
+  // The first request probes (client/requester.hpp); only then are the others written, so a burst is never
+  // written into the void.
+  const auto probe = std::find_if(pending.begin(), pending.end(), [](const Pending& p) { return p.request; });
   bool interrupted = false;
-  std::uint64_t probe_resends = 0;
-  if (probe != nullptr) {
-    send(*probe);
-    auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(20));
-    auto next = Clock::now() + period;
-    for (;;) {
-      {
-        std::lock_guard lock(m);
-        if (status_samples > 0) break;
-      }
-      const auto now = Clock::now();
-      if (now >= deadline) break;
-      if (now >= next) {
-        send(*probe);
-        ++probe_resends;
-        period = std::min(2 * period, resend);
-        next = now + period;
-      }
-      const timespec poll{0, 2'000'000};
-      if (sigtimedwait(&signals, nullptr, &poll) > 0) {
-        interrupted = true;
-        break;
-      }
-    }
+  if (probe != pending.end()) {
+    interrupted = req.probe(probe->handle, policy.period, deadline, interrupts) == client::Outcome::interrupted;
   }
-  resends += probe_resends;
-  for (Pending& p : pending) {
-    if (p.request && &p != probe && !interrupted) send(p);
+  for (auto it = pending.begin(); it != pending.end() && !interrupted; ++it) {
+    if (it->request && it != probe) req.send(it->handle);
   }
-
-  const auto complete = [&](const Pending& p) {
-    const auto it = received.find(key_of(p.request->spacecraft_id, p.request->request_id));
-    if (it == received.end() || !it->second.status) return false;
-    if (!a.wait_profile || it->second.status->code != tp::StatusCode::ok || it->second.profile) return true;
-    const auto n = newest_profile_order.find(p.request->spacecraft_id);
-    return n != newest_profile_order.end() && n->second > p.order + 1;  // superseded by a later one of ours
-  };
-  // Re-send policy. While statuses keep arriving the planner is alive and busy: re-sending then only adds load.
-  // So an unanswered request is re-sent when no status at all arrived for a resend period (planner dead,
-  // restarting, or the request lost), or when it has waited ten periods regardless.
-  std::uint64_t seen_status_samples = 0;
-  auto last_status_progress = Clock::now();
-  while (!interrupted) {
-    bool all_done = true;
-    const auto now = Clock::now();
-    {
-      std::lock_guard lock(m);
-      if (status_samples != seen_status_samples) {
-        seen_status_samples = status_samples;
-        last_status_progress = now;
-      }
-      const bool quiet = now - last_status_progress >= resend;
-      for (Pending& p : pending) {
-        if (!p.request || complete(p)) continue;
-        all_done = false;
-        const auto it = received.find(key_of(p.request->spacecraft_id, p.request->request_id));
-        const bool has_status = it != received.end() && it->second.status;
-        if (has_status) continue;
-        const auto waited = now - p.last_sent;
-        if ((quiet && waited >= resend) || waited >= 10 * resend) {
-          send(p);
-          ++resends;
-        }
-      }
-    }
-    if (all_done || now >= deadline) break;
-    const timespec poll{0, 20'000'000};
-    if (sigtimedwait(&signals, nullptr, &poll) > 0) {
-      interrupted = true;
-      break;
-    }
+  if (!interrupted) {
+    interrupted = req.collect(policy, deadline, interrupts, [&](const client::Requester::View& v) {
+      return std::all_of(pending.begin(), pending.end(), [&](const Pending& p) {
+        if (!p.request) return true;
+        const client::Tracked& t = v.requests[p.handle];
+        if (!t.status) return false;
+        return !a.wait_profile || t.status->code != tp::StatusCode::ok || t.profile || v.superseded(p.handle);
+      });
+    }) == client::Outcome::interrupted;
   }
 
   int exit_code = 0;
   std::vector<double> latencies_ms;
-  std::uint64_t ok = 0, rejected = 0, failed = 0, timeouts = 0, local = 0, duplicates = 0;
-  {
-    std::lock_guard lock(m);
-    for (const Pending& p : pending) {
-      json out;
-      if (p.id) out["id"] = *p.id;
-      if (!p.request) {
-        out.update(p.local_answer);
-        ++local;
-        exit_code = std::max(exit_code, 1);
-        std::cout << out.dump() << '\n';
-        continue;
-      }
-      out["request_id"] = p.request->request_id;
-      out["spacecraft_id"] = p.request->spacecraft_id;
-      out["sends"] = p.sends;
-      const auto it = received.find(key_of(p.request->spacecraft_id, p.request->request_id));
-      if (it == received.end() || !it->second.status) {
-        out["status"] = "timeout";
-        out["statuses_received"] = 0;
-        ++timeouts;
-        exit_code = 3;
-        std::cout << out.dump() << '\n';
-        continue;
-      }
-      const Received& r = it->second;
-      const tp::ManeuverStatus& s = *r.status;
-      out["status"] = std::string(tp::to_string(s.code));
-      if (s.code != tp::StatusCode::ok) out["error"] = {{"code", s.error_code}, {"message", s.error_message}};
-      out["solve_time_us"] = s.solve_time_us;
-      const double latency_ms = std::chrono::duration<double, std::milli>(r.status_at - p.first_sent).count();
-      out["latency_ms"] = latency_ms;
-      latencies_ms.push_back(latency_ms);
-      out["statuses_received"] = r.statuses;
-      duplicates += static_cast<std::uint64_t>(r.statuses - 1);
-      if (r.profile) {
-        out["profile"] = profile_json(*r.profile);
-      } else {
-        out["profile"] = (s.code == tp::StatusCode::ok && complete(p)) ? json("superseded") : json(nullptr);
-      }
-      if (s.code == tp::StatusCode::ok) ++ok;
-      if (s.code == tp::StatusCode::rejected) ++rejected;
-      if (s.code == tp::StatusCode::failed) ++failed;
-      if (s.code != tp::StatusCode::ok) exit_code = std::max(exit_code, 1);
-      std::cout << out.dump() << '\n';
-    }
-    json summary = {{"requests", pending.size()},
-                    {"sent", pending.size() - local},
-                    {"resends", resends},
-                    {"write_errors", write_errors},
-                    {"ok", ok},
-                    {"rejected", rejected},
-                    {"failed", failed},
-                    {"timeout", timeouts},
-                    {"local_rejected", local},
-                    {"status_samples", status_samples},
-                    {"duplicate_statuses", duplicates},
-                    {"latency_ms_p50", percentile(latencies_ms, 0.5)},
-                    {"latency_ms_p99", percentile(latencies_ms, 0.99)},
-                    {"latency_ms_max", percentile(latencies_ms, 1.0)},
-                    {"elapsed_s", std::chrono::duration<double>(Clock::now() - start).count()},
-                    {"transport", std::string(tp::to_string(backend))},
-                    {"interrupted", interrupted}};
-    if (a.summary_file.empty()) {
-      std::cerr << "summary: " << summary.dump() << '\n';
-    } else {
-      std::ofstream(a.summary_file) << summary.dump() << '\n';
-    }
+  json tally = {{"ok", 0}, {"rejected", 0}, {"failed", 0}, {"timeout", 0}, {"local_rejected", 0},
+                {"duplicate_statuses", 0}};
+  req.inspect([&](const client::Requester::View& v) {
+    for (const Pending& p : pending) std::cout << answer_line(p, v, a.wait_profile, tally, exit_code, latencies_ms).dump() << '\n';
+  });
+  const client::Counters c = req.counters();
+  const auto local = tally["local_rejected"].get<std::size_t>();
+  const json summary = {{"requests", pending.size()},
+                        {"sent", pending.size() - local},
+                        {"resends", c.resends},
+                        {"write_errors", c.write_errors},
+                        {"ok", tally["ok"]},
+                        {"rejected", tally["rejected"]},
+                        {"failed", tally["failed"]},
+                        {"timeout", tally["timeout"]},
+                        {"local_rejected", local},
+                        {"status_samples", c.status_samples},
+                        {"duplicate_statuses", tally["duplicate_statuses"]},
+                        {"latency_ms_p50", client::percentile(latencies_ms, 0.5)},
+                        {"latency_ms_p99", client::percentile(latencies_ms, 0.99)},
+                        {"latency_ms_max", client::percentile(latencies_ms, 1.0)},
+                        {"elapsed_s", std::chrono::duration<double>(Clock::now() - start).count()},
+                        {"transport", std::string(tp::to_string(req.backend()))},
+                        {"interrupted", interrupted}};
+  if (a.summary_file.empty()) {
+    std::cerr << "summary: " << summary.dump() << '\n';
+  } else {
+    std::ofstream(a.summary_file) << summary.dump() << '\n';
   }
   std::cout << std::flush;
   return interrupted ? 130 : exit_code;

@@ -5,16 +5,16 @@
 // for --resend-period seconds is re-sent with the same request_id (the planner answers each id once, also after a
 // restart: docs/planner.md). After the last scheduled request it waits up to --drain seconds for the stragglers.
 //
-// Re-send policy: per request (no status for one period since its last send). `poinsot request` instead waits for
-// the whole bus to go quiet before re-sending, which suits one burst; with a fleet the statuses of fresh requests
-// never stop, so that rule would hold the unanswered ones of a planner restart back for ten periods.
+// Re-send policy: per request (poinsot::client::ResendPolicy with only_when_quiet = false). `poinsot request`
+// instead waits for the whole bus to go quiet before re-sending, which suits one burst; with a fleet the statuses
+// of fresh requests never stop, so that rule would hold the unanswered ones of a planner restart back for ten
+// periods.
 //
 // Prints one JSON line on stdout (sent, answered, lost, duplicates, latency, rates; see the end of run()); with
 // --answers-log, one line per answered request, in arrival order: "<unix time s> <spacecraft> <request_id> <sends>
 // <latency ms>", so that a harness can time a restart against the answers.
 // Exit status: 0 when every request was answered, 3 when any was lost, 2 on a command-line or transport error,
 // 130 when interrupted (SIGINT/SIGTERM; the participant is still deleted).
-#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -25,13 +25,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
-#include <unordered_map>
 #include <vector>
 
+#include "poinsot/client/requester.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace {
@@ -53,23 +52,6 @@ struct Args {
   std::string answers_log;
 };
 
-// One scheduled request. Send times and counts belong to the main thread; the status fields to the callbacks,
-// under the mutex (the main thread reads them under it too).
-struct Request {
-  tp::ManeuverRequest msg;
-  Clock::time_point due{};
-  Clock::time_point first_sent{};
-  Clock::time_point last_sent{};
-  int sends = 0;
-  // written by the reader callbacks
-  bool answered = false;
-  int statuses = 0;
-  bool profile = false;
-  tp::StatusCode code = tp::StatusCode::ok;
-  Clock::time_point status_at{};
-  double status_unix_s = 0.0;
-};
-
 // The paper's manoeuvre (6.6)-(6.7), T = 60 s, the same request as bench/run_bus_bench.sh's REQ_BASE.
 tp::ManeuverRequest paper_request() {
   tp::ManeuverRequest r;
@@ -82,13 +64,6 @@ tp::ManeuverRequest paper_request() {
   return r;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
-  return v[std::min(i, v.size() - 1)];
-}
-
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -97,19 +72,8 @@ double unix_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-std::string key_of(const std::string& spacecraft, const std::string& request_id) {
-  return spacecraft + '\x1f' + request_id;
-}
-
 int run(const Args& a) {
-  // SIGINT/SIGTERM are polled (sigtimedwait) so that the participant is always deleted; blocked before any
-  // middleware thread exists, so every thread inherits the mask.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
-
+  poinsot::client::Interrupts interrupts;  // before any middleware thread: the participant is always deleted
   const long rounds = std::lround(a.duration_s * a.rate_hz);
   const long total = rounds * a.spacecraft;
   if (rounds < 1 || total > 2'000'000) {
@@ -122,68 +86,36 @@ int run(const Args& a) {
     std::cerr << "bench_fleet_load: " << backend.error().message() << "\n";
     return 2;
   }
+  poinsot::client::RequesterOptions ro;
+  ro.backend = *backend;
+  ro.participant.domain_id = a.domain_id;
+  ro.participant.name = "bench-fleet-load";
+  ro.on_write_error = [](const tp::ManeuverRequest& r, const tp::Error& e) {
+    std::cerr << "bench_fleet_load: write " << r.request_id << ": " << e.message() << "\n";
+  };
+  auto created = poinsot::client::Requester::create(std::move(ro));
+  if (!created) {
+    std::cerr << "bench_fleet_load: " << created.error().message() << "\n";
+    return 2;
+  }
+  poinsot::client::Requester& req = **created;
 
-  // Every request is built up front, in due order, so the callbacks only look them up.
+  // Every request is registered up front, in due order (handle i = the i-th due).
   const std::string requester = "fleet-" + std::to_string(getpid());
   const tp::ManeuverRequest base = paper_request();
-  std::vector<Request> requests(static_cast<std::size_t>(total));
-  std::unordered_map<std::string, std::size_t> index;
-  index.reserve(requests.size());
+  const auto n = static_cast<std::size_t>(total);
   for (long k = 0; k < rounds; ++k) {
     for (int s = 0; s < a.spacecraft; ++s) {
-      const auto i = static_cast<std::size_t>(k * a.spacecraft + s);
       char sc[32];
       std::snprintf(sc, sizeof sc, "%s%03d", a.prefix.c_str(), s);
-      Request& r = requests[i];
-      r.msg = base;
-      r.msg.spacecraft_id = sc;
-      r.msg.request_id = requester + "-" + sc + "-" + std::to_string(k);
-      r.msg.requester = requester;
-      index.emplace(key_of(r.msg.spacecraft_id, r.msg.request_id), i);
+      tp::ManeuverRequest r = base;
+      r.spacecraft_id = sc;
+      r.request_id = requester + "-" + sc + "-" + std::to_string(k);
+      r.requester = requester;
+      (void)req.add(std::move(r));
     }
   }
-
-  tp::ParticipantOptions po;
-  po.domain_id = a.domain_id;
-  po.name = "bench-fleet-load";
-  auto participant = tp::make_participant(*backend, po);
-  if (!participant) {
-    std::cerr << "bench_fleet_load: " << participant.error().message() << "\n";
-    return 2;
-  }
-  std::mutex m;
-  std::uint64_t status_samples = 0, profile_samples = 0;
-  auto status_reader =
-      (*participant)->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status, [&](const tp::ManeuverStatus& s) {
-        const auto now = Clock::now();
-        const double unix_s = unix_now_s();
-        std::lock_guard lock(m);
-        const auto it = index.find(key_of(s.spacecraft_id, s.request_id));
-        if (it == index.end()) return;  // another requester's (statuses are transient-local)
-        ++status_samples;
-        Request& r = requests[it->second];
-        ++r.statuses;
-        if (r.answered) return;
-        r.answered = true;
-        r.code = s.code;
-        r.status_at = now;
-        r.status_unix_s = unix_s;
-      });
-  auto profile_reader =
-      (*participant)
-          ->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile, [&](const tp::ReferenceProfile& p) {
-            std::lock_guard lock(m);
-            const auto it = index.find(key_of(p.spacecraft_id, p.request_id));
-            if (it == index.end()) return;
-            ++profile_samples;
-            requests[it->second].profile = true;
-          });
-  auto writer = (*participant)->create_writer<tp::ManeuverRequest>();
-  if (!status_reader || !profile_reader || !writer) {
-    std::cerr << "bench_fleet_load: cannot create the DDS endpoints\n";
-    return 2;
-  }
-  if (!writer->wait_for_matched(1, std::chrono::milliseconds(static_cast<long>(a.wait_planner_s * 1000.0)))) {
+  if (!req.wait_for_planner(seconds(a.wait_planner_s))) {
     std::cerr << "bench_fleet_load: no planner matched within " << a.wait_planner_s << " s\n";
     return 2;
   }
@@ -194,80 +126,51 @@ int run(const Args& a) {
   const auto start = Clock::now();
   const double start_unix_s = unix_now_s();
   const double period_s = 1.0 / a.rate_hz;
-  for (std::size_t i = 0; i < requests.size(); ++i) {
+  std::vector<Clock::time_point> due(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const std::size_t round = i / static_cast<std::size_t>(a.spacecraft);  // whole periods
     const std::size_t slot = i % static_cast<std::size_t>(a.spacecraft);   // this spacecraft's phase
-    requests[i].due =
-        start + seconds((static_cast<double>(round) + static_cast<double>(slot) / a.spacecraft) * period_s);
+    due[i] = start + seconds((static_cast<double>(round) + static_cast<double>(slot) / a.spacecraft) * period_s);
   }
-  const auto resend = seconds(a.resend_period_s);
-  const auto hard_deadline = requests.back().due + seconds(a.drain_s);
-  std::uint64_t resends = 0, write_errors = 0;
-  const auto send = [&](Request& r, Clock::time_point now) {
-    if (r.sends == 0) r.first_sent = now;
-    r.last_sent = now;
-    ++r.sends;
-    if (tp::Status st = writer->write(r.msg); !st) {
-      ++write_errors;
-      std::cerr << "bench_fleet_load: write " << r.msg.request_id << ": " << st.error().message() << "\n";
-    }
-  };
+  const poinsot::client::ResendPolicy policy{seconds(a.resend_period_s), false};
+  const auto hard_deadline = due.back() + seconds(a.drain_s);
 
-  std::size_t next = 0;              // first request not yet sent
-  std::vector<std::size_t> pending;  // sent, no status seen yet
+  std::size_t next = 0;  // first request not yet sent
   auto next_scan = start;
   bool interrupted = false;
   // Bounded by hard_deadline (the last due time plus the drain).
   for (;;) {
     const auto now = Clock::now();
-    while (next < requests.size() && requests[next].due <= now) {
-      send(requests[next], now);
-      pending.push_back(next);
-      ++next;
-    }
+    while (next < n && due[next] <= now) req.send(next++);
     if (now >= next_scan) {
       next_scan = now + std::chrono::milliseconds(20);
-      std::vector<std::size_t> resend_now;
-      {
-        std::lock_guard lock(m);
-        std::erase_if(pending, [&](std::size_t i) { return requests[i].answered; });
-        for (std::size_t i : pending) {
-          if (now - requests[i].last_sent >= resend) resend_now.push_back(i);
-        }
-      }
-      for (std::size_t i : resend_now) {
-        send(requests[i], now);
-        ++resends;
-      }
-      if (next == requests.size() && pending.empty()) break;
+      req.resend_due(policy, now);
+      if (next == n && req.outstanding() == 0) break;
     }
     if (now >= hard_deadline) break;
     auto wake = next_scan;
-    if (next < requests.size()) wake = std::min(wake, requests[next].due);
-    const auto wait_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(wake - Clock::now()).count();
-    if (wait_ns > 0) {
-      const timespec ts{static_cast<time_t>(wait_ns / 1'000'000'000), static_cast<long>(wait_ns % 1'000'000'000)};
-      if (sigtimedwait(&signals, nullptr, &ts) > 0) {
-        interrupted = true;
-        break;
-      }
+    if (next < n) wake = std::min(wake, due[next]);
+    if (interrupts.wait(wake - Clock::now())) {
+      interrupted = true;
+      break;
     }
   }
   const auto end = Clock::now();
+  const poinsot::client::Counters c = req.counters();
 
   // Figures, under the lock: the readers are still alive and may call back.
-  std::vector<double> latency_ms, latency_once_ms, answer_unix_s;
-  std::uint64_t answered = 0, ok = 0, duplicates = 0, profiles = 0, resent_requests = 0;
-  Clock::time_point first_answer = Clock::time_point::max(), last_answer{};
-  std::vector<std::size_t> answered_order;
-  {
-    std::lock_guard lock(m);
+  return req.inspect([&](const poinsot::client::Requester::View& v) {
+    const auto& requests = v.requests;
+    std::vector<double> latency_ms, latency_once_ms;
+    std::uint64_t answered = 0, ok = 0, duplicates = 0, profiles = 0, resent_requests = 0;
+    Clock::time_point first_answer = Clock::time_point::max(), last_answer{};
+    std::vector<std::size_t> answered_order;
     for (std::size_t i = 0; i < next; ++i) {
-      const Request& r = requests[i];
+      const poinsot::client::Tracked& r = requests[i];
       if (r.sends > 1) ++resent_requests;
-      if (!r.answered) continue;
+      if (!r.status) continue;
       ++answered;
-      if (r.code == tp::StatusCode::ok) ++ok;
+      if (r.status->code == tp::StatusCode::ok) ++ok;
       if (r.profile) ++profiles;
       duplicates += static_cast<std::uint64_t>(r.statuses - 1);
       const double l = std::chrono::duration<double, std::milli>(r.status_at - r.first_sent).count();
@@ -293,9 +196,9 @@ int run(const Args& a) {
       }
       char line[256];
       for (std::size_t i : answered_order) {
-        const Request& r = requests[i];
-        std::snprintf(line, sizeof line, "%.6f %s %s %d %.3f\n", r.status_unix_s, r.msg.spacecraft_id.c_str(),
-                      r.msg.request_id.c_str(), r.sends,
+        const poinsot::client::Tracked& r = requests[i];
+        std::snprintf(line, sizeof line, "%.6f %s %s %d %.3f\n", r.status_unix_s, r.request.spacecraft_id.c_str(),
+                      r.request.request_id.c_str(), r.sends,
                       std::chrono::duration<double, std::milli>(r.status_at - r.first_sent).count());
         log << line;
       }
@@ -306,24 +209,25 @@ int run(const Args& a) {
     const double send_span_s = next > 1 ? span_s(requests[0].first_sent, requests[next - 1].first_sent) : 0.0;
     const double answer_span_s = answered > 1 ? span_s(first_answer, last_answer) : 0.0;
     const std::uint64_t sent = next;
+    using poinsot::client::percentile;
     const nlohmann::json out = {
         {"transport", std::string(tp::to_string(*backend))},
         {"spacecraft", a.spacecraft},
         {"rate_hz_per_spacecraft", a.rate_hz},
         {"duration_s", a.duration_s},
-        {"scheduled", requests.size()},
+        {"scheduled", n},
         {"sent", sent},
-        {"writes", sent + resends},
-        {"resends", resends},
+        {"writes", sent + c.resends},
+        {"resends", c.resends},
         {"resent_requests", resent_requests},
-        {"write_errors", write_errors},
+        {"write_errors", c.write_errors},
         {"answered", answered},
         {"ok", ok},
         {"lost", sent - answered},
         {"duplicates", duplicates},
-        {"status_samples", status_samples},
+        {"status_samples", c.status_samples},
         {"profiles", profiles},
-        {"profile_samples", profile_samples},
+        {"profile_samples", c.profile_samples},
         {"latency_ms_p50", percentile(latency_ms, 0.5)},
         {"latency_ms_p99", percentile(latency_ms, 0.99)},
         {"latency_ms_max", percentile(latency_ms, 1.0)},
@@ -338,8 +242,8 @@ int run(const Args& a) {
         {"interrupted", interrupted}};
     std::cout << out.dump() << std::endl;
     if (interrupted) return 130;
-    return sent == answered && sent == requests.size() ? 0 : 3;
-  }
+    return sent == answered && sent == n ? 0 : 3;
+  });
 }
 
 }  // namespace

@@ -1,0 +1,160 @@
+// The requester side of the planner, written once: `poinsot request`, bench_fleet_load and the tests use it.
+//
+// Delivery (docs/planner.md): requests are volatile, so one written while no planner listens, or to a planner that
+// is killed before answering, is lost. A Requester therefore
+//  - waits for the planner's reader to match its writer (wait_for_planner);
+//  - probes (probe): a writer can report the match before the planner's reader has matched it back, and samples
+//    written in that window are dropped by the planner's volatile reader (Fast DDS drops them all, Cyclone mostly
+//    not). Nothing observable closes that window, so the first request is re-sent with a doubling period (20 ms up
+//    to the re-send period, same id) until any status of ours arrives;
+//  - re-sends every request that has no status yet, with the same request_id (resend_due, ResendPolicy); the
+//    planner answers each id once (it de-duplicates), also after a restart;
+//  - collects one answer per request: the first status (later ones are counted as duplicates) and the newest
+//    profile, keyed by (spacecraft_id, request_id), ignoring everyone else's (statuses are transient-local).
+//
+// Threading: the reader callbacks run on middleware threads and update the records under a mutex; add, send,
+// probe, resend_due and collect are for one thread (the requester's loop); inspect() and counters() are
+// thread-safe. Allocates (records, maps) and blocks only where said.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "poinsot/client/interrupts.hpp"
+#include "poinsot/transport/transport.hpp"
+
+namespace poinsot::client {
+
+using Clock = std::chrono::steady_clock;
+
+/// DDS Security from the command-line trio every requester offers (--security-dir, --security-identity,
+/// --security-log): the files of `identity` in `dir` (transport::security_from_dir); empty dir = off.
+[[nodiscard]] transport::SecurityOptions security_from_flags(const std::string& dir, const std::string& identity,
+                                                             const std::string& log_file);
+
+struct RequesterOptions {
+  transport::Backend backend = transport::Backend::fastdds;
+  transport::ParticipantOptions participant;  ///< domain, name, vendor XML, security
+  /// Called (on the sending thread) when a write fails; the request still counts as sent. Optional.
+  std::function<void(const transport::ManeuverRequest&, const transport::Error&)> on_write_error;
+};
+
+/// What one request's re-sends wait for.
+struct ResendPolicy {
+  Clock::duration period = std::chrono::seconds(1);
+  /// true (one burst, `poinsot request`): while statuses keep arriving the planner is alive and busy and a re-send
+  /// only adds load, so an unanswered request is re-sent when no status at all arrived for a period (planner dead,
+  /// restarting, or the request lost), or after ten periods regardless. false (a fleet, whose fresh statuses never
+  /// stop): whenever a request waited a period since its last send.
+  bool only_when_quiet = true;
+};
+
+/// One request and what came back for it.
+struct Tracked {
+  transport::ManeuverRequest request;
+  std::size_t order = 0;  ///< among this requester's requests for the same spacecraft, in add() order
+  int sends = 0;          ///< 1 + re-sends; 0 = not sent yet
+  Clock::time_point first_sent{};
+  Clock::time_point last_sent{};
+  std::optional<transport::ManeuverStatus> status;  ///< the first status received
+  Clock::time_point status_at{};
+  double status_unix_s = 0.0;  ///< system clock when the first status arrived
+  int statuses = 0;            ///< status samples received for it (more than one: duplicates)
+  std::optional<transport::ReferenceProfile> profile;  ///< the newest received
+  int profiles = 0;
+};
+
+struct Counters {
+  std::uint64_t status_samples = 0;   ///< of our requests
+  std::uint64_t profile_samples = 0;  ///< of our requests
+  std::uint64_t resends = 0;          ///< writes of a request already sent (probe re-sends included)
+  std::uint64_t write_errors = 0;
+};
+
+enum class Outcome : std::uint8_t { done, deadline, interrupted };
+
+class Requester {
+ public:
+  using Handle = std::size_t;
+
+  /// What inspect() shows: the records and the counters, under the lock.
+  struct View {
+    const std::vector<Tracked>& requests;
+    const Counters& counters;
+    const std::map<std::string, std::size_t>& newest_profile_order;
+    /// A later request of ours for the same spacecraft already has its profile (keep-last 1 per spacecraft: this
+    /// one's profile may never arrive, and is no longer current).
+    [[nodiscard]] bool superseded(Handle h) const;
+  };
+
+  /// Participant, status and profile readers, request writer. Errors: the participant's, or
+  /// entity_creation_failed "cannot create the DDS endpoints". Blocks during middleware start-up.
+  [[nodiscard]] static transport::Result<std::unique_ptr<Requester>> create(RequesterOptions options);
+  ~Requester();
+  Requester(const Requester&) = delete;
+  Requester& operator=(const Requester&) = delete;
+
+  [[nodiscard]] transport::Backend backend() const noexcept { return backend_; }
+
+  /// Registers a request (not sent). Requests added under the same (spacecraft_id, request_id) share the answer.
+  Handle add(transport::ManeuverRequest request);
+  /// Blocks (polling) until a planner's reader matched the request writer; false on timeout.
+  [[nodiscard]] bool wait_for_planner(Clock::duration timeout) const;
+  /// Writes the request now (a re-send when already sent).
+  void send(Handle h);
+  /// Sends `h`, then re-sends it with a period doubling from 20 ms up to `max_period` until any status of ours
+  /// arrives (done), `deadline` passes or an interrupt arrives. Blocks.
+  Outcome probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts& interrupts);
+  /// Re-sends every sent request without a status that `policy` says is due at `now`; returns how many.
+  std::size_t resend_due(const ResendPolicy& policy, Clock::time_point now);
+  /// Sent requests without a status yet.
+  [[nodiscard]] std::size_t outstanding();
+  /// Until `done(view)` holds (checked under the lock), `deadline` passes or an interrupt arrives: re-sends per
+  /// `policy`, polling every 20 ms. Blocks.
+  Outcome collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts& interrupts,
+                  const std::function<bool(const View&)>& done);
+
+  /// Calls f(view) under the lock and returns its result. Thread-safe; f must not call back into the Requester.
+  template <class F>
+  decltype(auto) inspect(F&& f) const {
+    std::lock_guard lock(m_);
+    return f(View{tracked_, counters_, newest_profile_order_});
+  }
+  [[nodiscard]] Counters counters() const;
+
+ private:
+  explicit Requester(RequesterOptions options);
+  void on_status(const transport::ManeuverStatus& s);
+  void on_profile(const transport::ReferenceProfile& p);
+  void write(Handle h);
+
+  RequesterOptions options_;
+  transport::Backend backend_;
+  mutable std::mutex m_;
+  std::vector<Tracked> tracked_;
+  std::map<std::string, std::vector<Handle>> index_;            // spacecraft + '\x1f' + request id -> records
+  std::map<std::string, std::size_t> order_;                    // per spacecraft: requests added so far
+  std::map<std::string, std::size_t> newest_profile_order_;     // per spacecraft: 1 + order of the newest profile
+  std::vector<Handle> unanswered_;                              // sent, no status yet (re-send candidates)
+  Counters counters_;
+  std::uint64_t seen_status_samples_ = 0;
+  std::optional<Clock::time_point> last_status_progress_;
+  // Last: destroyed first, so no callback runs into the state above.
+  std::unique_ptr<transport::Participant> participant_;
+  std::optional<transport::Reader<transport::ManeuverStatus>> status_reader_;
+  std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
+  std::optional<transport::Writer<transport::ManeuverRequest>> writer_;
+};
+
+/// Percentile q (0..1, nearest rank) of `v`; 0 for an empty vector. For the requesters' latency figures.
+[[nodiscard]] double percentile(std::vector<double> v, double q);
+
+}  // namespace poinsot::client

@@ -1,0 +1,210 @@
+#include "poinsot/client/requester.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <utility>
+
+namespace poinsot::client {
+namespace {
+
+namespace tp = poinsot::transport;
+
+std::string key_of(const std::string& spacecraft, const std::string& request_id) {
+  return spacecraft + '\x1f' + request_id;
+}
+
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+tp::SecurityOptions security_from_flags(const std::string& dir, const std::string& identity,
+                                        const std::string& log_file) {
+  if (dir.empty()) return {};
+  tp::SecurityOptions s = tp::security_from_dir(dir, identity);
+  s.log_file = log_file;
+  return s;
+}
+
+bool Requester::View::superseded(Handle h) const {
+  const Tracked& t = requests[h];
+  const auto n = newest_profile_order.find(t.request.spacecraft_id);
+  return n != newest_profile_order.end() && n->second > t.order + 1;
+}
+
+Requester::Requester(RequesterOptions options) : options_(std::move(options)), backend_(options_.backend) {}
+
+Requester::~Requester() {
+  // Endpoints and participant first: their callbacks use the records.
+  writer_.reset();
+  profile_reader_.reset();
+  status_reader_.reset();
+  participant_.reset();
+}
+
+tp::Result<std::unique_ptr<Requester>> Requester::create(RequesterOptions options) {
+  std::unique_ptr<Requester> r(new Requester(std::move(options)));
+  auto participant = tp::make_participant(r->backend_, r->options_.participant);
+  if (!participant) return participant.error();
+  r->participant_ = std::move(participant).value();
+  Requester* self = r.get();
+  auto sr = r->participant_->create_reader<tp::ManeuverStatus>(
+      [self](const tp::ManeuverStatus& s) { self->on_status(s); });
+  auto pr = r->participant_->create_reader<tp::ReferenceProfile>(
+      [self](const tp::ReferenceProfile& p) { self->on_profile(p); });
+  auto w = r->participant_->create_writer<tp::ManeuverRequest>();
+  if (!sr || !pr || !w) return tp::Error(tp::ErrorCode::entity_creation_failed, "cannot create the DDS endpoints");
+  r->status_reader_.emplace(std::move(sr).value());
+  r->profile_reader_.emplace(std::move(pr).value());
+  r->writer_.emplace(std::move(w).value());
+  return r;
+}
+
+void Requester::on_status(const tp::ManeuverStatus& s) {
+  const auto now = Clock::now();
+  const double unix_s = unix_now_s();
+  std::lock_guard lock(m_);
+  const auto it = index_.find(key_of(s.spacecraft_id, s.request_id));
+  if (it == index_.end()) return;  // someone else's request (statuses are transient-local)
+  ++counters_.status_samples;
+  for (Handle h : it->second) {
+    Tracked& t = tracked_[h];
+    ++t.statuses;
+    if (t.status) continue;
+    t.status = s;
+    t.status_at = now;
+    t.status_unix_s = unix_s;
+  }
+}
+
+void Requester::on_profile(const tp::ReferenceProfile& p) {
+  std::lock_guard lock(m_);
+  const auto it = index_.find(key_of(p.spacecraft_id, p.request_id));
+  if (it == index_.end()) return;
+  ++counters_.profile_samples;
+  auto& newest = newest_profile_order_[p.spacecraft_id];
+  for (Handle h : it->second) {
+    Tracked& t = tracked_[h];
+    t.profile = p;
+    ++t.profiles;
+    newest = std::max(newest, t.order + 1);
+  }
+}
+
+Requester::Handle Requester::add(tp::ManeuverRequest request) {
+  std::lock_guard lock(m_);
+  const Handle h = tracked_.size();
+  Tracked t;
+  t.order = order_[request.spacecraft_id]++;
+  index_[key_of(request.spacecraft_id, request.request_id)].push_back(h);
+  t.request = std::move(request);
+  tracked_.push_back(std::move(t));
+  return h;
+}
+
+bool Requester::wait_for_planner(Clock::duration timeout) const {
+  return writer_->wait_for_matched(1, std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
+}
+
+void Requester::send(Handle h) {
+  {
+    std::lock_guard lock(m_);
+    Tracked& t = tracked_[h];
+    const auto now = Clock::now();
+    if (t.sends == 0) {
+      t.first_sent = now;
+      if (!t.status) unanswered_.push_back(h);
+    } else {
+      ++counters_.resends;
+    }
+    t.last_sent = now;
+    ++t.sends;
+  }
+  write(h);
+}
+
+// The request is copied out of the lock's reach: only add() writes it, from this thread.
+void Requester::write(Handle h) {
+  const tp::ManeuverRequest& r = tracked_[h].request;
+  if (tp::Status s = writer_->write(r); !s) {
+    {
+      std::lock_guard lock(m_);
+      ++counters_.write_errors;
+    }
+    if (options_.on_write_error) options_.on_write_error(r, s.error());
+  }
+}
+
+Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts& interrupts) {
+  send(h);
+  Clock::duration period = std::chrono::milliseconds(20);
+  auto next = Clock::now() + period;
+  for (;;) {
+    {
+      std::lock_guard lock(m_);
+      if (counters_.status_samples > 0) return Outcome::done;
+    }
+    const auto now = Clock::now();
+    if (now >= deadline) return Outcome::deadline;
+    if (now >= next) {
+      send(h);
+      period = std::min(2 * period, max_period);
+      next = now + period;
+    }
+    if (interrupts.wait(std::chrono::milliseconds(2))) return Outcome::interrupted;
+  }
+}
+
+std::size_t Requester::resend_due(const ResendPolicy& policy, Clock::time_point now) {
+  std::vector<Handle> due;
+  {
+    std::lock_guard lock(m_);
+    if (!last_status_progress_ || counters_.status_samples != seen_status_samples_) {
+      seen_status_samples_ = counters_.status_samples;
+      last_status_progress_ = now;
+    }
+    const bool quiet = now - *last_status_progress_ >= policy.period;
+    std::erase_if(unanswered_, [&](Handle h) { return tracked_[h].status.has_value(); });
+    for (Handle h : unanswered_) {
+      const auto waited = now - tracked_[h].last_sent;
+      const bool is_due = policy.only_when_quiet ? (quiet && waited >= policy.period) || waited >= 10 * policy.period
+                                                 : waited >= policy.period;
+      if (is_due) due.push_back(h);
+    }
+  }
+  for (Handle h : due) send(h);
+  return due.size();
+}
+
+std::size_t Requester::outstanding() {
+  std::lock_guard lock(m_);
+  std::erase_if(unanswered_, [&](Handle h) { return tracked_[h].status.has_value(); });
+  return unanswered_.size();
+}
+
+Outcome Requester::collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts& interrupts,
+                           const std::function<bool(const View&)>& done) {
+  for (;;) {
+    if (inspect(done)) return Outcome::done;
+    const auto now = Clock::now();
+    resend_due(policy, now);
+    if (now >= deadline) return Outcome::deadline;
+    if (interrupts.wait(std::chrono::milliseconds(20))) return Outcome::interrupted;
+  }
+}
+
+Counters Requester::counters() const {
+  std::lock_guard lock(m_);
+  return counters_;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(v.size() - 1)));
+  return v[std::min(i, v.size() - 1)];
+}
+
+}  // namespace poinsot::client
