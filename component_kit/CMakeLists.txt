@@ -10,6 +10,9 @@ add_library(poinsot_component_kit STATIC
   src/shutdown.cpp
   src/common_options.cpp
   src/heartbeat.cpp
+  src/parameters.cpp
+  src/lifecycle.cpp
+  src/main.cpp
 )
 add_library(poinsot::component_kit ALIAS poinsot_component_kit)
 target_compile_definitions(poinsot_component_kit PRIVATE POINSOT_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -56,42 +56,43 @@ YAML::Node load_component_config(int argc, char** argv, const std::string& defau
   }
 }
 
-void apply_common_config(const YAML::Node& root, CommonOptions& common) {
-  const YAML::Node c = root["common"];
-  read(c, "domain_id", common.domain_id);
-  read(c, "transport", common.transport);
-  read(c, "dds_config_file", common.dds_config_file);
-  read(c, "instance", common.instance);
-  read(c, "log_level", common.log_level);
-  read(c, "heartbeat_period_s", common.heartbeat_period_s);
-  const YAML::Node sec = root["security"];
-  read(sec, "dir", common.security_dir);
-  read(sec, "identity", common.security_identity);
-  read(sec, "log_file", common.security.log_file);
-  read(sec, "identity_ca", common.security.identity_ca);
-  read(sec, "identity_cert", common.security.identity_cert);
-  read(sec, "private_key", common.security.private_key);
-  read(sec, "permissions_ca", common.security.permissions_ca);
-  read(sec, "governance", common.security.governance);
-  read(sec, "permissions", common.security.permissions);
+ParameterTable common_parameters(CommonOptions& common) {
+  ParameterTable t("common");
+  t.add("domain_id", "--domain", common.domain_id, "DDS domain id (0..232)", CLI::Range(0, 232))
+      .add("transport", "--transport", common.transport,
+           "fastdds | cyclonedds (default from file, then $POINSOT_TRANSPORT)")
+      .add("dds_config_file", "--dds-config", common.dds_config_file,
+           "vendor XML (default: the project's loopback-only config)")
+      .add("instance", "--instance", common.instance, "instance name carried in heartbeats")
+      .add("log_level", "--log-level", common.log_level, "trace | debug | info | warn | error")
+      .add("heartbeat_period_s", "--heartbeat-period", common.heartbeat_period_s, "heartbeat period [s]",
+           CLI::Range(0.05, 60.0));
+  return t;
+}
+
+ParameterTable security_parameters(CommonOptions& common) {
+  ParameterTable t("security");
+  transport::SecurityOptions& s = common.security;
+  t.add("dir", "--security-dir", common.security_dir,
+        "DDS Security credentials directory (as scripts/make-test-pki.sh makes it; default: security off)")
+      .add("identity", "--security-identity", common.security_identity, "identity in --security-dir (default: the role)")
+      .add("log_file", "--security-log", s.log_file, "Fast DDS security log file (refused handshakes)")
+      .add("identity_ca", "", s.identity_ca, "CA of the identities we trust (PEM; overrides dir)")
+      .add("identity_cert", "", s.identity_cert, "this participant's certificate (PEM; overrides dir)")
+      .add("private_key", "", s.private_key, "its private key (PEM; overrides dir)")
+      .add("permissions_ca", "", s.permissions_ca, "CA of governance and permissions (PEM; overrides dir)")
+      .add("governance", "", s.governance, "signed governance document (.p7s; overrides dir)")
+      .add("permissions", "", s.permissions, "signed permissions of this identity (.p7s; overrides dir)");
+  return t;
+}
+
+void apply_transport_env(CommonOptions& common) {
   const char* env = std::getenv("POINSOT_TRANSPORT");  // NOLINT(concurrency-mt-unsafe): set-up code
   if (env != nullptr && *env != '\0') common.transport = env;
 }
 
-void add_common_flags(CLI::App& app, CommonOptions& common) {
-  // Already consumed by load_component_config; registered so that --help lists it and the parser accepts it.
+void add_config_flag(CLI::App& app, CommonOptions& common) {
   app.add_option("--config", common.config_file, "YAML configuration file (default: config/<component>.yaml)");
-  app.add_option("--domain", common.domain_id, "DDS domain id (0..232)")->check(CLI::Range(0, 232));
-  app.add_option("--transport", common.transport, "fastdds | cyclonedds (default from file, then $POINSOT_TRANSPORT)");
-  app.add_option("--dds-config", common.dds_config_file, "vendor XML (default: the project's loopback-only config)");
-  app.add_option("--instance", common.instance, "instance name carried in heartbeats");
-  app.add_option("--log-level", common.log_level, "trace | debug | info | warn | error");
-  app.add_option("--heartbeat-period", common.heartbeat_period_s, "heartbeat period [s]")
-      ->check(CLI::Range(0.05, 60.0));
-  app.add_option("--security-dir", common.security_dir,
-                 "DDS Security credentials directory (as scripts/make-test-pki.sh makes it; default: security off)");
-  app.add_option("--security-identity", common.security_identity, "identity in --security-dir (default: the role)");
-  app.add_option("--security-log", common.security.log_file, "Fast DDS security log file (refused handshakes)");
 }
 
 void setup_logging(const std::string& component, const std::string& level) {

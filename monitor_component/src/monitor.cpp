@@ -28,7 +28,7 @@ std::string key_of(const std::string& sc, const std::string& rid) {
 }  // namespace
 
 Monitor::Monitor(component::CommonOptions common, MonitorConfig config)
-    : common_(std::move(common)), config_(std::move(config)), tty_(isatty(STDOUT_FILENO) == 1) {}
+    : ComponentBase("monitor", std::move(common)), config_(std::move(config)), tty_(isatty(STDOUT_FILENO) == 1) {}
 
 Monitor::~Monitor() {
   try {
@@ -38,69 +38,40 @@ Monitor::~Monitor() {
   }
 }
 
-bool Monitor::configure() {
-  auto p = component::make_participant(common_, "monitor", [this](const tp::Event& e) { on_event(e); });
-  if (!p) {
-    spdlog::error("configure: no participant: {}", p.error().message());
+bool Monitor::on_configure() {
+  request_reader_ = make_reader<tp::ManeuverRequest>([this](const tp::ManeuverRequest& r) { on_request(r); });
+  status_reader_ = make_reader<tp::ManeuverStatus>([this](const tp::ManeuverStatus& s) { on_status(s); });
+  profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
+  telemetry_reader_ = make_reader<tp::AttitudeTelemetry>([this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
+  heartbeat_reader_ = make_reader<tp::Heartbeat>([this](const tp::Heartbeat& h) { on_heartbeat(h); });
+  if (!request_reader_ || !status_reader_ || !profile_reader_ || !telemetry_reader_ || !heartbeat_reader_) {
     return false;
   }
-  participant_ = std::move(p).value();
-  auto hw = participant_->create_writer<tp::Heartbeat>();
-  if (!hw) return false;
-  heartbeat_ = std::make_unique<component::HeartbeatPublisher>(
-      std::move(hw).value(), [this] { return heartbeat(); },
-      std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
-  auto rr = participant_->create_reader<tp::ManeuverRequest>(tp::TopicId::maneuver_request,
-                                                             [this](const tp::ManeuverRequest& r) { on_request(r); });
-  auto sr = participant_->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status,
-                                                            [this](const tp::ManeuverStatus& s) { on_status(s); });
-  auto pr = participant_->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile,
-                                                              [this](const tp::ReferenceProfile& m) { on_profile(m); });
-  auto tr = participant_->create_reader<tp::AttitudeTelemetry>(
-      tp::TopicId::attitude_telemetry, [this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
-  auto br = participant_->create_reader<tp::Heartbeat>(tp::TopicId::heartbeat,
-                                                       [this](const tp::Heartbeat& h) { on_heartbeat(h); });
-  if (!rr || !sr || !pr || !tr || !br) {
-    spdlog::error("configure: reader creation failed");
-    return false;
-  }
-  request_reader_.emplace(std::move(rr).value());
-  status_reader_.emplace(std::move(sr).value());
-  profile_reader_.emplace(std::move(pr).value());
-  telemetry_reader_.emplace(std::move(tr).value());
-  heartbeat_reader_.emplace(std::move(br).value());
   if (!config_.output_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(config_.output_dir, ec);
     if (ec) spdlog::warn("cannot create {}: {}", config_.output_dir, ec.message());
   }
-  state_ = "inactive";
-  spdlog::info("configured: transport {}, domain {}, output {}", common_.transport, common_.domain_id,
+  spdlog::info("configured: transport {}, domain {}, output {}", common().transport, common().domain_id,
                config_.output_dir.empty() ? "none" : config_.output_dir);
   return true;
 }
 
-bool Monitor::activate() {
-  if (!participant_) return false;
-  state_ = "active";
-  heartbeat_->start();
-  return true;
+int Monitor::run(component::Shutdown& shutdown) {
+  while (!shutdown.wait_for(std::chrono::milliseconds(100)) && poll()) {
+  }
+  return 0;
 }
 
-void Monitor::shutdown() {
-  if (!participant_) return;
+void Monitor::on_stop_intake() {
   heartbeat_reader_.reset();
   telemetry_reader_.reset();
   profile_reader_.reset();
   status_reader_.reset();
   request_reader_.reset();
-  state_ = "finalized";
-  if (heartbeat_) {
-    heartbeat_->stop();
-    heartbeat_->publish_now();
-  }
-  heartbeat_.reset();
-  participant_.reset();
+}
+
+void Monitor::on_release() {
   write_summary();
 }
 
@@ -363,16 +334,12 @@ int Monitor::exit_code() const {
   return (failed_verdicts_ == 0 && missing_status_ == 0 && incompatible_qos_ == 0) ? 0 : 1;
 }
 
-tp::Heartbeat Monitor::heartbeat() const {
-  tp::Heartbeat hb = component::base_heartbeat("monitor", common_, state_.load(), started_, participant_.get());
-  {
-    std::lock_guard lock(m_);
-    hb.received = n_requests_;
-    hb.answered = static_cast<std::uint64_t>(verdicts_);
-    hb.failed = static_cast<std::uint64_t>(failed_verdicts_);
-    hb.rejected = missing_status_;
-  }
-  return hb;
+void Monitor::fill_heartbeat(tp::Heartbeat& hb) const {
+  std::lock_guard lock(m_);
+  hb.received = n_requests_;
+  hb.answered = static_cast<std::uint64_t>(verdicts_);
+  hb.failed = static_cast<std::uint64_t>(failed_verdicts_);
+  hb.rejected = missing_status_;
 }
 
 void Monitor::write_summary() const {

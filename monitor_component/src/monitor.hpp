@@ -19,8 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "poinsot/component/common_options.hpp"
-#include "poinsot/component/heartbeat.hpp"
+#include "poinsot/component/lifecycle.hpp"
 #include "poinsot/solver/solver.hpp"
 #include "poinsot/transport/transport.hpp"
 
@@ -58,18 +57,18 @@ struct Manoeuvre {
   std::optional<nlohmann::json> verdict;
 };
 
-class Monitor {
+class Monitor final : public component::ComponentBase {
  public:
   Monitor(component::CommonOptions common, MonitorConfig config);
-  ~Monitor();
+  ~Monitor() override;
 
-  [[nodiscard]] bool configure();
-  [[nodiscard]] bool activate();
   /// Checks timeouts, prints live lines and verdicts. True while the monitor should keep running.
   bool poll();
-  void shutdown();
+  /// poll() every 100 ms until it says stop or shutdown is requested.
+  int run(component::Shutdown& shutdown) override;
   /// 0 when every verdict passed and no request went unanswered, no QoS was incompatible; 1 otherwise.
   [[nodiscard]] int exit_code() const;
+  [[nodiscard]] int exit_status(int /*run_result*/) const override { return exit_code(); }
 
  private:
   Manoeuvre& get(const std::string& sc, const std::string& rid);  // under m_
@@ -78,26 +77,25 @@ class Monitor {
   void on_profile(const transport::ReferenceProfile& p);
   void on_telemetry(const transport::AttitudeTelemetry& t);
   void on_heartbeat(const transport::Heartbeat& h);
-  void on_event(const transport::Event& e);
+  void on_event(const transport::Event& e) override;
+  bool on_configure() override;
+  void on_stop_intake() override;
+  void on_release() override;
+  void fill_heartbeat(transport::Heartbeat& hb) const override;
   void alarm(std::string text);  // under m_
   void judge(Manoeuvre& m);      // under m_
   void write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const;
-  [[nodiscard]] transport::Heartbeat heartbeat() const;
   void write_summary() const;
 
-  component::CommonOptions common_;
   MonitorConfig config_;
-  std::atomic<const char*> state_{"unconfigured"};
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   bool tty_ = false;
 
-  std::unique_ptr<transport::Participant> participant_;
   std::optional<transport::Reader<transport::ManeuverRequest>> request_reader_;
   std::optional<transport::Reader<transport::ManeuverStatus>> status_reader_;
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
   std::optional<transport::Reader<transport::AttitudeTelemetry>> telemetry_reader_;
   std::optional<transport::Reader<transport::Heartbeat>> heartbeat_reader_;
-  std::unique_ptr<component::HeartbeatPublisher> heartbeat_;
 
   mutable std::mutex m_;
   std::map<std::string, Manoeuvre> manoeuvres_;  ///< by spacecraft_id + '/' + request_id

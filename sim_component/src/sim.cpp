@@ -28,7 +28,7 @@ std::array<double, 3> arr(const Vec3& v) {
 }  // namespace
 
 Sim::Sim(component::CommonOptions common, SimConfig config)
-    : common_(std::move(common)), config_(std::move(config)), rng_(config_.seed) {
+    : ComponentBase("sim", std::move(common)), config_(std::move(config)), rng_(config_.seed) {
   if (config_.time_mode == "scaled") mode_ = TimeMode::scaled;
   if (config_.time_mode == "afap") mode_ = TimeMode::afap;
   if (config_.disturbance_rad_s2.size() == 3) {
@@ -40,7 +40,7 @@ Sim::~Sim() {
   shutdown();
 }
 
-bool Sim::configure() {
+bool Sim::on_configure() {
   if (config_.time_mode != "realtime" && config_.time_mode != "scaled" && config_.time_mode != "afap") {
     spdlog::error("configure: time_mode '{}' is not realtime, scaled or afap", config_.time_mode);
     return false;
@@ -50,65 +50,26 @@ bool Sim::configure() {
     spdlog::error("configure: rates and time_scale must be > 0, disturbance_rad_s2 three numbers");
     return false;
   }
-  auto on_event = [](const tp::Event& e) {
-    if (e.kind == tp::EventKind::offered_incompatible_qos || e.kind == tp::EventKind::requested_incompatible_qos) {
-      spdlog::error("incompatible QoS on {}: {} ({})", tp::to_string(e.topic), tp::to_string(e.kind), e.detail);
-    }
-  };
-  auto p = component::make_participant(common_, "sim", on_event);
-  if (!p) {
-    spdlog::error("configure: no participant: {}", p.error().message());
-    return false;
-  }
-  participant_ = std::move(p).value();
-  auto tw = participant_->create_writer<tp::AttitudeTelemetry>();
-  auto hw = participant_->create_writer<tp::Heartbeat>();
-  if (!tw || !hw) {
-    spdlog::error("configure: writer creation failed");
-    return false;
-  }
-  telemetry_writer_.emplace(std::move(tw).value());
-  heartbeat_ = std::make_unique<component::HeartbeatPublisher>(
-      std::move(hw).value(), [this] { return heartbeat(); },
-      std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
-  auto rr = participant_->create_reader<tp::ManeuverRequest>(tp::TopicId::maneuver_request,
-                                                             [this](const tp::ManeuverRequest& r) { on_request(r); });
-  auto pr = participant_->create_reader<tp::ReferenceProfile>(tp::TopicId::reference_profile,
-                                                              [this](const tp::ReferenceProfile& m) { on_profile(m); });
-  if (!rr || !pr) {
-    spdlog::error("configure: reader creation failed");
-    return false;
-  }
-  request_reader_.emplace(std::move(rr).value());
-  profile_reader_.emplace(std::move(pr).value());
-  state_ = "inactive";
+  telemetry_writer_ = make_writer<tp::AttitudeTelemetry>();
+  if (!telemetry_writer_) return false;
+  request_reader_ = make_reader<tp::ManeuverRequest>([this](const tp::ManeuverRequest& r) { on_request(r); });
+  profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
+  if (!request_reader_ || !profile_reader_) return false;
   spdlog::info(
       "configured: spacecraft {}, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
       "domain {}",
       config_.spacecraft, config_.time_mode, config_.time_scale, config_.integration_rate_hz, config_.telemetry_rate_hz,
-      config_.feedback ? "on" : "off", common_.transport, common_.domain_id);
+      config_.feedback ? "on" : "off", common().transport, common().domain_id);
   return true;
 }
 
-bool Sim::activate() {
-  if (!participant_) return false;
-  state_ = "active";
-  heartbeat_->start();
-  return true;
-}
-
-void Sim::shutdown() {
-  if (!participant_) return;
+void Sim::on_stop_intake() {
   profile_reader_.reset();
   request_reader_.reset();
-  state_ = "finalized";
-  if (heartbeat_) {
-    heartbeat_->stop();
-    heartbeat_->publish_now();
-  }
-  heartbeat_.reset();
+}
+
+void Sim::on_release() {
   telemetry_writer_.reset();
-  participant_.reset();
   spdlog::info("shutdown: profiles received {}, manoeuvres completed {}", profiles_received_.load(), completed_.load());
 }
 
@@ -301,12 +262,10 @@ int Sim::run(component::Shutdown& shutdown) {
   return completed;
 }
 
-tp::Heartbeat Sim::heartbeat() const {
-  tp::Heartbeat hb = component::base_heartbeat("sim", common_, state_.load(), started_, participant_.get());
+void Sim::fill_heartbeat(tp::Heartbeat& hb) const {
   hb.received = profiles_received_.load();
   hb.answered = completed_.load();
   hb.rejected = profiles_rejected_.load();
-  return hb;
 }
 
 }  // namespace poinsot::sim

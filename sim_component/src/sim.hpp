@@ -21,9 +21,7 @@
 #include <string>
 
 #include "kinematics.hpp"
-#include "poinsot/component/common_options.hpp"
-#include "poinsot/component/heartbeat.hpp"
-#include "poinsot/component/shutdown.hpp"
+#include "poinsot/component/lifecycle.hpp"
 #include "poinsot/solver/solver.hpp"
 #include "poinsot/transport/transport.hpp"
 
@@ -58,16 +56,15 @@ struct ManeuverReport {
   double wall_s = 0.0;
 };
 
-class Sim {
+class Sim final : public component::ComponentBase {
  public:
   Sim(component::CommonOptions common, SimConfig config);
-  ~Sim();
+  ~Sim() override;
 
-  [[nodiscard]] bool configure();
-  [[nodiscard]] bool activate();
   /// Flies until shutdown is requested (or exit_after manoeuvres completed). Returns the number completed.
-  int run(component::Shutdown& shutdown);
-  void shutdown();
+  int run(component::Shutdown& shutdown) override;
+  /// The process exits 0 however many manoeuvres it flew.
+  [[nodiscard]] int exit_status(int /*run_result*/) const override { return 0; }
 
  private:
   struct Flight {
@@ -84,19 +81,17 @@ class Sim {
   void finish();
   void publish(double t_s, const solver::Vec3& eps_cmd, int repeats);
   [[nodiscard]] solver::Vec3 command(double t_s);
-  [[nodiscard]] transport::Heartbeat heartbeat() const;
+  bool on_configure() override;
+  void on_stop_intake() override;
+  void on_release() override;
+  void fill_heartbeat(transport::Heartbeat& hb) const override;
 
-  component::CommonOptions common_;
   SimConfig config_;
   TimeMode mode_ = TimeMode::realtime;
-  std::atomic<const char*> state_{"unconfigured"};
-  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 
-  std::unique_ptr<transport::Participant> participant_;
   std::optional<transport::Writer<transport::AttitudeTelemetry>> telemetry_writer_;
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
   std::optional<transport::Reader<transport::ManeuverRequest>> request_reader_;
-  std::unique_ptr<component::HeartbeatPublisher> heartbeat_;
 
   std::mutex inbox_m_;
   std::optional<Flight> inbox_;                                 ///< newest profile not yet taken by run()

@@ -10,11 +10,8 @@
 
 #include <string>
 
+#include "poinsot/component/parameters.hpp"
 #include "poinsot/transport/transport.hpp"
-
-namespace CLI {
-class App;
-}
 
 namespace poinsot::component {
 
@@ -45,14 +42,16 @@ struct CommonOptions {
 [[nodiscard]] YAML::Node load_component_config(int argc, char** argv, const std::string& default_name,
                                                CommonOptions& common);
 
-/// Reads the `common` keys (domain_id, transport, dds_config_file, instance, log_level, heartbeat_period_s) and the
-/// `security` block (dir, identity, log_file, identity_ca, identity_cert, private_key, permissions_ca, governance,
-/// permissions) from the file, then POINSOT_TRANSPORT.
-void apply_common_config(const YAML::Node& root, CommonOptions& common);
-
-/// Registers --config, --domain, --transport, --dds-config, --instance, --log-level, --heartbeat-period,
-/// --security-dir, --security-identity, --security-log.
-void add_common_flags(CLI::App& app, CommonOptions& common);
+/// The `common:` section (domain_id, transport, dds_config_file, instance, log_level, heartbeat_period_s) and its
+/// flags (--domain, --transport, --dds-config, --instance, --log-level, --heartbeat-period), bound to `common`.
+[[nodiscard]] ParameterTable common_parameters(CommonOptions& common);
+/// The `security:` section (dir, identity, log_file, identity_ca, identity_cert, private_key, permissions_ca,
+/// governance, permissions) and its flags (--security-dir, --security-identity, --security-log).
+[[nodiscard]] ParameterTable security_parameters(CommonOptions& common);
+/// POINSOT_TRANSPORT, when set, over the file's transport (flags come later and win).
+void apply_transport_env(CommonOptions& common);
+/// Registers --config (already consumed by load_component_config; registered so that --help lists it).
+void add_config_flag(CLI::App& app, CommonOptions& common);
 
 /// The security files the component's participant will use (empty = off): see CommonOptions::security_dir.
 [[nodiscard]] transport::SecurityOptions security_options(const CommonOptions& common, const std::string& component);
@@ -66,12 +65,6 @@ void setup_logging(const std::string& component, const std::string& level);
 /// "<name>: fatal: <what>". The exception has unwound the stack by then, so the participant was deleted (nothing
 /// left in /dev/shm), which std::terminate would have skipped.
 [[nodiscard]] int guarded_main(const char* name, int (*body)(int, char**), int argc, char** argv) noexcept;
-
-/// `out = root[key]` when the key is present (conversion errors throw YAML::Exception with the key's position).
-template <class T>
-void read(const YAML::Node& root, const char* key, T& out) {
-  if (root && root[key]) out = root[key].as<T>();
-}
 
 /// Participant on the chosen transport, with the project's configuration.
 [[nodiscard]] transport::Result<std::unique_ptr<transport::Participant>> make_participant(

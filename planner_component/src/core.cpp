@@ -1,0 +1,113 @@
+#include "core.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/profile_codec.hpp"
+
+namespace poinsot::planner {
+
+namespace tp = poinsot::transport;
+using Clock = std::chrono::steady_clock;
+
+RecentKeys::RecentKeys(std::size_t capacity) : capacity_(capacity) {
+  set_.reserve(capacity);
+}
+
+bool RecentKeys::insert(const std::string& key) {
+  if (!set_.insert(key).second) return false;
+  order_.push_back(key);
+  if (order_.size() > capacity_) {
+    set_.erase(order_.front());
+    order_.pop_front();
+  }
+  return true;
+}
+
+Core::Core(PlannerConfig config)
+    : config_(std::move(config)),
+      served_(config_.spacecraft.begin(), config_.spacecraft.end()),
+      seen_(config_.dedup_capacity) {}
+
+double Core::solve_time_mean_us() const noexcept {
+  const auto n = solves_.load();
+  return n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n);
+}
+
+tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, tp::StatusCode code, std::string_view error_code,
+                                   std::string_view message, double solve_time_us) {
+  tp::ManeuverStatus s;
+  s.spacecraft_id = r.spacecraft_id;
+  s.request_id = r.request_id;
+  s.code = code;
+  s.error_code = std::string(error_code.substr(0, tp::kMaxErrorCodeLength));
+  s.error_message = std::string(message.substr(0, tp::kMaxErrorMessageLength));
+  s.solve_time_us = solve_time_us;
+  return s;
+}
+
+Outcome Core::handle(const tp::ManeuverRequest& r) {
+  const auto answer = [&](tp::StatusCode code, std::string_view error_code, std::string_view message,
+                          double solve_us) {
+    return Outcome{Outcome::Kind::answered, status_of(r, code, error_code, message, solve_us), std::nullopt};
+  };
+  if (!served_.empty() && !served_.contains(r.spacecraft_id)) {
+    not_served_.fetch_add(1, std::memory_order_relaxed);
+    spdlog::debug("request {} for spacecraft {} not served here", r.request_id, r.spacecraft_id);
+    return {Outcome::Kind::not_served, {}, std::nullopt};
+  }
+  if (!seen_.insert(r.spacecraft_id + '\x1f' + r.request_id)) {
+    duplicates_.fetch_add(1, std::memory_order_relaxed);
+    spdlog::debug("duplicate request {} ignored (already answered)", r.request_id);
+    return {Outcome::Kind::duplicate, {}, std::nullopt};
+  }
+  if (r.request_id.empty()) return answer(tp::StatusCode::rejected, "bad_request", "empty request_id", 0.0);
+  const std::string& method_name = r.method.empty() ? config_.default_method : r.method;
+  const auto method = solver::method_from_string(method_name);
+  if (!method) {
+    return answer(tp::StatusCode::rejected, "unknown_method", "unknown method '" + method_name.substr(0, 40) + "'",
+                  0.0);
+  }
+  if (!std::isfinite(r.sample_period_s) || r.sample_period_s < 0.0 || !std::isfinite(r.epoch_s)) {
+    return answer(tp::StatusCode::rejected, "bad_request", "sample_period_s and epoch_s must be finite, period >= 0",
+                  0.0);
+  }
+
+  solver::ManeuverSpec spec;
+  spec.q0 = solver::from_wxyz(r.q0);
+  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
+  spec.qT = solver::from_wxyz(r.qT);
+  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
+  spec.T_s = r.T_s;
+  solver::SolveOptions options;
+  options.method = *method;
+
+  if (config_.inject_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(config_.inject_delay_ms));
+  const auto t0 = Clock::now();
+  const solver::Result<solver::Profile> result = solver::solve(spec, options);
+  const double solve_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  solves_.fetch_add(1, std::memory_order_relaxed);
+  solve_time_sum_us_.store(solve_time_sum_us_.load() + solve_us);
+  if (solve_us > solve_time_max_us_.load()) solve_time_max_us_.store(solve_us);
+
+  if (!result) {
+    const auto code = result.error().code();
+    return answer(solver::is_rejection(code) ? tp::StatusCode::rejected : tp::StatusCode::failed,
+                  solver::to_string(code), result.error().message(), solve_us);
+  }
+  auto encoded =
+      tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s);
+  if (!encoded) {
+    // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
+    return answer(tp::StatusCode::rejected, "bad_sample_time", encoded.error().message(), solve_us);
+  }
+  Outcome out = answer(tp::StatusCode::ok, "", "", solve_us);
+  out.profile = std::move(encoded).value();
+  return out;
+}
+
+}  // namespace poinsot::planner

@@ -1,0 +1,89 @@
+// The planner's decisions, without DDS: which requests it serves, de-duplication, validation, solve and
+// verification, the status and profile each request gets. The component (planner.hpp) is this core plus its ports
+// (request reader, profile and status writers, status retention, heartbeat); tests drive the core directly
+// (tests/tester, label `tester`).
+//
+// Contract: handle() allocates (profile, strings), blocks for the solve (plus config.inject_delay_ms) and is for one
+// thread; the counters are atomics, readable from any thread (the heartbeat).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <unordered_set>
+#include <vector>
+
+#include "poinsot/transport/messages.hpp"
+
+namespace poinsot::planner {
+
+struct PlannerConfig {
+  std::vector<std::string> spacecraft;  ///< served spacecraft ids; empty = every spacecraft
+  std::size_t queue_capacity = 10000;   ///< pending requests; beyond it a request is dropped unanswered
+  std::size_t dedup_capacity = 100000;  ///< remembered request ids (oldest forgotten first)
+  std::string default_method = "auto";  ///< used when a request's method is empty
+  int inject_delay_ms = 0;              ///< fault injection: sleep before each solve (a slow planner, for tests)
+  /// Statuses kept in the status writer's transient-local history (newest first): each request is an instance of
+  /// its own, so without a bound the planner's memory grows with every request it ever answered. Older statuses
+  /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all.
+  std::size_t status_retention = 10000;
+};
+
+/// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (worker thread only).
+class RecentKeys {
+ public:
+  explicit RecentKeys(std::size_t capacity);
+  /// True when `key` was not seen yet (and remembers it).
+  bool insert(const std::string& key);
+
+ private:
+  std::size_t capacity_;
+  std::unordered_set<std::string> set_;
+  std::deque<std::string> order_;
+};
+
+/// What one request comes to.
+struct Outcome {
+  enum class Kind : std::uint8_t {
+    not_served,  ///< another planner's spacecraft: no answer at all
+    duplicate,   ///< already answered (a re-send): no second answer
+    answered,    ///< `status` (and, when ok, `profile`, to be published first) must go out
+  };
+  Kind kind = Kind::answered;
+  transport::ManeuverStatus status;
+  std::optional<transport::ReferenceProfile> profile;  ///< only with an ok status
+};
+
+class Core {
+ public:
+  explicit Core(PlannerConfig config);
+
+  /// Decides what `r` gets. Never throws for bad input (it is answered rejected or failed).
+  [[nodiscard]] Outcome handle(const transport::ManeuverRequest& r);
+
+  /// The status of `r` with `code`; error code and message cut to the IDL bounds.
+  [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r,
+                                                           transport::StatusCode code, std::string_view error_code,
+                                                           std::string_view message, double solve_time_us);
+
+  [[nodiscard]] const PlannerConfig& config() const noexcept { return config_; }
+  [[nodiscard]] std::size_t served_count() const noexcept { return served_.size(); }
+  [[nodiscard]] std::uint64_t duplicates() const noexcept { return duplicates_.load(); }
+  [[nodiscard]] std::uint64_t not_served() const noexcept { return not_served_.load(); }
+  [[nodiscard]] std::uint64_t solves() const noexcept { return solves_.load(); }
+  [[nodiscard]] double solve_time_mean_us() const noexcept;
+  [[nodiscard]] double solve_time_max_us() const noexcept { return solve_time_max_us_.load(); }
+
+ private:
+  PlannerConfig config_;
+  std::set<std::string> served_;
+  RecentKeys seen_;
+  std::atomic<std::uint64_t> duplicates_{0}, not_served_{0}, solves_{0};
+  std::atomic<double> solve_time_sum_us_{0.0}, solve_time_max_us_{0.0};
+};
+
+}  // namespace poinsot::planner
