@@ -1,0 +1,7 @@
+# Tester suites (label `tester`): each component's core driven without a participant, every output recorded and
+# asserted on as a history (tester.hpp). One suite per component.
+add_executable(test_planner_tester test_planner_tester.cpp)
+target_include_directories(test_planner_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_planner_tester PRIVATE poinsot_planner_component GTest::gtest_main poinsot::warnings)
+add_test(NAME tester.planner COMMAND test_planner_tester)
+set_tests_properties(tester.planner PROPERTIES LABELS "unit;tester" TIMEOUT 60)

@@ -1,0 +1,167 @@
+// planner::Core under the Tester harness: requests in; the statuses, profiles and heartbeat counters it produces,
+// recorded in the order the component's ports would publish them (profile before status). No participant.
+// Expected numbers: the paper's case (6.6)-(6.7) in physical units (T = 60 s), J·T³ = 0.47967 (paper §9 prints
+// 0.4797; NOTES.md §4); error codes from docs/planner.md.
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core.hpp"
+#include "poinsot/transport/messages.hpp"
+#include "tester.hpp"
+
+namespace tp = poinsot::transport;
+using poinsot::planner::Core;
+using poinsot::planner::Outcome;
+using poinsot::planner::PlannerConfig;
+using poinsot::tester::History;
+
+namespace {
+
+// One output port per topic the planner writes, plus the heartbeat counters after each input.
+struct PlannerTester {
+  explicit PlannerTester(PlannerConfig config = {}) : core(std::move(config)) {}
+
+  void send(const tp::ManeuverRequest& r) {
+    Outcome out = core.handle(r);
+    if (out.kind == Outcome::Kind::answered) {
+      if (out.profile) {
+        profiles.push(*out.profile);
+        order.push("profile:" + out.profile->request_id);
+      }
+      statuses.push(out.status);
+      order.push("status:" + out.status.request_id);
+    }
+    tp::Heartbeat hb;
+    hb.solves = core.solves();
+    hb.solve_time_mean_us = core.solve_time_mean_us();
+    hb.solve_time_max_us = core.solve_time_max_us();
+    heartbeats.push(hb);
+  }
+
+  Core core;
+  History<tp::ManeuverStatus> statuses;
+  History<tp::ReferenceProfile> profiles;
+  History<tp::Heartbeat> heartbeats;
+  History<std::string> order;
+};
+
+tp::ManeuverRequest paper_request(const std::string& id, const std::string& spacecraft = "sc-1") {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = spacecraft;
+  r.request_id = id;
+  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
+  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
+  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
+  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
+  r.T_s = 60.0;
+  return r;
+}
+
+}  // namespace
+
+TEST(PlannerTester, PapersCaseGivesProfileThenOneOkStatus) {
+  PlannerTester t;
+  t.send(paper_request("r1"));
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 1);
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 1);
+  EXPECT_EQ(t.order.at(0), "profile:r1");
+  EXPECT_EQ(t.order.at(1), "status:r1");
+  const tp::ManeuverStatus& s = t.statuses.at(0);
+  EXPECT_EQ(s.code, tp::StatusCode::ok);
+  EXPECT_EQ(s.spacecraft_id, "sc-1");
+  EXPECT_TRUE(s.error_code.empty());
+  EXPECT_GT(s.solve_time_us, 0.0);
+  const tp::ReferenceProfile& p = t.profiles.at(0);
+  EXPECT_EQ(p.request_id, "r1");
+  EXPECT_EQ(p.method, "quasi_optimal");  // auto takes the closed form on this case (docs/planner.md)
+  EXPECT_NEAR(p.J_nd, 0.47967, 5e-5);    // paper §9: 0.4797
+  EXPECT_NEAR(p.J_rad2_s3 * 60.0 * 60.0 * 60.0, p.J_nd, 1e-9 * p.J_nd);  // J_nd = J·T³
+  EXPECT_DOUBLE_EQ(p.T_s, 60.0);
+  EXPECT_LT(p.bc_residual, 1e-9);  // verified by independent integration before leaving the solver
+  EXPECT_EQ(t.heartbeats.last().solves, 1U);
+}
+
+TEST(PlannerTester, DuplicateIdsAreAnsweredOnceAndNotSolvedAgain) {
+  PlannerTester t;
+  for (int i = 0; i < 3; ++i) t.send(paper_request("same"));
+  t.send(paper_request("same", "sc-2"));  // another spacecraft: another request
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 2);
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 2);
+  EXPECT_EQ(t.statuses.at(1).spacecraft_id, "sc-2");
+  EXPECT_EQ(t.core.duplicates(), 2U);
+  // The solver ran twice, not four times: the heartbeat history shows solves 1, 1, 1, 2.
+  EXPECT_EQ(t.heartbeats.at(0).solves, 1U);
+  EXPECT_EQ(t.heartbeats.at(2).solves, 1U);
+  EXPECT_EQ(t.heartbeats.at(3).solves, 2U);
+}
+
+TEST(PlannerTester, UnservedSpacecraftGetsNoAnswerAtAll) {
+  PlannerConfig c;
+  c.spacecraft = {"sc-1"};
+  PlannerTester t(c);
+  t.send(paper_request("a", "sc-9"));
+  t.send(paper_request("b", "sc-1"));
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 1);
+  EXPECT_EQ(t.statuses.at(0).request_id, "b");
+  EXPECT_EQ(t.core.not_served(), 1U);
+}
+
+TEST(PlannerTester, BadInputIsRejectedWithItsCodeAndNoProfile) {
+  PlannerTester t;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  tp::ManeuverRequest r = paper_request("nan-q0");
+  r.q0[1] = nan;
+  t.send(r);
+  r = paper_request("T-zero");
+  r.T_s = 0.0;
+  t.send(r);
+  r = paper_request("unknown-method");
+  r.method = "bang_bang";
+  t.send(r);
+  r = paper_request("");
+  t.send(r);
+  r = paper_request("period-negative");
+  r.sample_period_s = -0.1;
+  t.send(r);
+  r = paper_request("period-too-fine");
+  r.sample_period_s = 1e-3;  // 60,001 samples > the IDL's 1,024
+  t.send(r);
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 6);
+  EXPECT_TRUE(t.profiles.empty());
+  const char* expected[] = {"non_finite", "bad_duration", "unknown_method", "bad_request", "bad_request",
+                            "bad_sample_time"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    SCOPED_TRACE(t.statuses.at(i).request_id);
+    EXPECT_EQ(t.statuses.at(i).code, tp::StatusCode::rejected);
+    EXPECT_EQ(t.statuses.at(i).error_code, expected[i]);
+    EXPECT_FALSE(t.statuses.at(i).error_message.empty());
+  }
+  EXPECT_EQ(t.statuses.count([](const tp::ManeuverStatus& s) { return s.code == tp::StatusCode::ok; }), 0U);
+}
+
+TEST(PlannerTester, MessagesAreCutToTheIdlBounds) {
+  tp::ManeuverRequest r = paper_request("x");
+  const tp::ManeuverStatus s = Core::status_of(r, tp::StatusCode::failed, std::string(100, 'c'),
+                                               std::string(1000, 'm'), 0.0);
+  EXPECT_EQ(s.error_code.size(), tp::kMaxErrorCodeLength);
+  EXPECT_EQ(s.error_message.size(), tp::kMaxErrorMessageLength);
+  EXPECT_TRUE(tp::validate(s).ok());
+}
+
+TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
+  PlannerTester t;
+  tp::ManeuverRequest r = paper_request("sampled");
+  r.sample_period_s = 1.0;
+  r.epoch_s = 100.0;
+  t.send(r);
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 1);
+  const tp::ReferenceProfile& p = t.profiles.at(0);
+  EXPECT_DOUBLE_EQ(p.epoch_s, 100.0);
+  ASSERT_EQ(p.samples.size(), 61U);  // t = 0, 1, ..., 60 s
+  EXPECT_DOUBLE_EQ(p.samples.back().t_s, 60.0);
+  // The law meets the request's end state (verified profile): the last sample's attitude is qT.
+  double dot = 0.0;
+  for (int k = 0; k < 4; ++k) dot += p.samples.back().q[static_cast<std::size_t>(k)] * r.qT[static_cast<std::size_t>(k)];
+  EXPECT_NEAR(std::abs(dot), 1.0, 1e-9);
+}
