@@ -254,78 +254,32 @@ bool Monitor::poll() {
 
 void Monitor::judge(Manoeuvre& m) {
   m.judged = true;
-  const solver::Profile& profile = *m.profile;
-  const tp::ReferenceProfile& pm = *m.profile_msg;
-  double peak_rad = 0.0, mismatch_rad = 0.0;
-  for (Row& r : m.rows) {
-    r.ref = profile.at(r.t_s - pm.epoch_s);
-    const solver::Quat q = solver::from_wxyz(r.tm.q);
-    r.error_rad = solver::attitude_error_angle_rad(q, r.ref.q);
-    r.ref_mismatch_rad = solver::attitude_error_angle_rad(solver::from_wxyz(r.tm.q_ref), r.ref.q);
-    peak_rad = std::max(peak_rad, r.error_rad);
-    mismatch_rad = std::max(mismatch_rad, r.ref_mismatch_rad);
-  }
-  // The terminal error is against what was asked for: the request's qT and ωT when the monitor saw the request.
-  const Row& last = m.rows.back();
-  const solver::KinematicState end = profile.at(profile.T_s());
-  const solver::Quat qT = m.request ? solver::from_wxyz(m.request->qT).normalized() : end.q;
-  const solver::Vec3 wT =
-      m.request ? solver::Vec3(m.request->wT_rad_s[0], m.request->wT_rad_s[1], m.request->wT_rad_s[2]) : end.w;
-  const double terminal_arcsec = solver::attitude_error_angle_rad(solver::from_wxyz(last.tm.q), qT) * kArcsecPerRad;
-  const double rate_err = (solver::Vec3(last.tm.w_rad_s[0], last.tm.w_rad_s[1], last.tm.w_rad_s[2]) - wT).norm();
-  std::vector<double> dts;
-  for (std::size_t i = 1; i < m.rows.size(); ++i) dts.push_back(m.rows[i].t_s - m.rows[i - 1].t_s);
-  std::sort(dts.begin(), dts.end());
-  const double dt = dts.empty() ? 0.0 : dts[dts.size() / 2];
-  const long expected = dt > 0.0 ? std::lround((last.t_s - m.rows.front().t_s) / dt) + 1 : 1;
-  const long lost = std::max(0L, expected - static_cast<long>(m.rows.size()));
-  const bool pass =
-      terminal_arcsec <= config_.terminal_error_bound_arcsec && mismatch_rad <= config_.reference_tolerance_rad;
-
-  json v = {
-      {"spacecraft_id", m.spacecraft_id},
-      {"request_id", m.request_id},
-      {"pass", pass},
-      {"method", pm.method},
-      {"J_rad2_s3", pm.J_rad2_s3},
-      {"J_nd", pm.J_nd},
-      {"T_s", pm.T_s},
-      {"peak_eps_rad_s2", pm.peak_eps_rad_s2},
-      {"solve_time_us", m.status ? m.status->solve_time_us : -1.0},
-      {"status_latency_ms",
-       (m.status && m.request) ? std::chrono::duration<double, std::milli>(m.status_at - m.request_at).count() : -1.0},
-      {"telemetry_samples", m.rows.size()},
-      {"telemetry_lost_estimate", lost},
-      {"peak_tracking_error_arcsec", peak_rad * kArcsecPerRad},
-      {"reference_mismatch_rad", mismatch_rad},
-      {"terminal_attitude_error_arcsec", terminal_arcsec},
-      {"terminal_rate_error_rad_s", rate_err},
-      {"terminal_error_bound_arcsec", config_.terminal_error_bound_arcsec},
-      {"against", m.request ? "request" : "profile end"}};
-  write_outputs(m, v);
+  const Verdict v = poinsot::monitor::judge(m, {config_.terminal_error_bound_arcsec, config_.reference_tolerance_rad});
+  json out = to_json(v);
+  write_outputs(m, v, out);
   if (tty_) std::printf("\n");
-  std::printf("=== verdict %s (%s): %s ===\n", m.request_id.c_str(), m.spacecraft_id.c_str(), pass ? "PASS" : "FAIL");
+  std::printf("=== verdict %s (%s): %s ===\n", v.request_id.c_str(), v.spacecraft_id.c_str(), v.pass ? "PASS" : "FAIL");
   // The summary JSON keeps -1 for "not measured"; the line says it in words.
-  const double latency_ms = v["status_latency_ms"].get<double>();
-  const std::string latency =
-      latency_ms >= 0.0 ? fmt::format("request->status {:.2f} ms", latency_ms) : "request not seen by the monitor";
-  std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, %s\n", pm.method.c_str(),
-              pm.J_rad2_s3, pm.J_nd, pm.T_s, v["solve_time_us"].get<double>(), latency.c_str());
-  std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", m.rows.size(),
-              m.rows.front().t_s, last.t_s, lost);
+  const std::string latency = v.status_latency_ms >= 0.0 ? fmt::format("request->status {:.2f} ms", v.status_latency_ms)
+                                                         : "request not seen by the monitor";
+  std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, %s\n", v.method.c_str(),
+              v.J_rad2_s3, v.J_nd, v.T_s, v.solve_time_us, latency.c_str());
+  std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", v.telemetry_samples,
+              v.first_t_s, v.last_t_s, v.telemetry_lost_estimate);
   std::printf("  peak tracking error: %.6g arcsec (monitor's own reference); sim vs monitor reference: %.3g rad\n",
-              peak_rad * kArcsecPerRad, mismatch_rad);
-  std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n", terminal_arcsec,
-              config_.terminal_error_bound_arcsec, v["against"].get<std::string>().c_str());
-  std::printf("  terminal rate error: %.3g rad/s\n", rate_err);
-  if (v.contains("csv")) {
-    std::printf("  wrote %s and %s\n", v["csv"].get<std::string>().c_str(),
-                v.value("plot", std::string("no plot")).c_str());
+              v.peak_tracking_error_arcsec, v.reference_mismatch_rad);
+  std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n",
+              v.terminal_attitude_error_arcsec, v.terminal_error_bound_arcsec,
+              v.against_request ? "request" : "profile end");
+  std::printf("  terminal rate error: %.3g rad/s\n", v.terminal_rate_error_rad_s);
+  if (out.contains("csv")) {
+    std::printf("  wrote %s and %s\n", out["csv"].get<std::string>().c_str(),
+                out.value("plot", std::string("no plot")).c_str());
   }
   std::fflush(stdout);
-  m.verdict = v;
+  m.verdict = std::move(out);
   ++verdicts_;
-  if (!pass) ++failed_verdicts_;
+  if (!v.pass) ++failed_verdicts_;
   m.rows.shrink_to_fit();
 }
 

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "judge.hpp"
 #include "poinsot/component/lifecycle.hpp"
 #include "poinsot/solver/solver.hpp"
 #include "poinsot/transport/transport.hpp"
@@ -35,26 +36,6 @@ struct MonitorConfig {
   int exit_after = 0;                        ///< exit after this many verdicts (0 = until a signal)
   double timeout_s = 0.0;                    ///< give up after this long (0 = never)
   std::string summary_file;                  ///< JSON summary written at exit; empty = none
-};
-
-struct Row {
-  double t_s = 0.0;
-  transport::AttitudeTelemetry tm;
-  solver::KinematicState ref;     ///< the monitor's own evaluation of the law at t_s
-  double error_rad = 0.0;         ///< angle between the flown q and the monitor's reference
-  double ref_mismatch_rad = 0.0;  ///< angle between the sim's q_ref and the monitor's
-};
-
-struct Manoeuvre {
-  std::string spacecraft_id, request_id;
-  std::optional<transport::ManeuverRequest> request;
-  std::optional<transport::ManeuverStatus> status;
-  std::optional<transport::ReferenceProfile> profile_msg;
-  std::optional<solver::Profile> profile;
-  std::chrono::steady_clock::time_point first_seen{}, request_at{}, status_at{};
-  std::vector<Row> rows;
-  bool complete = false, judged = false, missing_flagged = false, progress_printed[4] = {false, false, false, false};
-  std::optional<nlohmann::json> verdict;
 };
 
 class Monitor final : public component::ComponentBase {
@@ -84,7 +65,8 @@ class Monitor final : public component::ComponentBase {
   void fill_heartbeat(transport::Heartbeat& hb) const override;
   void alarm(std::string text);  // under m_
   void judge(Manoeuvre& m);      // under m_
-  void write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const;
+  /// CSV and SVG of a judged manoeuvre; adds "csv" and "plot" (the files written) to `verdict_json`.
+  void write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json& verdict_json) const;
   void write_summary() const;
 
   MonitorConfig config_;

@@ -24,7 +24,7 @@ std::string file_stem(const std::string& request_id) {
 }
 }  // namespace
 
-void Monitor::write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const {
+void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json& verdict) const {
   if (config_.output_dir.empty() || m.rows.empty()) return;
   const double epoch_s = m.profile_msg->epoch_s;
   const std::filesystem::path base = std::filesystem::path(config_.output_dir) / file_stem(m.request_id);
@@ -86,7 +86,7 @@ void Monitor::write_outputs(const Manoeuvre& m, nlohmann::json& verdict) const {
   // fmt's {:g}, not std::to_string: an error of 7e-9 arcsec must not print as 0.000000.
   const std::string title =
       fmt::format("{} ({}, T = {:g} s): terminal attitude error {:.3g} arcsec", m.request_id, m.profile_msg->method,
-                  m.profile_msg->T_s, verdict["terminal_attitude_error_arcsec"].get<double>());
+                  m.profile_msg->T_s, v.terminal_attitude_error_arcsec);
   if (write_svg(svg, title, "t [s] since the profile's epoch", panels)) {
     verdict["plot"] = svg;
   } else {

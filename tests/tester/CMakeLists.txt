@@ -5,3 +5,9 @@ target_include_directories(test_planner_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(test_planner_tester PRIVATE poinsot_planner_component GTest::gtest_main poinsot::warnings)
 add_test(NAME tester.planner COMMAND test_planner_tester)
 set_tests_properties(tester.planner PROPERTIES LABELS "unit;tester" TIMEOUT 60)
+
+add_executable(test_monitor_tester test_monitor_tester.cpp)
+target_include_directories(test_monitor_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_monitor_tester PRIVATE poinsot_monitor_component GTest::gtest_main poinsot::warnings)
+add_test(NAME tester.monitor COMMAND test_monitor_tester)
+set_tests_properties(tester.monitor PROPERTIES LABELS "unit;tester" TIMEOUT 60)

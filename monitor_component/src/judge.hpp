@@ -1,0 +1,72 @@
+// The monitor's decision, without DDS, printing or files: given a followed manoeuvre (request, status, profile and
+// the telemetry rows), evaluate the profile's law with poinsot::solver at every row and decide PASS or FAIL.
+// The monitor component (monitor.hpp) feeds it and prints and writes what it returns; tests drive it directly
+// (tests/tester, label `tester`).
+//
+// Contract: judge() allocates (a sort buffer), is deterministic and thread-compatible.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/messages.hpp"
+
+namespace poinsot::monitor {
+
+struct Row {
+  double t_s = 0.0;
+  transport::AttitudeTelemetry tm;
+  solver::KinematicState ref;     ///< the monitor's own evaluation of the law at t_s
+  double error_rad = 0.0;         ///< angle between the flown q and the monitor's reference
+  double ref_mismatch_rad = 0.0;  ///< angle between the sim's q_ref and the monitor's
+};
+
+struct Manoeuvre {
+  std::string spacecraft_id, request_id;
+  std::optional<transport::ManeuverRequest> request;
+  std::optional<transport::ManeuverStatus> status;
+  std::optional<transport::ReferenceProfile> profile_msg;
+  std::optional<solver::Profile> profile;
+  std::chrono::steady_clock::time_point first_seen{}, request_at{}, status_at{};
+  std::vector<Row> rows;
+  bool complete = false, judged = false, missing_flagged = false, progress_printed[4] = {false, false, false, false};
+  std::optional<nlohmann::json> verdict;  ///< as the summary file shows it (with the files written)
+};
+
+struct JudgeLimits {
+  double terminal_error_bound_arcsec = 1.0;  ///< PASS bound on the terminal attitude error
+  double reference_tolerance_rad = 1e-6;     ///< the sim's q_ref against the monitor's own evaluation of the law
+};
+
+struct Verdict {
+  std::string spacecraft_id, request_id;
+  bool pass = false;
+  std::string method;
+  double J_rad2_s3 = 0.0, J_nd = 0.0, T_s = 0.0, peak_eps_rad_s2 = 0.0;
+  double solve_time_us = -1.0;      ///< -1: no status seen
+  double status_latency_ms = -1.0;  ///< request to status as the monitor saw them; -1: not measured
+  std::size_t telemetry_samples = 0;
+  long telemetry_lost_estimate = 0;  ///< from the median sample spacing
+  double peak_tracking_error_arcsec = 0.0;
+  double reference_mismatch_rad = 0.0;
+  double terminal_attitude_error_arcsec = 0.0;
+  double terminal_rate_error_rad_s = 0.0;
+  double terminal_error_bound_arcsec = 0.0;
+  bool against_request = false;  ///< terminal error against the request's qT, ωT (else the profile's end)
+  double first_t_s = 0.0, last_t_s = 0.0;  ///< telemetry span
+};
+
+/// Evaluates the law at each row (fills Row::ref, error_rad, ref_mismatch_rad) and decides. Requires m.profile,
+/// m.profile_msg and at least one row.
+[[nodiscard]] Verdict judge(Manoeuvre& m, const JudgeLimits& limits);
+
+/// The verdict as the summary JSON carries it (field names are a public contract: docs/monitor.md).
+[[nodiscard]] nlohmann::json to_json(const Verdict& v);
+
+}  // namespace poinsot::monitor

@@ -1,0 +1,166 @@
+// monitor::judge under the Tester harness: manoeuvres followed as the monitor's callbacks would record them (request,
+// status, profile, telemetry rows) go in; the verdict history comes out. No participant, no files.
+// Expected numbers: a flight that is the law itself has zero error (to the verification's 1e-9); an attitude
+// rotated by a known angle about a body axis has exactly that error (closed form: the angle of exp{e·a/2} is a).
+#include <cmath>
+#include <string>
+
+#include "judge.hpp"
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/profile_codec.hpp"
+#include "tester.hpp"
+
+namespace tp = poinsot::transport;
+namespace solver = poinsot::solver;
+using poinsot::monitor::JudgeLimits;
+using poinsot::monitor::Manoeuvre;
+using poinsot::monitor::Row;
+using poinsot::monitor::Verdict;
+using poinsot::tester::History;
+
+namespace {
+
+constexpr double kArcsecPerRad = 206264.80624709636;
+
+tp::ManeuverRequest paper_request(const std::string& id) {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = "sc-1";
+  r.request_id = id;
+  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
+  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
+  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
+  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
+  r.T_s = 60.0;
+  r.epoch_s = 10.0;
+  return r;
+}
+
+// What the monitor's callbacks collect for one manoeuvre, with telemetry at 10 Hz that is the law itself
+// (a perfect flight); `flown` may alter each row's flown attitude.
+template <class Alter>
+Manoeuvre followed(const tp::ManeuverRequest& r, Alter flown) {
+  solver::ManeuverSpec spec;
+  spec.q0 = solver::from_wxyz(r.q0);
+  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
+  spec.qT = solver::from_wxyz(r.qT);
+  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
+  spec.T_s = r.T_s;
+  const auto solved = solver::solve(spec);
+  EXPECT_TRUE(solved.ok());
+  auto msg = tp::make_reference_profile(solved.value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
+  EXPECT_TRUE(msg.ok());
+  Manoeuvre m;
+  m.spacecraft_id = r.spacecraft_id;
+  m.request_id = r.request_id;
+  m.request = r;
+  m.status = tp::ManeuverStatus{};
+  m.status->solve_time_us = 150.0;
+  m.status_at = m.request_at + std::chrono::milliseconds(5);
+  m.profile_msg = msg.value();
+  m.profile = tp::to_solver_profile(msg.value()).value();
+  for (int k = 0; k <= 600; ++k) {
+    const double t = r.epoch_s + 0.1 * k;
+    const solver::KinematicState s = m.profile->at(t - r.epoch_s);
+    Row row;
+    row.t_s = t;
+    row.tm.t_s = t;
+    row.tm.q = solver::to_wxyz(s.q);
+    row.tm.q_ref = row.tm.q;
+    row.tm.w_rad_s = {s.w.x(), s.w.y(), s.w.z()};
+    flown(k, row.tm);
+    m.rows.push_back(row);
+  }
+  return m;
+}
+
+struct MonitorTester {
+  explicit MonitorTester(JudgeLimits l) : limits(l) {}
+  void follow(Manoeuvre m) {
+    verdicts.push(poinsot::monitor::judge(m, limits));
+    judged.push(std::move(m));
+  }
+  JudgeLimits limits;
+  History<Verdict> verdicts;
+  History<Manoeuvre> judged;  ///< with the monitor's own reference filled in per row
+};
+
+}  // namespace
+
+TEST(MonitorTester, PerfectFlightPassesWithZeroError) {
+  MonitorTester t({1e-3, 1e-6});
+  t.follow(followed(paper_request("perfect"), [](int, tp::AttitudeTelemetry&) {}));
+  POINSOT_ASSERT_HISTORY_SIZE(t.verdicts, 1);
+  const Verdict& v = t.verdicts.at(0);
+  EXPECT_TRUE(v.pass);
+  EXPECT_EQ(v.request_id, "perfect");
+  EXPECT_NEAR(v.J_nd, 0.47967, 5e-5);  // paper §9
+  EXPECT_LT(v.terminal_attitude_error_arcsec, 1e-3);
+  EXPECT_LT(v.peak_tracking_error_arcsec, 1e-6);
+  EXPECT_LT(v.terminal_rate_error_rad_s, 1e-9);
+  EXPECT_EQ(v.telemetry_samples, 601U);
+  EXPECT_EQ(v.telemetry_lost_estimate, 0);
+  EXPECT_TRUE(v.against_request);
+  EXPECT_DOUBLE_EQ(v.solve_time_us, 150.0);
+  EXPECT_NEAR(v.status_latency_ms, 5.0, 1e-9);
+  EXPECT_DOUBLE_EQ(v.first_t_s, 10.0);
+  EXPECT_DOUBLE_EQ(v.last_t_s, 70.0);
+  const nlohmann::json j = poinsot::monitor::to_json(v);
+  EXPECT_EQ(j["against"], "request");
+  EXPECT_EQ(j["pass"], true);
+}
+
+TEST(MonitorTester, TerminalOffsetFailsWithExactlyThatError) {
+  MonitorTester t({1.0, 1e-6});
+  // The last sample rotated by 2 arcsec about body x: the terminal error is 2 arcsec, over the 1 arcsec bound.
+  const double a_rad = 2.0 / kArcsecPerRad;
+  t.follow(followed(paper_request("offset"), [&](int k, tp::AttitudeTelemetry& tm) {
+    if (k != 600) return;
+    const solver::Quat q = solver::from_wxyz(tm.q) * solver::exp_unit(solver::Vec3::UnitX(), a_rad);
+    tm.q = solver::to_wxyz(q);
+  }));
+  t.follow(followed(paper_request("half"), [&](int k, tp::AttitudeTelemetry& tm) {
+    if (k != 600) return;
+    tm.q = solver::to_wxyz(solver::from_wxyz(tm.q) * solver::exp_unit(solver::Vec3::UnitY(), 0.25 * a_rad));
+  }));
+  POINSOT_ASSERT_HISTORY_SIZE(t.verdicts, 2);
+  EXPECT_FALSE(t.verdicts.at(0).pass);
+  EXPECT_NEAR(t.verdicts.at(0).terminal_attitude_error_arcsec, 2.0, 1e-6);
+  EXPECT_NEAR(t.verdicts.at(0).peak_tracking_error_arcsec, 2.0, 1e-6);
+  EXPECT_TRUE(t.verdicts.at(1).pass);
+  EXPECT_NEAR(t.verdicts.at(1).terminal_attitude_error_arcsec, 0.5, 1e-6);
+  // The per-row reference the monitor computed: the error is only in the last row.
+  const Manoeuvre& m = t.judged.at(0);
+  EXPECT_LT(m.rows.at(599).error_rad * kArcsecPerRad, 1e-6);
+  EXPECT_NEAR(m.rows.at(600).error_rad * kArcsecPerRad, 2.0, 1e-6);
+}
+
+TEST(MonitorTester, SimReferenceMismatchFailsAndGapsAreCounted) {
+  MonitorTester t({1.0, 1e-6});
+  // The sim's own q_ref 1e-5 rad off the law (the monitor's evaluation): FAIL although the flight is perfect.
+  t.follow(followed(paper_request("mismatch"), [](int k, tp::AttitudeTelemetry& tm) {
+    if (k == 300) tm.q_ref = solver::to_wxyz(solver::from_wxyz(tm.q) * solver::exp_unit(solver::Vec3::UnitZ(), 1e-5));
+  }));
+  // Ten samples lost in the middle: estimated from the median spacing.
+  Manoeuvre gaps = followed(paper_request("gaps"), [](int, tp::AttitudeTelemetry&) {});
+  gaps.rows.erase(gaps.rows.begin() + 100, gaps.rows.begin() + 110);
+  t.follow(std::move(gaps));
+  POINSOT_ASSERT_HISTORY_SIZE(t.verdicts, 2);
+  EXPECT_FALSE(t.verdicts.at(0).pass);
+  EXPECT_NEAR(t.verdicts.at(0).reference_mismatch_rad, 1e-5, 1e-9);
+  EXPECT_LT(t.verdicts.at(0).terminal_attitude_error_arcsec, 1e-3);
+  EXPECT_TRUE(t.verdicts.at(1).pass);
+  EXPECT_EQ(t.verdicts.at(1).telemetry_samples, 591U);
+  EXPECT_EQ(t.verdicts.at(1).telemetry_lost_estimate, 10);
+  EXPECT_EQ(t.verdicts.count([](const Verdict& v) { return v.pass; }), 1U);
+}
+
+TEST(MonitorTester, WithoutTheRequestTheProfileEndIsTheTarget) {
+  MonitorTester t({1e-3, 1e-6});
+  Manoeuvre m = followed(paper_request("no-request"), [](int, tp::AttitudeTelemetry&) {});
+  m.request.reset();
+  t.follow(std::move(m));
+  EXPECT_TRUE(t.verdicts.last().pass);
+  EXPECT_FALSE(t.verdicts.last().against_request);
+  EXPECT_DOUBLE_EQ(t.verdicts.last().status_latency_ms, -1.0);  // not measured
+  EXPECT_EQ(poinsot::monitor::to_json(t.verdicts.last())["against"], "profile end");
+}
