@@ -8,7 +8,7 @@ target_include_directories(poinsot_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(poinsot_sim_core PUBLIC poinsot::solver PRIVATE poinsot::warnings)
 
 # The component (a library, so tests can run it in-process) and its process (main: config, flags, signals).
-add_library(poinsot_sim_component STATIC src/sim.cpp)
+add_library(poinsot_sim_component STATIC src/flight.cpp src/sim.cpp)
 target_link_libraries(poinsot_sim_component PUBLIC poinsot_sim_core poinsot::component_kit PRIVATE poinsot::warnings)
 add_executable(poinsot-sim src/main.cpp)
 target_link_libraries(poinsot-sim PRIVATE poinsot_sim_component poinsot::warnings)

@@ -11,3 +11,9 @@ target_include_directories(test_monitor_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(test_monitor_tester PRIVATE poinsot_monitor_component GTest::gtest_main poinsot::warnings)
 add_test(NAME tester.monitor COMMAND test_monitor_tester)
 set_tests_properties(tester.monitor PROPERTIES LABELS "unit;tester" TIMEOUT 60)
+
+add_executable(test_sim_tester test_sim_tester.cpp)
+target_include_directories(test_sim_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_sim_tester PRIVATE poinsot_sim_component GTest::gtest_main poinsot::warnings)
+add_test(NAME tester.sim COMMAND test_sim_tester)
+set_tests_properties(tester.sim PROPERTIES LABELS "unit;tester" TIMEOUT 60)

@@ -1,0 +1,153 @@
+// sim::Stepper under the Tester harness: profiles offered, steps driven; every telemetry sample and completion
+// report recorded and asserted on as histories. No participant, no wall clock.
+// Expected numbers: open-loop RK4 at 100 Hz of the paper's case lands on the request's end state to far below an
+// arcsec (the demo measures 7e-9 arcsec); a constant disturbance d adds exactly d·T to the terminal rate (ω' = ε + d,
+// integrated exactly by RK4's Simpson weights); telemetry at 10 Hz over 60 s is 601 samples plus the terminal one.
+#include <cmath>
+#include <string>
+
+#include "flight.hpp"
+#include "poinsot/transport/profile_codec.hpp"
+#include "tester.hpp"
+
+namespace tp = poinsot::transport;
+namespace solver = poinsot::solver;
+using poinsot::sim::Flight;
+using poinsot::sim::ManeuverReport;
+using poinsot::sim::SimConfig;
+using poinsot::sim::State;
+using poinsot::sim::Stepper;
+using poinsot::sim::Telemetry;
+using poinsot::tester::History;
+
+namespace {
+
+tp::ManeuverRequest paper_request(const std::string& id, double epoch_s) {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = "sc-1";
+  r.request_id = id;
+  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
+  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
+  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
+  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
+  r.T_s = 60.0;
+  r.epoch_s = epoch_s;
+  return r;
+}
+
+solver::Vec3 vec(const std::array<double, 3>& a) {
+  return {a[0], a[1], a[2]};
+}
+
+// As the sim's profile callback builds it: the decoded profile plus the request's states.
+Flight flight_for(const tp::ManeuverRequest& r) {
+  solver::ManeuverSpec spec;
+  spec.q0 = solver::from_wxyz(r.q0);
+  spec.w0_rad_s = vec(r.w0_rad_s);
+  spec.qT = solver::from_wxyz(r.qT);
+  spec.wT_rad_s = vec(r.wT_rad_s);
+  spec.T_s = r.T_s;
+  auto msg = tp::make_reference_profile(solver::solve(spec).value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
+  Flight f{msg.value(), tp::to_solver_profile(msg.value()).value(), std::nullopt, std::nullopt, std::nullopt};
+  f.initial = State{solver::from_wxyz(r.q0).normalized(), vec(r.w0_rad_s)};
+  f.qT = solver::from_wxyz(r.qT).normalized();
+  f.wT = vec(r.wT_rad_s);
+  return f;
+}
+
+struct SimTester {
+  explicit SimTester(const SimConfig& c) : stepper(c) {}
+  /// Steps until `n` manoeuvres completed (bounded: at most max_steps).
+  void fly(int n, int max_steps = 100000) {
+    for (int i = 0; i < max_steps && static_cast<int>(reports.size()) < n; ++i) record(stepper.step());
+  }
+  void record(const poinsot::sim::StepOutput& out) {
+    if (out.sample) telemetry.push(*out.sample);
+    if (out.final_sample) telemetry.push(*out.final_sample);
+    if (out.completed) reports.push(*out.completed);
+  }
+  Stepper stepper;
+  History<Telemetry> telemetry;
+  History<ManeuverReport> reports;
+};
+
+}  // namespace
+
+TEST(SimTester, OpenLoopFlightMeetsTheRequestedEndState) {
+  SimTester t(SimConfig{});
+  EXPECT_TRUE(t.stepper.offer(flight_for(paper_request("r1", 100.0))));  // idle: starts now, clock set to epoch
+  EXPECT_DOUBLE_EQ(t.stepper.t_s(), 100.0);
+  t.fly(1);
+  POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
+  const ManeuverReport& r = t.reports.at(0);
+  EXPECT_EQ(r.request_id, "r1");
+  EXPECT_LT(r.terminal_attitude_error_arcsec, 1e-6);
+  EXPECT_LT(r.terminal_rate_error_rad_s, 1e-12);
+  EXPECT_EQ(r.steps, 6000U);  // 60 s at 100 Hz, the last step landing on T
+  EXPECT_FALSE(t.stepper.flying());
+  EXPECT_NEAR(t.stepper.t_s(), 160.0, 1e-9);
+
+  // Telemetry: 10 Hz from the initial state (t = epoch) to t = epoch + T - 0.1 s, then the terminal sample at
+  // t = epoch + T, repeated (the demo's "601 telemetry samples, t = 0.000 .. 60.000 s").
+  POINSOT_ASSERT_HISTORY_SIZE(t.telemetry, 601);
+  EXPECT_EQ(r.telemetry_samples, 601U);
+  const Telemetry& first = t.telemetry.at(0);
+  EXPECT_DOUBLE_EQ(first.msg.t_s, 100.0);
+  EXPECT_EQ(first.msg.request_id, "r1");
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(first.msg.q[k], paper_request("", 0).q0[k], 1e-15);
+  EXPECT_EQ(first.repeats, 1);
+  const Telemetry& last = t.telemetry.last();
+  EXPECT_NEAR(last.msg.t_s, 160.0, 1e-9);
+  EXPECT_EQ(last.repeats, 3);  // final_sample_repeats
+  EXPECT_NEAR(t.telemetry.at(599).msg.t_s, 159.9, 1e-9);
+  EXPECT_EQ(t.telemetry.count([](const Telemetry& s) { return s.msg.attitude_error_rad > 1e-9; }), 0U);
+}
+
+TEST(SimTester, ConstantDisturbanceAddsExactlyDTimesTToTheTerminalRate) {
+  SimConfig c;
+  c.disturbance_rad_s2 = {1e-6, 0.0, 0.0};
+  SimTester t(c);
+  t.stepper.offer(flight_for(paper_request("disturbed", 0.0)));
+  t.fly(1);
+  POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
+  EXPECT_NEAR(t.reports.at(0).terminal_rate_error_rad_s, 1e-6 * 60.0, 1e-12);
+  // The attitude drifts too (about d·T²/2 = 1.8e-3 rad ≈ 371 arcsec for a small-angle drift): far over a bound.
+  EXPECT_GT(t.reports.at(0).terminal_attitude_error_arcsec, 100.0);
+  // Feedback on the same disturbance holds the tracking error far lower.
+  c.feedback = true;
+  SimTester fb(c);
+  fb.stepper.offer(flight_for(paper_request("fb", 0.0)));
+  fb.fly(1);
+  EXPECT_LT(fb.reports.at(0).peak_tracking_error_arcsec, 0.1 * t.reports.at(0).peak_tracking_error_arcsec);
+}
+
+TEST(SimTester, LaterProfileTakesOverAtItsEpoch) {
+  SimTester t(SimConfig{});
+  t.stepper.offer(flight_for(paper_request("first", 0.0)));
+  for (int i = 0; i < 1000; ++i) t.record(t.stepper.step());  // 10 s flown
+  EXPECT_FALSE(t.stepper.offer(flight_for(paper_request("second", 30.0))));  // flying: scheduled, not started
+  t.fly(1);
+  // The first never completes: the second replaced it at t = 30 s, and completes at 30 + 60 s.
+  POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
+  EXPECT_EQ(t.reports.at(0).request_id, "second");
+  EXPECT_NEAR(t.stepper.t_s(), 90.0, 1e-9);
+  std::size_t switch_at = 0;
+  for (std::size_t i = 0; i < t.telemetry.size(); ++i) {
+    if (t.telemetry.at(i).msg.request_id == "second") {
+      switch_at = i;
+      break;
+    }
+  }
+  EXPECT_NEAR(t.telemetry.at(switch_at).msg.t_s, 30.0, 1e-9);
+  EXPECT_EQ(t.telemetry.at(switch_at - 1).msg.request_id, "first");
+  EXPECT_EQ(t.telemetry.count([](const Telemetry& s) { return s.msg.request_id == "first"; }), 300U);  // 0..29.9 s
+}
+
+TEST(SimTester, IdleStepperPublishesItsRestingState) {
+  SimTester t(SimConfig{});
+  for (int i = 0; i < 100; ++i) t.record(t.stepper.step());  // 1 s idle at 100 Hz
+  POINSOT_ASSERT_HISTORY_SIZE(t.telemetry, 10);
+  EXPECT_TRUE(t.reports.empty());
+  EXPECT_TRUE(t.telemetry.last().msg.request_id.empty());
+  EXPECT_EQ(t.telemetry.last().msg.q, t.telemetry.last().msg.q_ref);
+}
