@@ -38,8 +38,19 @@ double Core::solve_time_mean_us() const noexcept {
   return n == 0 ? 0.0 : solve_time_sum_us_.load() / static_cast<double>(n);
 }
 
-tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, tp::StatusCode code, std::string_view error_code,
-                                   std::string_view message, double solve_time_us) {
+std::string_view to_string(PlannerError e) noexcept {
+  switch (e) {
+    case PlannerError::publish_failed:
+      return "publish_failed";
+    case PlannerError::internal_error:
+      return "internal_error";
+  }
+  return "unknown";
+}
+
+namespace {
+tp::ManeuverStatus make_status(const tp::ManeuverRequest& r, tp::StatusCode code, std::string_view error_code,
+                               std::string_view message, double solve_time_us) {
   tp::ManeuverStatus s;
   s.spacecraft_id = r.spacecraft_id;
   s.request_id = r.request_id;
@@ -49,11 +60,26 @@ tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, tp::StatusCode 
   s.solve_time_us = solve_time_us;
   return s;
 }
+}  // namespace
+
+tp::ManeuverStatus Core::ok_status(const tp::ManeuverRequest& r, double solve_time_us) {
+  return make_status(r, tp::StatusCode::ok, "", "", solve_time_us);
+}
+
+tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, solver::ErrorCode code, std::string_view message,
+                                   double solve_time_us) {
+  return make_status(r, solver::is_rejection(code) ? tp::StatusCode::rejected : tp::StatusCode::failed,
+                     solver::to_string(code), message, solve_time_us);
+}
+
+tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, PlannerError code, std::string_view message,
+                                   double solve_time_us) {
+  return make_status(r, tp::StatusCode::failed, to_string(code), message, solve_time_us);
+}
 
 Outcome Core::handle(const tp::ManeuverRequest& r) {
-  const auto answer = [&](tp::StatusCode code, std::string_view error_code, std::string_view message,
-                          double solve_us) {
-    return Outcome{Outcome::Kind::answered, status_of(r, code, error_code, message, solve_us), std::nullopt};
+  const auto answer = [&](solver::ErrorCode code, std::string_view message, double solve_us) {
+    return Outcome{Outcome::Kind::answered, status_of(r, code, message, solve_us), std::nullopt};
   };
   if (!served_.empty() && !served_.contains(r.spacecraft_id)) {
     not_served_.fetch_add(1, std::memory_order_relaxed);
@@ -65,16 +91,14 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
     spdlog::debug("duplicate request {} ignored (already answered)", r.request_id);
     return {Outcome::Kind::duplicate, {}, std::nullopt};
   }
-  if (r.request_id.empty()) return answer(tp::StatusCode::rejected, "bad_request", "empty request_id", 0.0);
+  if (r.request_id.empty()) return answer(solver::ErrorCode::bad_request, "empty request_id", 0.0);
   const std::string& method_name = r.method.empty() ? config_.default_method : r.method;
   const auto method = solver::method_from_string(method_name);
   if (!method) {
-    return answer(tp::StatusCode::rejected, "unknown_method", "unknown method '" + method_name.substr(0, 40) + "'",
-                  0.0);
+    return answer(solver::ErrorCode::unknown_method, "unknown method '" + method_name.substr(0, 40) + "'", 0.0);
   }
   if (!std::isfinite(r.sample_period_s) || r.sample_period_s < 0.0 || !std::isfinite(r.epoch_s)) {
-    return answer(tp::StatusCode::rejected, "bad_request", "sample_period_s and epoch_s must be finite, period >= 0",
-                  0.0);
+    return answer(solver::ErrorCode::bad_request, "sample_period_s and epoch_s must be finite, period >= 0", 0.0);
   }
 
   solver::ManeuverSpec spec;
@@ -95,17 +119,15 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
   if (solve_us > solve_time_max_us_.load()) solve_time_max_us_.store(solve_us);
 
   if (!result) {
-    const auto code = result.error().code();
-    return answer(solver::is_rejection(code) ? tp::StatusCode::rejected : tp::StatusCode::failed,
-                  solver::to_string(code), result.error().message(), solve_us);
+    return answer(result.error().code(), result.error().message(), solve_us);
   }
   auto encoded =
       tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s);
   if (!encoded) {
     // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
-    return answer(tp::StatusCode::rejected, "bad_sample_time", encoded.error().message(), solve_us);
+    return answer(solver::ErrorCode::bad_sample_time, encoded.error().message(), solve_us);
   }
-  Outcome out = answer(tp::StatusCode::ok, "", "", solve_us);
+  Outcome out{Outcome::Kind::answered, ok_status(r, solve_us), std::nullopt};
   out.profile = std::move(encoded).value();
   return out;
 }

@@ -17,6 +17,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "poinsot/solver/error.hpp"
 #include "poinsot/transport/messages.hpp"
 
 namespace poinsot::planner {
@@ -46,6 +47,15 @@ class RecentKeys {
   std::deque<std::string> order_;
 };
 
+/// The planner's own failure codes in ManeuverStatus::error_code (status failed), besides the solver's
+/// (solver::ErrorCode names: rejected when solver::is_rejection, else failed). Every code on the wire is one of
+/// these two enums' names.
+enum class PlannerError : std::uint8_t {
+  publish_failed,  ///< the profile could not be written
+  internal_error,  ///< an unexpected exception while handling the request
+};
+[[nodiscard]] std::string_view to_string(PlannerError e) noexcept;
+
 /// What one request comes to.
 struct Outcome {
   enum class Kind : std::uint8_t {
@@ -65,9 +75,15 @@ class Core {
   /// Decides what `r` gets. Never throws for bad input (it is answered rejected or failed).
   [[nodiscard]] Outcome handle(const transport::ManeuverRequest& r);
 
-  /// The status of `r` with `code`; error code and message cut to the IDL bounds.
+  /// The ok status of `r`.
+  [[nodiscard]] static transport::ManeuverStatus ok_status(const transport::ManeuverRequest& r, double solve_time_us);
+  /// The status of `r` failing with a solver code (rejected or failed by solver::is_rejection); the message is cut
+  /// to the IDL bound.
   [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r,
-                                                           transport::StatusCode code, std::string_view error_code,
+                                                           solver::ErrorCode code, std::string_view message,
+                                                           double solve_time_us);
+  /// The status of `r` failing with one of the planner's own codes (failed).
+  [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r, PlannerError code,
                                                            std::string_view message, double solve_time_us);
 
   [[nodiscard]] const PlannerConfig& config() const noexcept { return config_; }

@@ -95,7 +95,7 @@ void Planner::worker() {
     } catch (const std::exception& e) {
       // Bad input must never stop the planner: whatever went wrong, answer and carry on.
       spdlog::error("request {}: unexpected exception: {}", r.request_id, e.what());
-      answer(Core::status_of(r, tp::StatusCode::failed, "internal_error", e.what(), 0.0));
+      answer(Core::status_of(r, PlannerError::internal_error, e.what(), 0.0));
     }
   }
 }
@@ -106,7 +106,7 @@ void Planner::publish(const tp::ManeuverRequest& r, Outcome outcome) {
     // Profile before status: a requester that sees "ok" can already read the profile (transient-local).
     const tp::ReferenceProfile& msg = *outcome.profile;
     if (auto s = profile_writer_->write(msg); !s) {
-      answer(Core::status_of(r, tp::StatusCode::failed, "publish_failed", s.error().message().substr(0, 150),
+      answer(Core::status_of(r, PlannerError::publish_failed, s.error().message().substr(0, 150),
                              outcome.status.solve_time_us));
       return;
     }
@@ -145,7 +145,11 @@ void Planner::retire_acknowledged_statuses() {
     tp::ManeuverStatus oldest;
     oldest.spacecraft_id = retained_statuses_.front().first;
     oldest.request_id = retained_statuses_.front().second;
-    if (!status_writer_->acknowledged(oldest)) return;
+    const tp::Acknowledgement ack = status_writer_->acknowledgement(oldest);
+    // Policy where the vendor cannot tell (Cyclone 0.10): retire at once, as before acknowledgement() existed.
+    // Waiting would never retire anything there (the whole-writer query never succeeds while a reader stays
+    // matched), and Cyclone handles an immediate retirement correctly (docs/planner.md, docs/transport.md).
+    if (ack == tp::Acknowledgement::pending) return;
     retained_statuses_.pop_front();
     if (auto st = status_writer_->unregister_instance(oldest); !st) {
       spdlog::warn("status for {} not retired: {}", oldest.request_id, st.error().message());

@@ -142,11 +142,18 @@ TEST(PlannerTester, BadInputIsRejectedWithItsCodeAndNoProfile) {
 
 TEST(PlannerTester, MessagesAreCutToTheIdlBounds) {
   tp::ManeuverRequest r = paper_request("x");
-  const tp::ManeuverStatus s = Core::status_of(r, tp::StatusCode::failed, std::string(100, 'c'),
-                                               std::string(1000, 'm'), 0.0);
-  EXPECT_EQ(s.error_code.size(), tp::kMaxErrorCodeLength);
+  const tp::ManeuverStatus s =
+      Core::status_of(r, poinsot::planner::PlannerError::publish_failed, std::string(1000, 'm'), 0.0);
+  EXPECT_EQ(s.code, tp::StatusCode::failed);
+  EXPECT_EQ(s.error_code, "publish_failed");
   EXPECT_EQ(s.error_message.size(), tp::kMaxErrorMessageLength);
   EXPECT_TRUE(tp::validate(s).ok());
+  // Every code either enum can put on the wire fits the IDL's bound.
+  for (int c = 0; c <= static_cast<int>(poinsot::solver::ErrorCode::unsupported); ++c) {
+    EXPECT_LE(poinsot::solver::to_string(static_cast<poinsot::solver::ErrorCode>(c)).size(), tp::kMaxErrorCodeLength);
+  }
+  EXPECT_EQ(Core::status_of(r, poinsot::solver::ErrorCode::no_root, "m", 1.0).code, tp::StatusCode::failed);
+  EXPECT_EQ(Core::status_of(r, poinsot::solver::ErrorCode::non_finite, "m", 1.0).code, tp::StatusCode::rejected);
 }
 
 TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {

@@ -268,10 +268,10 @@ class CycloneWriter final : public WriterImpl {
     return {};
   }
   // Cyclone 0.10 has no per-instance acknowledgement query, and dds_wait_for_acks (every sample of the writer) is
-  // never satisfied while a reader stays matched, even idle (measured: retirement never happened). So: true, as
-  // before (immediate retirement), which Cyclone handles correctly; the cost is that a reader lagging more than the
-  // planner's retention behind can miss the oldest answers (docs/transport.md).
-  bool acknowledged(const void* /*msg*/) override { return true; }
+  // never satisfied while a reader stays matched, even idle (measured: retirement never happened). So: unknown,
+  // and the caller's policy decides (the planner retires at once, which Cyclone handles correctly; the cost is that
+  // a reader lagging more than the planner's retention behind can miss the oldest answers: docs/transport.md).
+  Acknowledgement acknowledgement(const void* /*msg*/) override { return Acknowledgement::unknown; }
   int matched_count() const override {
     dds_publication_matched_status_t s{};
     return dds_get_publication_matched_status(writer_, &s) == DDS_RETCODE_OK ? static_cast<int>(s.current_count) : 0;

@@ -157,13 +157,13 @@ class FastWriter final : public WriterImpl {
     }
     return {};
   }
-  bool acknowledged(const void* msg) override {
+  Acknowledgement acknowledgement(const void* msg) override {
     Wire wire;
     fastdds::to_wire(*static_cast<const Domain*>(msg), wire);
     // Zero wait: only asks. PRECONDITION_NOT_MET means the key is unknown to the writer: nothing to wait for.
     const ReturnCode_t rc =
         writer_->wait_for_acknowledgments(&wire, dds::HANDLE_NIL, eprosima::fastrtps::Duration_t(0, 0));
-    return rc != ReturnCode_t::RETCODE_TIMEOUT;
+    return rc == ReturnCode_t::RETCODE_TIMEOUT ? Acknowledgement::pending : Acknowledgement::acknowledged;
   }
   int matched_count() const override {
     dds::PublicationMatchedStatus s;

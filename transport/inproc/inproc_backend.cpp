@@ -104,7 +104,9 @@ class InprocWriter final : public WriterImpl {
     state_->history.erase(ops_.key(msg));
     return {};
   }
-  bool acknowledged(const void* /*msg*/) override { return true; }  // delivery is synchronous
+  Acknowledgement acknowledgement(const void* /*msg*/) override {
+    return Acknowledgement::acknowledged;  // delivery is synchronous
+  }
   int matched_count() const override {
     std::lock_guard lock(bus_->mutex);
     int n = 0;

@@ -25,6 +25,18 @@ std::string_view to_string(Backend b) noexcept {
   return "unknown";
 }
 
+std::string_view to_string(Acknowledgement a) noexcept {
+  switch (a) {
+    case Acknowledgement::acknowledged:
+      return "acknowledged";
+    case Acknowledgement::pending:
+      return "pending";
+    case Acknowledgement::unknown:
+      return "unknown";
+  }
+  return "invalid";
+}
+
 Result<Backend> backend_from_string(std::string_view name) {
   if (name == "fastdds" || name == "fast") return Backend::fastdds;
   if (name == "cyclonedds" || name == "cyclone") return Backend::cyclonedds;

@@ -90,6 +90,14 @@ class EventCounters {
   std::array<std::atomic<std::uint64_t>, kEventKindCount> counts_{};
 };
 
+/// What a writer knows about its readers having a sample (Writer::acknowledgement).
+enum class Acknowledgement : std::uint8_t {
+  acknowledged,  ///< every matched reader has acknowledged it (or the writer does not know the instance)
+  pending,       ///< some matched reader has not yet
+  unknown,       ///< the vendor cannot tell (Cyclone DDS 0.10): the caller's policy decides
+};
+[[nodiscard]] std::string_view to_string(Acknowledgement a) noexcept;
+
 // ---- Backend interface (implemented in transport/<backend>/; components never see these) ----------------------
 
 namespace detail {
@@ -104,9 +112,8 @@ class WriterImpl : public EndpointImpl {
   [[nodiscard]] virtual Status write(const void* msg) = 0;
   /// Unregisters (and, by the default writer data lifecycle, disposes) the instance of `msg`'s key fields.
   [[nodiscard]] virtual Status unregister_instance(const void* msg) = 0;
-  /// True when every matched reader has acknowledged the newest sample of `msg`'s instance, as far as the vendor
-  /// can tell (see Writer::acknowledged).
-  [[nodiscard]] virtual bool acknowledged(const void* msg) = 0;
+  /// Whether every matched reader has acknowledged the newest sample of `msg`'s instance (Writer::acknowledgement).
+  [[nodiscard]] virtual Acknowledgement acknowledgement(const void* msg) = 0;
 };
 class ReaderImpl : public EndpointImpl {};
 /// Receives a pointer to the domain message type of the reader's topic.
@@ -155,11 +162,16 @@ class Writer {
     if (Status s = validate(msg); !s) return s;
     return impl_->unregister_instance(&msg);
   }
-  /// True when every currently matched reader has acknowledged the newest sample of the instance that `msg`'s key
-  /// fields name, and for an instance this writer does not know. Fast DDS answers per instance; Cyclone DDS 0.10
-  /// cannot (its whole-writer query never succeeds while a reader stays matched), so there it is always true.
-  /// Non-blocking, thread-safe.
-  [[nodiscard]] bool acknowledged(const T& msg) { return validate(msg).ok() && impl_->acknowledged(&msg); }
+  /// Whether every currently matched reader has acknowledged the newest sample of the instance that `msg`'s key
+  /// fields name (acknowledged also for an instance this writer does not know). Fast DDS answers per instance;
+  /// Cyclone DDS 0.10 cannot (its whole-writer query never succeeds while a reader stays matched): unknown there,
+  /// and the caller decides (the planner's retirement policy, docs/planner.md). inproc delivers synchronously:
+  /// acknowledged. An invalid `msg` (bounds) is pending. Non-blocking, thread-safe.
+  [[nodiscard]] Acknowledgement acknowledgement(const T& msg) {
+    return validate(msg).ok() ? impl_->acknowledgement(&msg) : Acknowledgement::pending;
+  }
+  /// acknowledgement() with "unknown" taken as acknowledged (the behaviour before acknowledgement() existed).
+  [[nodiscard]] bool acknowledged(const T& msg) { return acknowledgement(msg) != Acknowledgement::pending; }
   /// Readers currently matched. Non-blocking, thread-safe.
   [[nodiscard]] int matched_count() const { return impl_->matched_count(); }
   /// Blocks (polling) until at least n readers matched; false on timeout.
