@@ -15,6 +15,8 @@ install(TARGETS poinsot_solver EXPORT PoinsotTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/solver/include/poinsot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp")
+# poinsot/result.hpp, the result template the solver's headers use (header-only, shared with the transport).
+install(FILES ${PROJECT_SOURCE_DIR}/base/include/poinsot/result.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/poinsot)
 install(EXPORT PoinsotTargets NAMESPACE poinsot:: DESTINATION ${POINSOT_CMAKE_INSTALL_DIR})
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/PoinsotConfig.cmake.in

@@ -18,7 +18,7 @@ for a in "$@"; do
     *) paths+=("$a") ;;
   esac
 done
-[ ${#paths[@]} -eq 0 ] && paths=(solver tools transport component_kit planner_component sim_component monitor_component tests bench fuzz)
+[ ${#paths[@]} -eq 0 ] && paths=(base solver client tools transport component_kit planner_component sim_component monitor_component tests bench fuzz)
 
 # Generated DDS type support is not ours to lint.
 mapfile -t files < <(git ls-files "${ls_flags[@]}" -- "${paths[@]}" | grep -E '\.(cpp|hpp|h)$' |

@@ -19,6 +19,7 @@ set_target_properties(poinsot_solver PROPERTIES OUTPUT_NAME poinsot_solver EXPOR
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(poinsot_solver PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../base/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(poinsot_solver PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:poinsot::warnings>)
 target_compile_features(poinsot_solver PUBLIC cxx_std_20)

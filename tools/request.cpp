@@ -244,13 +244,13 @@ int run_request(const RequestArgs& a) {
   const auto probe = std::find_if(pending.begin(), pending.end(), [](const Pending& p) { return p.request; });
   bool interrupted = false;
   if (probe != pending.end()) {
-    interrupted = req.probe(probe->handle, policy.period, deadline, interrupts) == client::Outcome::interrupted;
+    interrupted = req.probe(probe->handle, policy.period, deadline, &interrupts) == client::Outcome::interrupted;
   }
   for (auto it = pending.begin(); it != pending.end() && !interrupted; ++it) {
     if (it->request && it != probe) req.send(it->handle);
   }
   if (!interrupted) {
-    interrupted = req.collect(policy, deadline, interrupts, [&](const client::Requester::View& v) {
+    interrupted = req.collect(policy, deadline, &interrupts, [&](const client::Requester::View& v) {
       return std::all_of(pending.begin(), pending.end(), [&](const Pending& p) {
         if (!p.request) return true;
         const client::Tracked& t = v.requests[p.handle];

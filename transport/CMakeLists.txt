@@ -22,7 +22,7 @@ add_library(poinsot_transport STATIC
   inproc/inproc_backend.cpp
 )
 add_library(poinsot::transport ALIAS poinsot_transport)
-target_include_directories(poinsot_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(poinsot_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${POINSOT_ROOT}/base/include)
 target_compile_features(poinsot_transport PUBLIC cxx_std_20)
 target_compile_definitions(poinsot_transport PRIVATE POINSOT_SOURCE_CONFIG_DIR="${POINSOT_ROOT}/config")
 set_target_properties(poinsot_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -14,6 +14,13 @@ std::string key_of(const std::string& spacecraft, const std::string& request_id)
   return spacecraft + '\x1f' + request_id;
 }
 
+// Sleeps `d`, through the interrupts when there are any; true when interrupted.
+bool pause(Interrupts* interrupts, Clock::duration d) {
+  if (interrupts != nullptr) return interrupts->wait(d);
+  std::this_thread::sleep_for(d);
+  return false;
+}
+
 double unix_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
@@ -137,7 +144,7 @@ void Requester::write(Handle h) {
   }
 }
 
-Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts& interrupts) {
+Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts* interrupts) {
   send(h);
   Clock::duration period = std::chrono::milliseconds(20);
   auto next = Clock::now() + period;
@@ -153,7 +160,7 @@ Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point
       period = std::min(2 * period, max_period);
       next = now + period;
     }
-    if (interrupts.wait(std::chrono::milliseconds(2))) return Outcome::interrupted;
+    if (pause(interrupts, std::chrono::milliseconds(2))) return Outcome::interrupted;
   }
 }
 
@@ -184,14 +191,14 @@ std::size_t Requester::outstanding() {
   return unanswered_.size();
 }
 
-Outcome Requester::collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts& interrupts,
+Outcome Requester::collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts* interrupts,
                            const std::function<bool(const View&)>& done) {
   for (;;) {
     if (inspect(done)) return Outcome::done;
     const auto now = Clock::now();
     resend_due(policy, now);
     if (now >= deadline) return Outcome::deadline;
-    if (interrupts.wait(std::chrono::milliseconds(20))) return Outcome::interrupted;
+    if (pause(interrupts, std::chrono::milliseconds(20))) return Outcome::interrupted;
   }
 }
 

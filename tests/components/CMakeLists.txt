@@ -3,6 +3,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(test_components_inproc test_components_inproc.cpp)
 target_link_libraries(test_components_inproc PRIVATE poinsot_planner_component poinsot_sim_component
-                      poinsot_monitor_component GTest::gtest_main poinsot::warnings)
+                      poinsot_monitor_component poinsot::client GTest::gtest_main poinsot::warnings)
 add_test(NAME components.inproc_flight COMMAND test_components_inproc)
 set_tests_properties(components.inproc_flight PROPERTIES LABELS "unit;components" TIMEOUT 120)

@@ -17,6 +17,7 @@
 
 #include "monitor.hpp"
 #include "planner.hpp"
+#include "poinsot/client/requester.hpp"
 #include "poinsot/component/shutdown.hpp"
 #include "poinsot/transport/transport.hpp"
 #include "sim.hpp"
@@ -81,29 +82,27 @@ TEST(ComponentsInproc, PaperFlightWithEveryComponentThread) {
     while (monitor.poll()) std::this_thread::sleep_for(5ms);
   });
 
-  tp::ParticipantOptions po;
-  po.domain_id = 11;
-  auto requester = tp::make_participant(tp::Backend::inproc, po);
-  ASSERT_TRUE(requester.ok());
-  std::mutex m;
-  std::optional<tp::ManeuverStatus> status;
-  auto reader =
-      (*requester)->create_reader<tp::ManeuverStatus>(tp::TopicId::maneuver_status, [&](const tp::ManeuverStatus& s) {
-        std::lock_guard lock(m);
-        status = s;
-      });
-  auto writer = (*requester)->create_writer<tp::ManeuverRequest>();
-  ASSERT_TRUE(reader.ok() && writer.ok());
-  ASSERT_TRUE(writer->write(paper_request()).ok());
-
+  // The requester is poinsot::client's, as `poinsot request` uses it: probe, then collect the one answer.
+  poinsot::client::RequesterOptions ro;
+  ro.backend = tp::Backend::inproc;
+  ro.participant.domain_id = 11;
+  auto requester = poinsot::client::Requester::create(std::move(ro));
+  ASSERT_TRUE(requester.ok()) << requester.error().message();
+  const auto handle = (*requester)->add(paper_request());
+  ASSERT_TRUE((*requester)->wait_for_planner(std::chrono::seconds(10)));
+  ASSERT_EQ((*requester)->probe(handle, 1s, poinsot::client::Clock::now() + 30s, nullptr),
+            poinsot::client::Outcome::done);
   sim_thread.join();  // exit_after 1: returns once the manoeuvre is flown
   monitor_thread.join();
   EXPECT_EQ(flown, 1);
-  {
-    std::lock_guard lock(m);
-    ASSERT_TRUE(status.has_value());
-    EXPECT_EQ(status->code, tp::StatusCode::ok) << status->error_code << ": " << status->error_message;
-  }
+  (*requester)->inspect([&](const poinsot::client::Requester::View& v) {
+    const poinsot::client::Tracked& t = v.requests.at(handle);
+    ASSERT_TRUE(t.status.has_value());
+    EXPECT_EQ(t.status->code, tp::StatusCode::ok) << t.status->error_code << ": " << t.status->error_message;
+    EXPECT_EQ(t.statuses, 1);  // a probe re-send is a duplicate to the planner: never a second answer
+    ASSERT_TRUE(t.profile.has_value());
+    EXPECT_NEAR(t.profile->J_nd, 0.47967, 5e-5);  // paper §9
+  });
   monitor.shutdown();
   EXPECT_EQ(monitor.exit_code(), 0);
   sim.shutdown();

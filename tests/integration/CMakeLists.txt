@@ -32,7 +32,7 @@ set_tests_properties(install.find_package PROPERTIES LABELS "install" TIMEOUT 30
 # Hardening (issue 6): bad input over the bus and component faults, against real processes (domains 190..199).
 # The test process is itself a DDS requester (Cyclone, loopback-only config), hence the transport link.
 add_executable(test_faults test_faults.cpp process.cpp)
-target_link_libraries(test_faults PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+target_link_libraries(test_faults PRIVATE poinsot::client GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
                       poinsot::transport poinsot::warnings)
 target_compile_definitions(test_faults PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -21,6 +22,7 @@
 #include <thread>
 
 #include "dds_test.hpp"
+#include "poinsot/client/requester.hpp"
 #include "poinsot/transport/transport.hpp"
 #include "process.hpp"
 
@@ -28,6 +30,7 @@ namespace poinsot::itest {
 namespace {
 
 namespace tp = poinsot::transport;
+namespace client = poinsot::client;
 using nlohmann::json;
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
@@ -387,38 +390,37 @@ TEST_F(Faults, PlannerRetiresOldStatuses) {
 void retire_under_burst(const std::string& dir, const std::string& vendor, int domain) {
   const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--status-retention", "2"}), dir, on(vendor));
-  Requester req(domain, backend);
-  ASSERT_TRUE(req.writer->wait_for_matched(1, 20s)) << planner.stderr_text();
-  ASSERT_TRUE(req.status_reader->wait_for_matched(1, 20s));
-  // Probe until answered (a fresh writer's first samples can miss the planner's reader), then the burst at once.
-  const auto probe_end = Clock::now() + 20s;
-  while (Clock::now() < probe_end) {
-    ASSERT_TRUE(req.writer->write(good_request("probe")));
-    if (req.wait_for([&] { return req.statuses.contains("probe"); }, 200ms)) break;
-  }
-  ASSERT_TRUE(req.wait_for([&] { return req.statuses.contains("probe"); }, 1s)) << planner.stderr_text();
+  // The requester is poinsot::client's (as `poinsot request`): probe until answered (a fresh writer's first samples
+  // can miss the planner's reader), then the burst at once, collected with re-sends of the same ids.
+  client::RequesterOptions ro;
+  ro.backend = backend;
+  ro.participant.domain_id = domain;
+  ro.participant.name = "test_faults";
+  auto created = client::Requester::create(std::move(ro));
+  ASSERT_TRUE(created.ok()) << created.error().message();
+  client::Requester& req = **created;
+  const auto probe = req.add(good_request("probe"));
   constexpr int kBurst = 300;
-  for (int i = 0; i < kBurst; ++i) ASSERT_TRUE(req.writer->write(good_request("burst-" + std::to_string(i))));
-  const bool all = req.wait_for(
-      [&] {
-        for (int i = 0; i < kBurst; ++i) {
-          if (!req.statuses.contains("burst-" + std::to_string(i))) return false;
-        }
-        return true;
-      },
-      60s);
-  {
-    std::lock_guard lock(req.m);
+  std::vector<client::Requester::Handle> burst;
+  for (int i = 0; i < kBurst; ++i) burst.push_back(req.add(good_request("burst-" + std::to_string(i))));
+  ASSERT_TRUE(req.wait_for_planner(20s)) << planner.stderr_text();
+  ASSERT_EQ(req.probe(probe, 1s, Clock::now() + 20s, nullptr), client::Outcome::done) << planner.stderr_text();
+  for (auto h : burst) req.send(h);
+  const auto all_answered = [&](const client::Requester::View& v) {
+    return std::all_of(burst.begin(), burst.end(), [&](auto h) { return v.requests[h].status.has_value(); });
+  };
+  const bool all = req.collect({1s, true}, Clock::now() + 60s, nullptr, all_answered) == client::Outcome::done;
+  req.inspect([&](const client::Requester::View& v) {
     int answered = 0;
     for (int i = 0; i < kBurst; ++i) {
-      const auto it = req.statuses.find("burst-" + std::to_string(i));
-      if (it == req.statuses.end()) continue;
+      const client::Tracked& t = v.requests[burst[static_cast<std::size_t>(i)]];
+      if (!t.status) continue;
       ++answered;
-      EXPECT_EQ(it->second.size(), 1U) << i;
+      EXPECT_EQ(t.statuses, 1) << i;  // exactly one answer per id, re-sends included
     }
     EXPECT_TRUE(all) << answered << " of " << kBurst << " answered";
     std::printf("retirement under a burst (%s): %d of %d answered, retention 2\n", vendor.c_str(), answered, kBurst);
-  }
+  });
   // No `never` here: right after the burst, retirement may still wait for acknowledgements (a late joiner that
   // comes first gets more than 2); what matters is that it converges to exactly the newest 2.
   const std::set<std::string> newest{"burst-" + std::to_string(kBurst - 2), "burst-" + std::to_string(kBurst - 1)};

@@ -18,34 +18,19 @@ using poinsot::monitor::Row;
 using poinsot::monitor::Verdict;
 using poinsot::tester::History;
 
+static poinsot::transport::ManeuverRequest paper_request(const std::string& id) {
+  return poinsot::tester::paper_request(id, "sc-1", 10.0);
+}
+
 namespace {
 
 constexpr double kArcsecPerRad = 206264.80624709636;
-
-tp::ManeuverRequest paper_request(const std::string& id) {
-  tp::ManeuverRequest r;
-  r.spacecraft_id = "sc-1";
-  r.request_id = id;
-  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
-  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
-  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
-  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
-  r.T_s = 60.0;
-  r.epoch_s = 10.0;
-  return r;
-}
 
 // What the monitor's callbacks collect for one manoeuvre, with telemetry at 10 Hz that is the law itself
 // (a perfect flight); `flown` may alter each row's flown attitude.
 template <class Alter>
 Manoeuvre followed(const tp::ManeuverRequest& r, Alter flown) {
-  solver::ManeuverSpec spec;
-  spec.q0 = solver::from_wxyz(r.q0);
-  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
-  spec.qT = solver::from_wxyz(r.qT);
-  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
-  spec.T_s = r.T_s;
-  const auto solved = solver::solve(spec);
+  const auto solved = solver::solve(poinsot::tester::spec_of(r));
   EXPECT_TRUE(solved.ok());
   auto msg = tp::make_reference_profile(solved.value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
   EXPECT_TRUE(msg.ok());

@@ -15,6 +15,7 @@ using poinsot::planner::Core;
 using poinsot::planner::Outcome;
 using poinsot::planner::PlannerConfig;
 using poinsot::tester::History;
+using poinsot::tester::paper_request;
 
 namespace {
 
@@ -45,18 +46,6 @@ struct PlannerTester {
   History<tp::Heartbeat> heartbeats;
   History<std::string> order;
 };
-
-tp::ManeuverRequest paper_request(const std::string& id, const std::string& spacecraft = "sc-1") {
-  tp::ManeuverRequest r;
-  r.spacecraft_id = spacecraft;
-  r.request_id = id;
-  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
-  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
-  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
-  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
-  r.T_s = 60.0;
-  return r;
-}
 
 }  // namespace
 

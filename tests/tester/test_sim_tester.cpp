@@ -20,20 +20,11 @@ using poinsot::sim::Stepper;
 using poinsot::sim::Telemetry;
 using poinsot::tester::History;
 
-namespace {
-
-tp::ManeuverRequest paper_request(const std::string& id, double epoch_s) {
-  tp::ManeuverRequest r;
-  r.spacecraft_id = "sc-1";
-  r.request_id = id;
-  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
-  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
-  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
-  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
-  r.T_s = 60.0;
-  r.epoch_s = epoch_s;
-  return r;
+static poinsot::transport::ManeuverRequest paper_request(const std::string& id, double epoch_s) {
+  return poinsot::tester::paper_request(id, "sc-1", epoch_s);
 }
+
+namespace {
 
 solver::Vec3 vec(const std::array<double, 3>& a) {
   return {a[0], a[1], a[2]};
@@ -41,13 +32,8 @@ solver::Vec3 vec(const std::array<double, 3>& a) {
 
 // As the sim's profile callback builds it: the decoded profile plus the request's states.
 Flight flight_for(const tp::ManeuverRequest& r) {
-  solver::ManeuverSpec spec;
-  spec.q0 = solver::from_wxyz(r.q0);
-  spec.w0_rad_s = vec(r.w0_rad_s);
-  spec.qT = solver::from_wxyz(r.qT);
-  spec.wT_rad_s = vec(r.wT_rad_s);
-  spec.T_s = r.T_s;
-  auto msg = tp::make_reference_profile(solver::solve(spec).value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
+  auto msg = tp::make_reference_profile(solver::solve(poinsot::tester::spec_of(r)).value(), r.spacecraft_id,
+                                        r.request_id, r.epoch_s, 0.0);
   Flight f{msg.value(), tp::to_solver_profile(msg.value()).value(), std::nullopt, std::nullopt, std::nullopt};
   f.initial = State{solver::from_wxyz(r.q0).normalized(), vec(r.w0_rad_s)};
   f.qT = solver::from_wxyz(r.qT).normalized();

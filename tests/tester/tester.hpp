@@ -7,7 +7,12 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
+
+#include "poinsot/solver/maneuver_spec.hpp"
+#include "poinsot/solver/quaternion.hpp"
+#include "poinsot/transport/messages.hpp"
 
 namespace poinsot::tester {
 
@@ -31,6 +36,32 @@ class History {
  private:
   std::vector<T> items_;
 };
+
+/// The paper's manoeuvre (6.6)-(6.7) in physical units, T = 60 s (config/demo_maneuver.jsonl); method auto.
+inline transport::ManeuverRequest paper_request(const std::string& id, const std::string& spacecraft = "sc-1",
+                                                double epoch_s = 0.0) {
+  transport::ManeuverRequest r;
+  r.spacecraft_id = spacecraft;
+  r.request_id = id;
+  r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
+  r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
+  r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
+  r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
+  r.T_s = 60.0;
+  r.epoch_s = epoch_s;
+  return r;
+}
+
+/// The solver's input for a request (what the planner's core solves).
+inline solver::ManeuverSpec spec_of(const transport::ManeuverRequest& r) {
+  solver::ManeuverSpec spec;
+  spec.q0 = solver::from_wxyz(r.q0);
+  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
+  spec.qT = solver::from_wxyz(r.qT);
+  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
+  spec.T_s = r.T_s;
+  return spec;
+}
 
 /// Asserts the history's size, with its length in the message.
 #define POINSOT_ASSERT_HISTORY_SIZE(history, n) ASSERT_EQ((history).size(), static_cast<std::size_t>(n))

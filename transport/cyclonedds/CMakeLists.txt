@@ -15,7 +15,7 @@ add_dependencies(poinsot_cyclone_types poinsot_cyclone_idl_generate)
 
 add_library(poinsot_transport_cyclonedds OBJECT mapping.cpp cyclonedds_security.cpp cyclonedds_backend.cpp)
 target_include_directories(poinsot_transport_cyclonedds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${POINSOT_ROOT}/transport/include)
+                           ${POINSOT_ROOT}/transport/include ${POINSOT_ROOT}/base/include)
 target_link_libraries(poinsot_transport_cyclonedds PUBLIC poinsot_cyclone_types CycloneDDS::ddsc ${CMAKE_DL_LIBS}
                       PRIVATE poinsot::warnings)
 target_compile_features(poinsot_transport_cyclonedds PUBLIC cxx_std_20)

@@ -305,25 +305,12 @@ class CycloneReader final : public ReaderImpl {
   std::unique_ptr<EndpointContext> ctx_;
 };
 
-class CycloneParticipant final : public ParticipantImpl {
+// make_writer<T> / make_reader<T> are called by TypedParticipant for the topic's message type; the type picks its
+// vendor types (Vendor<T> in mapping.hpp).
+class CycloneParticipant final : public TypedParticipant<CycloneParticipant> {
  public:
   explicit CycloneParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}
 
-  // Generic over the topic traits: the topic's message type picks its C type and descriptor (cyclonedds::Vendor).
-  Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
-    return visit_topic(
-        topic.id, [&]<class T>(std::type_identity<T>) { return make_writer<T>(topic, options); },
-        Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
-  }
-
-  Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
-                                                    ErasedCallback cb) override {
-    return visit_topic(
-        topic.id, [&]<class T>(std::type_identity<T>) { return make_reader<T>(topic, options, std::move(cb)); },
-        Result<std::unique_ptr<ReaderImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
-  }
-
- private:
   template <class Domain_>
   Result<std::unique_ptr<WriterImpl>> make_writer(const TopicSpec& spec, const EndpointOptions& options) {
     auto t = core_->topic(spec, cyclonedds::Vendor<Domain_>::descriptor());
@@ -361,6 +348,7 @@ class CycloneParticipant final : public ParticipantImpl {
     return std::unique_ptr<ReaderImpl>(std::make_unique<CycloneReader>(core_, r, std::move(c)));
   }
 
+ private:
   std::shared_ptr<Core> core_;
 };
 

@@ -21,7 +21,7 @@ set_target_properties(poinsot_fastdds_types PROPERTIES POSITION_INDEPENDENT_CODE
 # Our backend code: linked into poinsot_transport as objects (with the generated ones), warnings on.
 add_library(poinsot_transport_fastdds OBJECT mapping.cpp fastdds_qos.cpp fastdds_security.cpp fastdds_backend.cpp)
 target_include_directories(poinsot_transport_fastdds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           ${POINSOT_ROOT}/transport/include)
+                           ${POINSOT_ROOT}/transport/include ${POINSOT_ROOT}/base/include)
 # Generated headers are not ours to fix: include them as system headers so -Werror applies to our code only.
 target_include_directories(poinsot_transport_fastdds SYSTEM PUBLIC ${_gen_root})
 target_link_libraries(poinsot_transport_fastdds PUBLIC poinsot_fastdds_types fastrtps fastcdr

@@ -252,25 +252,12 @@ class FastReader final : public ReaderImpl {
   std::unique_ptr<ReaderListener<Domain, Wire>> listener_;
 };
 
-class FastParticipant final : public ParticipantImpl {
+// make_writer<T> / make_reader<T> are called by TypedParticipant for the topic's message type; the type picks its
+// vendor types (Vendor<T> in mapping.hpp).
+class FastParticipant final : public TypedParticipant<FastParticipant> {
  public:
   explicit FastParticipant(std::shared_ptr<Core> core) : core_(std::move(core)) {}
 
-  // Generic over the topic traits: the topic's message type picks its generated type (fastdds::Vendor).
-  Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) override {
-    return visit_topic(
-        topic.id, [&]<class T>(std::type_identity<T>) { return make_writer<T>(topic, options); },
-        Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
-  }
-
-  Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
-                                                    ErasedCallback cb) override {
-    return visit_topic(
-        topic.id, [&]<class T>(std::type_identity<T>) { return make_reader<T>(topic, options, std::move(cb)); },
-        Result<std::unique_ptr<ReaderImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
-  }
-
- private:
   template <class Domain>
   Result<std::unique_ptr<WriterImpl>> make_writer(const TopicSpec& spec, const EndpointOptions& options) {
     using Wire = typename fastdds::Vendor<Domain>::Wire;
@@ -300,6 +287,7 @@ class FastParticipant final : public ParticipantImpl {
     return std::unique_ptr<ReaderImpl>(std::make_unique<FastReader<Domain, Wire>>(core_, r, std::move(listener)));
   }
 
+ private:
   std::shared_ptr<Core> core_;
 };
 

@@ -48,6 +48,29 @@ void invoke_user_callback(const ErasedCallback& cb, const void* msg, EventSink& 
 /// format"); Cyclone 0.10 takes "file:" + path.
 [[nodiscard]] std::string file_uri(const std::string& path, const char* scheme);
 
+/// A DDS backend's participant, generic over the topic traits: create_writer / create_reader reach the topic's
+/// message type through visit_topic and call Derived::make_writer<T> / make_reader<T> (CRTP), so no backend has
+/// per-topic code.
+template <class Derived>
+class TypedParticipant : public ParticipantImpl {
+ public:
+  Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) final {
+    return visit_topic(
+        topic.id,
+        [&]<class T>(std::type_identity<T>) { return static_cast<Derived*>(this)->template make_writer<T>(topic, options); },
+        Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
+  }
+  Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,
+                                                    ErasedCallback cb) final {
+    return visit_topic(
+        topic.id,
+        [&]<class T>(std::type_identity<T>) {
+          return static_cast<Derived*>(this)->template make_reader<T>(topic, options, std::move(cb));
+        },
+        Result<std::unique_ptr<ReaderImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
+  }
+};
+
 using ImplResult = Result<std::unique_ptr<ParticipantImpl>>;
 [[nodiscard]] ImplResult make_inproc_participant(const ParticipantOptions& options, std::shared_ptr<EventSink> sink);
 [[nodiscard]] ImplResult make_fastdds_participant(const ParticipantOptions& options, std::shared_ptr<EventSink> sink);

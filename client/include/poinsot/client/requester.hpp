@@ -111,15 +111,15 @@ class Requester {
   /// Writes the request now (a re-send when already sent).
   void send(Handle h);
   /// Sends `h`, then re-sends it with a period doubling from 20 ms up to `max_period` until any status of ours
-  /// arrives (done), `deadline` passes or an interrupt arrives. Blocks.
-  Outcome probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts& interrupts);
+  /// arrives (done), `deadline` passes or an interrupt arrives (`interrupts` may be null: none). Blocks.
+  Outcome probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts* interrupts);
   /// Re-sends every sent request without a status that `policy` says is due at `now`; returns how many.
   std::size_t resend_due(const ResendPolicy& policy, Clock::time_point now);
   /// Sent requests without a status yet.
   [[nodiscard]] std::size_t outstanding();
   /// Until `done(view)` holds (checked under the lock), `deadline` passes or an interrupt arrives: re-sends per
-  /// `policy`, polling every 20 ms. Blocks.
-  Outcome collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts& interrupts,
+  /// `policy`, polling every 20 ms (`interrupts` may be null). Blocks.
+  Outcome collect(const ResendPolicy& policy, Clock::time_point deadline, Interrupts* interrupts,
                   const std::function<bool(const View&)>& done);
 
   /// Calls f(view) under the lock and returns its result. Thread-safe; f must not call back into the Requester.

@@ -10,6 +10,8 @@
 #include <utility>
 #include <variant>
 
+#include "poinsot/result.hpp"
+
 namespace poinsot::solver {
 
 enum class ErrorCode {
@@ -53,24 +55,8 @@ class Error {
   std::array<char, kMaxMessage> message_{};
 };
 
-/// A value or a coded error (std::expected-like; C++20 has none). Allocation-free when T is.
+/// A value or a coded error (poinsot/result.hpp). Allocation-free when T is.
 template <class T>
-class [[nodiscard]] Result {
- public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
-  Result(Error error) : v_(error) {}         // NOLINT(google-explicit-constructor)
-
-  [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(v_); }
-  explicit operator bool() const noexcept { return ok(); }
-  [[nodiscard]] const T& value() const& { return std::get<T>(v_); }
-  [[nodiscard]] T& value() & { return std::get<T>(v_); }
-  [[nodiscard]] T&& value() && { return std::get<T>(std::move(v_)); }
-  [[nodiscard]] const T& operator*() const& { return value(); }
-  [[nodiscard]] const T* operator->() const { return &value(); }
-  [[nodiscard]] const Error& error() const& { return std::get<Error>(v_); }
-
- private:
-  std::variant<T, Error> v_;
-};
+using Result = poinsot::Result<T, Error>;
 
 }  // namespace poinsot::solver

@@ -13,6 +13,8 @@
 #include <utility>
 #include <variant>
 
+#include "poinsot/result.hpp"
+
 namespace poinsot::transport {
 
 enum class ErrorCode {
@@ -41,40 +43,11 @@ class Error {
   std::string message_;
 };
 
-/// Success or a coded error.
-class [[nodiscard]] Status {
- public:
-  Status() = default;
-  Status(Error error) : error_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
-  [[nodiscard]] bool ok() const noexcept { return !error_.has_value(); }
-  explicit operator bool() const noexcept { return ok(); }
-  /// Precondition: !ok().
-  [[nodiscard]] const Error& error() const& { return *error_; }
+/// Success or a coded error (poinsot/result.hpp).
+using Status = poinsot::Status<Error>;
 
- private:
-  std::optional<Error> error_;
-};
-
-/// A value or a coded error (std::expected-like).
+/// A value or a coded error (poinsot/result.hpp).
 template <class T>
-class [[nodiscard]] Result {
- public:
-  Result(T value) : v_(std::move(value)) {}      // NOLINT(google-explicit-constructor)
-  Result(Error error) : v_(std::move(error)) {}  // NOLINT(google-explicit-constructor)
-  [[nodiscard]] bool ok() const noexcept { return std::holds_alternative<T>(v_); }
-  explicit operator bool() const noexcept { return ok(); }
-  [[nodiscard]] const T& value() const& { return std::get<T>(v_); }
-  [[nodiscard]] T& value() & { return std::get<T>(v_); }
-  [[nodiscard]] T&& value() && { return std::get<T>(std::move(v_)); }
-  [[nodiscard]] T& operator*() & { return value(); }
-  [[nodiscard]] const T& operator*() const& { return value(); }
-  [[nodiscard]] T* operator->() { return &value(); }
-  [[nodiscard]] const T* operator->() const { return &value(); }
-  /// Precondition: !ok().
-  [[nodiscard]] const Error& error() const& { return std::get<Error>(v_); }
-
- private:
-  std::variant<T, Error> v_;
-};
+using Result = poinsot::Result<T, Error>;
 
 }  // namespace poinsot::transport
