@@ -206,7 +206,8 @@ int run_request(const RequestArgs& a) {
   }
   std::vector<Pending> pending = build_requests(a, lines);
 
-  auto backend = a.transport.empty() ? tp::backend_from_env(tp::Backend::fastdds) : tp::backend_from_string(a.transport);
+  auto backend =
+      a.transport.empty() ? tp::backend_from_env(tp::Backend::fastdds) : tp::backend_from_string(a.transport);
   if (!backend) {
     std::cerr << "poinsot request: " << backend.error().message() << "\n";
     return 2;
@@ -262,10 +263,11 @@ int run_request(const RequestArgs& a) {
 
   int exit_code = 0;
   std::vector<double> latencies_ms;
-  json tally = {{"ok", 0}, {"rejected", 0}, {"failed", 0}, {"timeout", 0}, {"local_rejected", 0},
-                {"duplicate_statuses", 0}};
+  json tally = {{"ok", 0},      {"rejected", 0},       {"failed", 0},
+                {"timeout", 0}, {"local_rejected", 0}, {"duplicate_statuses", 0}};
   req.inspect([&](const client::Requester::View& v) {
-    for (const Pending& p : pending) std::cout << answer_line(p, v, a.wait_profile, tally, exit_code, latencies_ms).dump() << '\n';
+    for (const Pending& p : pending)
+      std::cout << answer_line(p, v, a.wait_profile, tally, exit_code, latencies_ms).dump() << '\n';
   });
   const client::Counters c = req.counters();
   const auto local = tally["local_rejected"].get<std::size_t>();

@@ -57,8 +57,8 @@ tp::Result<std::unique_ptr<Requester>> Requester::create(RequesterOptions option
   if (!participant) return participant.error();
   r->participant_ = std::move(participant).value();
   Requester* self = r.get();
-  auto sr = r->participant_->create_reader<tp::ManeuverStatus>(
-      [self](const tp::ManeuverStatus& s) { self->on_status(s); });
+  auto sr =
+      r->participant_->create_reader<tp::ManeuverStatus>([self](const tp::ManeuverStatus& s) { self->on_status(s); });
   auto pr = r->participant_->create_reader<tp::ReferenceProfile>(
       [self](const tp::ReferenceProfile& p) { self->on_profile(p); });
   auto w = r->participant_->create_writer<tp::ManeuverRequest>();

@@ -75,7 +75,8 @@ ParameterTable security_parameters(CommonOptions& common) {
   transport::SecurityOptions& s = common.security;
   t.add("dir", "--security-dir", common.security_dir,
         "DDS Security credentials directory (as scripts/make-test-pki.sh makes it; default: security off)")
-      .add("identity", "--security-identity", common.security_identity, "identity in --security-dir (default: the role)")
+      .add("identity", "--security-identity", common.security_identity,
+           "identity in --security-dir (default: the role)")
       .add("log_file", "--security-log", s.log_file, "Fast DDS security log file (refused handshakes)")
       .add("identity_ca", "", s.identity_ca, "CA of the identities we trust (PEM; overrides dir)")
       .add("identity_cert", "", s.identity_cert, "this participant's certificate (PEM; overrides dir)")

@@ -50,8 +50,7 @@ Verdict judge(Manoeuvre& m, const JudgeLimits& limits) {
   v.telemetry_lost_estimate = std::max(0L, expected - static_cast<long>(m.rows.size()));
   v.peak_tracking_error_arcsec = peak_rad * kArcsecPerRad;
   v.reference_mismatch_rad = mismatch_rad;
-  v.terminal_attitude_error_arcsec =
-      solver::attitude_error_angle_rad(solver::from_wxyz(last.tm.q), qT) * kArcsecPerRad;
+  v.terminal_attitude_error_arcsec = solver::attitude_error_angle_rad(solver::from_wxyz(last.tm.q), qT) * kArcsecPerRad;
   v.terminal_rate_error_rad_s = (solver::Vec3(last.tm.w_rad_s[0], last.tm.w_rad_s[1], last.tm.w_rad_s[2]) - wT).norm();
   v.terminal_error_bound_arcsec = limits.terminal_error_bound_arcsec;
   v.against_request = m.request.has_value();

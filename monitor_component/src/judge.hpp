@@ -58,7 +58,7 @@ struct Verdict {
   double terminal_attitude_error_arcsec = 0.0;
   double terminal_rate_error_rad_s = 0.0;
   double terminal_error_bound_arcsec = 0.0;
-  bool against_request = false;  ///< terminal error against the request's qT, ωT (else the profile's end)
+  bool against_request = false;            ///< terminal error against the request's qT, ωT (else the profile's end)
   double first_t_s = 0.0, last_t_s = 0.0;  ///< telemetry span
 };
 

@@ -22,8 +22,7 @@ int run(int argc, char** argv) {
       .add("plot", "--plot", c.plot, "svg | none", CLI::IsMember({"svg", "none"}))
       .add("exit_after", "--exit-after", c.exit_after, "exit after N verdicts (0 = until a signal)",
            CLI::NonNegativeNumber)
-      .add("timeout_s", "--timeout", c.timeout_s, "give up after this many seconds (0 = never)",
-           CLI::NonNegativeNumber)
+      .add("timeout_s", "--timeout", c.timeout_s, "give up after this many seconds (0 = never)", CLI::NonNegativeNumber)
       .add("summary_file", "--summary", c.summary_file, "JSON summary written at exit");
   return poinsot::component::component_main(
       argc, argv,

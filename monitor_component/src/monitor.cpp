@@ -264,8 +264,8 @@ void Monitor::judge(Manoeuvre& m) {
                                                          : "request not seen by the monitor";
   std::printf("  method %s, J = %.6g rad^2/s^3 (J*T^3 = %.6g), T = %g s, solve time %.0f us, %s\n", v.method.c_str(),
               v.J_rad2_s3, v.J_nd, v.T_s, v.solve_time_us, latency.c_str());
-  std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", v.telemetry_samples,
-              v.first_t_s, v.last_t_s, v.telemetry_lost_estimate);
+  std::printf("  flown: %zu telemetry samples, t = %.3f .. %.3f s (about %ld lost)\n", v.telemetry_samples, v.first_t_s,
+              v.last_t_s, v.telemetry_lost_estimate);
   std::printf("  peak tracking error: %.6g arcsec (monitor's own reference); sim vs monitor reference: %.3g rad\n",
               v.peak_tracking_error_arcsec, v.reference_mismatch_rad);
   std::printf("  terminal attitude error: %.6g arcsec (bound %g arcsec, against the %s)\n",

@@ -84,9 +84,8 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
   }
   const std::string svg = base.string() + ".svg";
   // fmt's {:g}, not std::to_string: an error of 7e-9 arcsec must not print as 0.000000.
-  const std::string title =
-      fmt::format("{} ({}, T = {:g} s): terminal attitude error {:.3g} arcsec", m.request_id, m.profile_msg->method,
-                  m.profile_msg->T_s, v.terminal_attitude_error_arcsec);
+  const std::string title = fmt::format("{} ({}, T = {:g} s): terminal attitude error {:.3g} arcsec", m.request_id,
+                                        m.profile_msg->method, m.profile_msg->T_s, v.terminal_attitude_error_arcsec);
   if (write_svg(svg, title, "t [s] since the profile's epoch", panels)) {
     verdict["plot"] = svg;
   } else {

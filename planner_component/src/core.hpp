@@ -79,9 +79,8 @@ class Core {
   [[nodiscard]] static transport::ManeuverStatus ok_status(const transport::ManeuverRequest& r, double solve_time_us);
   /// The status of `r` failing with a solver code (rejected or failed by solver::is_rejection); the message is cut
   /// to the IDL bound.
-  [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r,
-                                                           solver::ErrorCode code, std::string_view message,
-                                                           double solve_time_us);
+  [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r, solver::ErrorCode code,
+                                                           std::string_view message, double solve_time_us);
   /// The status of `r` failing with one of the planner's own codes (failed).
   [[nodiscard]] static transport::ManeuverStatus status_of(const transport::ManeuverRequest& r, PlannerError code,
                                                            std::string_view message, double solve_time_us);

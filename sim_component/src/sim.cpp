@@ -111,9 +111,8 @@ void Sim::report(const ManeuverReport& r) {
   std::printf(
       "{\"request_id\":\"%s\",\"terminal_attitude_error_arcsec\":%.9g,\"terminal_rate_error_rad_s\":%.9g,"
       "\"peak_tracking_error_arcsec\":%.9g,\"steps\":%llu,\"telemetry_samples\":%llu,\"wall_s\":%.6f}\n",
-      r.request_id.c_str(), r.terminal_attitude_error_arcsec, r.terminal_rate_error_rad_s,
-      r.peak_tracking_error_arcsec, static_cast<unsigned long long>(r.steps),
-      static_cast<unsigned long long>(r.telemetry_samples), r.wall_s);
+      r.request_id.c_str(), r.terminal_attitude_error_arcsec, r.terminal_rate_error_rad_s, r.peak_tracking_error_arcsec,
+      static_cast<unsigned long long>(r.steps), static_cast<unsigned long long>(r.telemetry_samples), r.wall_s);
   std::fflush(stdout);
   completed_.fetch_add(1, std::memory_order_relaxed);
 }

@@ -118,8 +118,8 @@ TEST(PlannerTester, BadInputIsRejectedWithItsCodeAndNoProfile) {
   t.send(r);
   POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 6);
   EXPECT_TRUE(t.profiles.empty());
-  const char* expected[] = {"non_finite", "bad_duration", "unknown_method", "bad_request", "bad_request",
-                            "bad_sample_time"};
+  const char* expected[] = {"non_finite",  "bad_duration", "unknown_method",
+                            "bad_request", "bad_request",  "bad_sample_time"};
   for (std::size_t i = 0; i < 6; ++i) {
     SCOPED_TRACE(t.statuses.at(i).request_id);
     EXPECT_EQ(t.statuses.at(i).code, tp::StatusCode::rejected);
@@ -158,6 +158,7 @@ TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
   EXPECT_DOUBLE_EQ(p.samples.back().t_s, 60.0);
   // The law meets the request's end state (verified profile): the last sample's attitude is qT.
   double dot = 0.0;
-  for (int k = 0; k < 4; ++k) dot += p.samples.back().q[static_cast<std::size_t>(k)] * r.qT[static_cast<std::size_t>(k)];
+  for (int k = 0; k < 4; ++k)
+    dot += p.samples.back().q[static_cast<std::size_t>(k)] * r.qT[static_cast<std::size_t>(k)];
   EXPECT_NEAR(std::abs(dot), 1.0, 1e-9);
 }

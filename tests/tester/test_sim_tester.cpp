@@ -110,7 +110,7 @@ TEST(SimTester, ConstantDisturbanceAddsExactlyDTimesTToTheTerminalRate) {
 TEST(SimTester, LaterProfileTakesOverAtItsEpoch) {
   SimTester t(SimConfig{});
   t.stepper.offer(flight_for(paper_request("first", 0.0)));
-  for (int i = 0; i < 1000; ++i) t.record(t.stepper.step());  // 10 s flown
+  for (int i = 0; i < 1000; ++i) t.record(t.stepper.step());                 // 10 s flown
   EXPECT_FALSE(t.stepper.offer(flight_for(paper_request("second", 30.0))));  // flying: scheduled, not started
   t.fly(1);
   // The first never completes: the second replaced it at t = 30 s, and completes at 30 + 60 s.

@@ -92,5 +92,7 @@ TEST(TopicTraits, VisitReachesEachTopicsType) {
     EXPECT_EQ(seen, t.id) << t.name;
     EXPECT_EQ(pt::to_string(t.id), t.name);
   }
-  EXPECT_EQ(pt::visit_topic(static_cast<pt::TopicId>(200), [](auto) { return 1; }, -1), -1);
+  EXPECT_EQ(pt::visit_topic(
+                static_cast<pt::TopicId>(200), [](auto) { return 1; }, -1),
+            -1);
 }

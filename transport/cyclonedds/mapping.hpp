@@ -21,11 +21,11 @@ struct NoStorage {};
 /// into while it is written (to_wire takes it as a third argument when it is not NoStorage).
 template <class T>
 struct Vendor;
-#define POINSOT_CYCLONE_VENDOR(Name, StorageType)                                                  \
-  template <>                                                                                      \
-  struct Vendor<Name> {                                                                            \
-    using Wire = poinsot_##Name;                                                                   \
-    using Storage = StorageType;                                                                   \
+#define POINSOT_CYCLONE_VENDOR(Name, StorageType)                                                 \
+  template <>                                                                                     \
+  struct Vendor<Name> {                                                                           \
+    using Wire = poinsot_##Name;                                                                  \
+    using Storage = StorageType;                                                                  \
     static const dds_topic_descriptor_t* descriptor() noexcept { return &poinsot_##Name##_desc; } \
   }
 POINSOT_CYCLONE_VENDOR(ManeuverRequest, NoStorage);

@@ -16,10 +16,10 @@ namespace poinsot::transport::fastdds {
 /// them after the IDL struct, which the domain struct shares.
 template <class T>
 struct Vendor;
-#define POINSOT_FASTDDS_VENDOR(Name)           \
-  template <>                                  \
-  struct Vendor<Name> {                        \
-    using Wire = ::poinsot::Name;              \
+#define POINSOT_FASTDDS_VENDOR(Name)            \
+  template <>                                   \
+  struct Vendor<Name> {                         \
+    using Wire = ::poinsot::Name;               \
     using PubSub = ::poinsot::Name##PubSubType; \
   }
 POINSOT_FASTDDS_VENDOR(ManeuverRequest);

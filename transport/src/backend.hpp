@@ -57,7 +57,9 @@ class TypedParticipant : public ParticipantImpl {
   Result<std::unique_ptr<WriterImpl>> create_writer(const TopicSpec& topic, const EndpointOptions& options) final {
     return visit_topic(
         topic.id,
-        [&]<class T>(std::type_identity<T>) { return static_cast<Derived*>(this)->template make_writer<T>(topic, options); },
+        [&]<class T>(std::type_identity<T>) {
+          return static_cast<Derived*>(this)->template make_writer<T>(topic, options);
+        },
         Result<std::unique_ptr<WriterImpl>>(Error(ErrorCode::invalid_argument, "unknown topic")));
   }
   Result<std::unique_ptr<ReaderImpl>> create_reader(const TopicSpec& topic, const EndpointOptions& options,

@@ -66,8 +66,8 @@ struct Tracked {
   Clock::time_point last_sent{};
   std::optional<transport::ManeuverStatus> status;  ///< the first status received
   Clock::time_point status_at{};
-  double status_unix_s = 0.0;  ///< system clock when the first status arrived
-  int statuses = 0;            ///< status samples received for it (more than one: duplicates)
+  double status_unix_s = 0.0;                          ///< system clock when the first status arrived
+  int statuses = 0;                                    ///< status samples received for it (more than one: duplicates)
   std::optional<transport::ReferenceProfile> profile;  ///< the newest received
   int profiles = 0;
 };
@@ -140,10 +140,10 @@ class Requester {
   transport::Backend backend_;
   mutable std::mutex m_;
   std::vector<Tracked> tracked_;
-  std::map<std::string, std::vector<Handle>> index_;            // spacecraft + '\x1f' + request id -> records
-  std::map<std::string, std::size_t> order_;                    // per spacecraft: requests added so far
-  std::map<std::string, std::size_t> newest_profile_order_;     // per spacecraft: 1 + order of the newest profile
-  std::vector<Handle> unanswered_;                              // sent, no status yet (re-send candidates)
+  std::map<std::string, std::vector<Handle>> index_;         // spacecraft + '\x1f' + request id -> records
+  std::map<std::string, std::size_t> order_;                 // per spacecraft: requests added so far
+  std::map<std::string, std::size_t> newest_profile_order_;  // per spacecraft: 1 + order of the newest profile
+  std::vector<Handle> unanswered_;                           // sent, no status yet (re-send candidates)
   Counters counters_;
   std::uint64_t seen_status_samples_ = 0;
   std::optional<Clock::time_point> last_status_progress_;

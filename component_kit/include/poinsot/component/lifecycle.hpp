@@ -75,7 +75,8 @@ class ComponentBase {
   }
   template <class T, class F>
   [[nodiscard]] std::optional<transport::Reader<T>> make_reader(F on_data) {
-    auto r = participant_->create_reader<T>(transport::topic_of_v<T>, std::function<void(const T&)>(std::move(on_data)));
+    auto r =
+        participant_->create_reader<T>(transport::topic_of_v<T>, std::function<void(const T&)>(std::move(on_data)));
     if (!r) return log_failure(transport::topic_of_v<T>, "reader", r.error());
     return std::move(r).value();
   }

@@ -75,14 +75,15 @@ struct TopicTraits;
 
 namespace qos_detail {
 using std::chrono::milliseconds;
-inline constexpr QosSpec kCommand{Reliability::reliable, Durability::volatile_durability, 100, std::nullopt,
-                                  std::nullopt, milliseconds{100}};
+inline constexpr QosSpec kCommand{
+    Reliability::reliable, Durability::volatile_durability, 100, std::nullopt, std::nullopt, milliseconds{100}};
 inline constexpr QosSpec kState{Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt,
                                 milliseconds{100}};
-inline constexpr QosSpec kStream{Reliability::best_effort, Durability::volatile_durability, 10, milliseconds{1000},
-                                 std::nullopt, milliseconds{100}};
-inline constexpr QosSpec kHeartbeat{Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000},
-                                    milliseconds{3000}, milliseconds{100}};
+inline constexpr QosSpec kStream{
+    Reliability::best_effort, Durability::volatile_durability, 10, milliseconds{1000}, std::nullopt, milliseconds{100}};
+inline constexpr QosSpec kHeartbeat{
+    Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000}, milliseconds{3000},
+    milliseconds{100}};
 }  // namespace qos_detail
 
 template <>
@@ -108,15 +109,15 @@ struct TopicTraits<ReferenceProfile> {
 };
 template <>
 struct TopicTraits<AttitudeTelemetry> {
-  static constexpr TopicSpec spec{TopicId::attitude_telemetry,  "attitude_telemetry",         "poinsot/attitude_telemetry",
-                                  "poinsot::AttitudeTelemetry", "poinsot.attitude_telemetry", "spacecraft_id",
-                                  qos_detail::kStream};
+  static constexpr TopicSpec spec{
+      TopicId::attitude_telemetry,  "attitude_telemetry", "poinsot/attitude_telemetry", "poinsot::AttitudeTelemetry",
+      "poinsot.attitude_telemetry", "spacecraft_id",      qos_detail::kStream};
   static constexpr auto key = std::tuple{&AttitudeTelemetry::spacecraft_id};
 };
 template <>
 struct TopicTraits<Heartbeat> {
-  static constexpr TopicSpec spec{TopicId::heartbeat,  "heartbeat",         "poinsot/heartbeat",
-                                  "poinsot::Heartbeat", "poinsot.heartbeat", "component_name, instance_name",
+  static constexpr TopicSpec spec{TopicId::heartbeat,    "heartbeat",         "poinsot/heartbeat",
+                                  "poinsot::Heartbeat",  "poinsot.heartbeat", "component_name, instance_name",
                                   qos_detail::kHeartbeat};
   static constexpr auto key = std::tuple{&Heartbeat::component_name, &Heartbeat::instance_name};
 };
