@@ -27,6 +27,9 @@ install(TARGETS poinsot_solver poinsot_warnings EXPORT PoinsotSolverTargets COMP
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/solver/include/poinsot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
         FILES_MATCHING PATTERN "*.hpp")
+# poinsot/result.hpp, the result template the solver's headers use (header-only, shared with the transport).
+install(FILES ${PROJECT_SOURCE_DIR}/base/include/poinsot/result.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/poinsot
+        COMPONENT dev)
 install(EXPORT PoinsotSolverTargets NAMESPACE poinsot:: DESTINATION ${POINSOT_CMAKE_INSTALL_DIR} COMPONENT dev)
 set(POINSOT_INSTALLED_COMPONENTS solver)
 

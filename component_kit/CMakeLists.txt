@@ -10,6 +10,9 @@ add_library(poinsot_component_kit STATIC
   src/shutdown.cpp
   src/common_options.cpp
   src/heartbeat.cpp
+  src/parameters.cpp
+  src/lifecycle.cpp
+  src/main.cpp
 )
 add_library(poinsot::component_kit ALIAS poinsot_component_kit)
 target_include_directories(poinsot_component_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

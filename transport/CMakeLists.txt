@@ -23,7 +23,7 @@ add_library(poinsot_transport STATIC
 )
 add_library(poinsot::transport ALIAS poinsot_transport)
 target_include_directories(poinsot_transport PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                           $<INSTALL_INTERFACE:include>)
+                           $<BUILD_INTERFACE:${POINSOT_ROOT}/base/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(poinsot_transport PUBLIC cxx_std_20)
 target_compile_definitions(poinsot_transport PRIVATE POINSOT_SOURCE_CONFIG_DIR="${POINSOT_ROOT}/config")
 set_target_properties(poinsot_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -236,7 +236,7 @@ Vec13 pack13(const TrajectoryState& s) noexcept {
 }
 
 struct MsIterate {
-  Vec6 z = Vec6::Zero();                   // ε(0), p(0) of the first segment
+  Vec6 z = Vec6::Zero();                    // ε(0), p(0) of the first segment
   std::array<Vec13, kMaxSegments> start{};  // start states of segments 1..n−1
   Vec13 weight = Vec13::Ones();             // 1/scale of each state component in the line search's merit
   int n = 1;
@@ -245,11 +245,11 @@ struct MsIterate {
 
 struct MsEvaluation {
   bool ok = false;
-  Mat13x6 G0 = Mat13x6::Zero();                    // ∂(end of segment 0)/∂z
-  std::array<Mat13, kMaxSegments> G{};             // ∂(end of segment k)/∂(start of segment k), k ≥ 1
-  std::array<Vec13, kMaxSegments> defect{};        // end of segment k − start of segment k + 1, k < n − 1
-  Vec6 F = Vec6::Zero();                           // terminal residuals
-  Mat6x13 C = Mat6x13::Zero();                     // ∂F/∂(end state of the last segment)
+  Mat13x6 G0 = Mat13x6::Zero();                            // ∂(end of segment 0)/∂z
+  std::array<Mat13, kMaxSegments> G{};                     // ∂(end of segment k)/∂(start of segment k), k ≥ 1
+  std::array<Vec13, kMaxSegments> defect{};                // end of segment k − start of segment k + 1, k < n − 1
+  Vec6 F = Vec6::Zero();                                   // terminal residuals
+  Mat6x13 C = Mat6x13::Zero();                             // ∂F/∂(end state of the last segment)
   double merit = std::numeric_limits<double>::infinity();  // sum of squares of every residual
   double norm = std::numeric_limits<double>::infinity();   // their max-norm
 };
@@ -620,8 +620,8 @@ struct Search {
     ++rep.seeds_tried;
     ++rep.multiple_shooting_seeds;
     MsIterate x = ms_seed(bc, guess, segments);
-    const Outcome o = ms_newton(bc, x, std::min(opt.max_newton_iterations, kMaxTrajectoryIterations), budget,
-                                rep.newton_iterations);
+    const Outcome o =
+        ms_newton(bc, x, std::min(opt.max_newton_iterations, kMaxTrajectoryIterations), budget, rep.newton_iterations);
     note(o);
     if (o != Outcome::converged) return false;
     const NewtonResult r =
@@ -764,8 +764,9 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   // About 2.6/|ω| of time per step at rounding level (see ms_scale); 64 rad/s of headroom over the boundary rates
   // and the rotation, which no extremal worth finding exceeds.
   search.budget.max_shoot_steps = std::min(
-      kMaxShootSteps, 64 + static_cast<int>(std::ceil(
-                               (64.0 + 8.0 * (std::max(bc.w0.norm(), bc.wT.norm()) + relative_rotation(bc).phi)) / 2.6)));
+      kMaxShootSteps,
+      64 + static_cast<int>(
+               std::ceil((64.0 + 8.0 * (std::max(bc.w0.norm(), bc.wT.norm()) + relative_rotation(bc).phi)) / 2.6)));
 
   // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
   // round, other k add turns, which fast boundary rates can make the cheapest.

@@ -113,8 +113,8 @@ Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options, Solv
   const Result<ConicalLaw> closed_form = solve_quasi_optimal(bc, options.quasi_optimal);
   Result<Profile> quasi = finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
   note_candidate(report, Method::quasi_optimal, quasi);
-  Result<Profile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form),
-                               spec.value(), bc, options.verify_tolerance);
+  Result<Profile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form), spec.value(),
+                               bc, options.verify_tolerance);
   note_candidate(report, Method::optimal, opt);
   if (opt.ok() && (!quasi.ok() || opt->J_nd() <= quasi->J_nd())) return opt;
   if (quasi.ok()) return quasi;

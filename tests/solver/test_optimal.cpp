@@ -4,13 +4,13 @@
 // integral constant to ~1e-15) differs from a printed digit, the tolerance says by how much and the comment why.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
-#include <random>
-#include <atomic>
 #include <cstring>
 #include <limits>
+#include <numbers>
+#include <random>
 #include <thread>
 #include <vector>
 

@@ -28,8 +28,8 @@ struct SpecLimits {
   /// |‖q‖ − 1| above this is rejected; below it q is normalised (solve() reports it as a warning). Wide enough for
   /// quaternions typed to four digits, narrow enough that a wrong one is never taken for a rounded one.
   double quaternion_norm_tolerance = 1e-3;
-  double max_T_s = 1.0e6;                   ///< longest manoeuvre [s]
-  double max_rate_rad_s = 10.0;             ///< largest boundary rate |ω| [rad/s]
+  double max_T_s = 1.0e6;        ///< longest manoeuvre [s]
+  double max_rate_rad_s = 10.0;  ///< largest boundary rate |ω| [rad/s]
   /// Largest |ω|·T [rad], the dimensionless boundary rate: the band in which `optimal` is verified to converge
   /// (docs/accuracy.md: 100% of 1000 random manoeuvres at 15, 85% at 50, so 15 it is).
   double max_rate_times_T_rad = 15.0;

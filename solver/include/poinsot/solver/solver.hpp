@@ -32,7 +32,7 @@ struct SolveOptions {
 struct SolveCandidate {
   Method method = Method::auto_select;
   bool ok = false;
-  double J_nd = 0.0;                      ///< when ok
+  double J_nd = 0.0;                        ///< when ok
   ErrorCode code = ErrorCode::bad_request;  ///< when not ok
 };
 
