@@ -70,6 +70,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   solver::SolveOptions options;
   options.method = static_cast<solver::Method>(in.ConsumeIntegralInRange<int>(0, 4));
+  // A quarter of optimal's default work budget: it still reaches every path (multiple shooting, continuation, the
+  // budget's own iteration_limit), and the slowest input stays well inside libFuzzer's 10 s under ASan.
+  options.optimal.max_taylor_steps = 10000;
   solver::ManeuverSpec spec;
   spec.T_s = in.ConsumeBool() ? number(in, 100.0) : static_cast<double>(in.ConsumeIntegralInRange<int>(1, 600));
   spec.q0 = quaternion(in);

@@ -451,14 +451,10 @@ void differentiate(const Rate& rate, double t, TrajectoryState& s) noexcept {
 // rotation group.
 Vec3 right_jacobian_apply(const Vec3& theta, const Vec3& v) noexcept {
   const double phi = theta.norm();
-  double a, b;  // (1 − cos φ)/φ², (φ − sin φ)/φ³
-  if (phi < 1e-4) {
-    a = 0.5 - phi * phi / 24.0;
-    b = 1.0 / 6.0 - phi * phi / 120.0;
-  } else {
-    a = (1.0 - std::cos(phi)) / (phi * phi);
-    b = (phi - std::sin(phi)) / (phi * phi * phi);
-  }
+  // (1 − cos φ)/φ² and (φ − sin φ)/φ³, by their series where the closed forms lose digits.
+  const bool small = phi < 1e-4;
+  const double a = small ? 0.5 - phi * phi / 24.0 : (1.0 - std::cos(phi)) / (phi * phi);
+  const double b = small ? 1.0 / 6.0 - phi * phi / 120.0 : (phi - std::sin(phi)) / (phi * phi * phi);
   return v - a * theta.cross(v) + b * theta.cross(theta.cross(v));
 }
 

@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -406,9 +407,12 @@ TEST(OptimalFast, SameRequestSameBitsUnderLoad) {
   stop = true;
   for (std::thread& t : load) t.join();
   ASSERT_TRUE(busy.ok()) << busy.error().message();
-  EXPECT_EQ(std::memcmp(&idle->eps0, &busy->eps0, sizeof idle->eps0), 0);
-  EXPECT_EQ(std::memcmp(&idle->c, &busy->c, sizeof idle->c), 0);
-  EXPECT_EQ(std::memcmp(&idle->J, &busy->J, sizeof idle->J), 0);
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bits(idle->eps0[i]), bits(busy->eps0[i])) << "eps0[" << i << "]";
+    EXPECT_EQ(bits(idle->c[i]), bits(busy->c[i])) << "c[" << i << "]";
+  }
+  EXPECT_EQ(bits(idle->J), bits(busy->J));
 }
 
 TEST(OptimalFast, WorkBudgetIsADeterministicCodedFailure) {

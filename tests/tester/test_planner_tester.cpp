@@ -170,7 +170,8 @@ TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
   EXPECT_DOUBLE_EQ(p.samples.back().t_s, 60.0);
   // The law meets the request's end state (verified profile): the last sample's attitude is qT.
   double dot = 0.0;
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < 4; ++k) {
     dot += p.samples.back().q[static_cast<std::size_t>(k)] * r.qT[static_cast<std::size_t>(k)];
+  }
   EXPECT_NEAR(std::abs(dot), 1.0, 1e-9);
 }
