@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "compare_torque.hpp"
 #include "json_io.hpp"
+#include "study_stats.hpp"
 
 namespace poinsot::tools {
 namespace {
@@ -120,12 +121,6 @@ bool read_input(const std::string& path, std::vector<ManeuverSpec>& specs, int& 
   return true;
 }
 
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
-
 Outcome run(const ManeuverSpec& spec, Method m) {
   solver::SolveOptions o;
   o.method = m;
@@ -142,29 +137,6 @@ Outcome run(const ManeuverSpec& spec, Method m) {
     out.code = std::string(solver::to_string(r.error().code()));
   }
   return out;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-std::string pct(double x) {
-  if (std::isnan(x)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f%%", 100.0 * x);
-  return b;
-}
-
-std::string num(double x, const char* fmt) {
-  if (std::isnan(x)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, fmt, x);
-  return b;
 }
 
 struct Bin {

@@ -1,6 +1,7 @@
 // `poinsot compare --inertia I1,I2,I3`: the torque energy ∫|M|² dt of the kinematic optimum flown by a rigid body
 // against the dynamic optimum (optimal_torque) for the same body, over the same sweep as the accuracy study.
 #include "compare_torque.hpp"
+#include "study_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,12 +15,6 @@ namespace poinsot::tools {
 namespace {
 
 using solver::Method;
-
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
 
 struct Outcome {
   bool ok = false;
@@ -41,22 +36,6 @@ Outcome run(const solver::ManeuverSpec& spec, Method m) {
     o.code = std::string(solver::to_string(r.error().code()));
   }
   return o;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-std::string pct(double x) {
-  if (std::isnan(x)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f%%", 100.0 * x);
-  return b;
 }
 
 struct Row {
