@@ -757,18 +757,16 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   Search search{.bc = bc,
                 .opt = opt,
                 .budget = Budget{.deadline = Clock::now() + guard, .steps_left = std::max(0L, opt.max_taylor_steps)}};
-  // About 2.6/|ω| of time per step at rounding level (see ms_scale); 64 rad/s of headroom over the boundary rates
-  // and the rotation, which no extremal worth finding exceeds.
-  search.budget.max_shoot_steps = std::min(
-      kMaxShootSteps,
-      64 + static_cast<int>(
-               std::ceil((64.0 + 8.0 * (std::max(bc.w0.norm(), bc.wT.norm()) + relative_rotation(bc).phi)) / 2.6)));
-
-  // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
-  // round, other k add turns, which fast boundary rates can make the cheapest.
   const Rotation rot = relative_rotation(bc);
   const double rate = std::max(bc.w0.norm(), bc.wT.norm());
   const bool fast = rate > opt.multiple_shooting_rate;
+  // About 2.6/|ω| of time per step at rounding level (see ms_scale); 64 rad/s of headroom over the boundary rates
+  // and the rotation, which no extremal worth finding exceeds.
+  search.budget.max_shoot_steps =
+      std::min(kMaxShootSteps, 64 + static_cast<int>(std::ceil((64.0 + 8.0 * (rate + rot.phi)) / 2.6)));
+
+  // The end attitude is reached by θ1 = (Φ + 2πk) e for any whole k: k = 0 is the short way, k = −1 the long way
+  // round, other k add turns, which fast boundary rates can make the cheapest.
   std::array<Winding, kWindings> windings{};
   for (int k = -kWindings / 2; k <= kWindings / 2; ++k) {
     const Vec3 theta1 = (rot.phi + 2.0 * std::numbers::pi * k) * rot.axis;
@@ -805,10 +803,10 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
       if (!done) search.try_trajectory(ConicalGuess{law.value()}, segments_for(2.0 * rate));
     }
   }
-  // Nothing yet: continuation from rest to rest at the cheapest two windings (in the rates by multiple shooting
-  // when they are fast, in the whole boundary conditions by single shooting when they are slow), then multiple
-  // shooting from the cubics that were not tried.
-  // Slow rates whose point seeds all failed get the whole-trajectory seeds first (they rarely fail).
+  // Nothing yet. Slow rates whose point seeds all failed get the whole-trajectory seeds first (they rarely fail);
+  // then continuation from rest to rest at the cheapest two windings (in the rates by multiple shooting when they
+  // are fast, in the whole boundary conditions by single shooting when they are slow); then multiple shooting from
+  // the cubics that were not tried.
   for (int i = 0; i < 2 && !fast && !search.have_best && !search.budget.exhausted(); ++i) {
     Winding& w = windings[static_cast<std::size_t>(i)];
     search.try_trajectory(RotationVectorCubic(bc, w.theta1), segments_for(std::max(2.0 * rate, std::sqrt(w.cost))));
