@@ -67,8 +67,9 @@ struct RequestArgs {
   std::string security_log;
 };
 
-// One input line: a request to send, or a line answered locally.
-struct Pending {
+// One input line: a request to send, or a line answered locally. Its implicit members may throw (json, strings):
+// it lives in the command's set-up and output code, where an exception ends the command with its message.
+struct Pending {  // NOLINT(bugprone-exception-escape)
   std::optional<json> id;
   std::optional<tp::ManeuverRequest> request;  ///< empty when the line was rejected locally
   json local_answer;
@@ -266,8 +267,9 @@ int run_request(const RequestArgs& a) {
   json tally = {{"ok", 0},      {"rejected", 0},       {"failed", 0},
                 {"timeout", 0}, {"local_rejected", 0}, {"duplicate_statuses", 0}};
   req.inspect([&](const client::Requester::View& v) {
-    for (const Pending& p : pending)
+    for (const Pending& p : pending) {
       std::cout << answer_line(p, v, a.wait_profile, tally, exit_code, latencies_ms).dump() << '\n';
+    }
   });
   const client::Counters c = req.counters();
   const auto local = tally["local_rejected"].get<std::size_t>();

@@ -402,6 +402,7 @@ void retire_under_burst(const std::string& dir, const std::string& vendor, int d
   const auto probe = req.add(good_request("probe"));
   constexpr int kBurst = 300;
   std::vector<client::Requester::Handle> burst;
+  burst.reserve(kBurst);
   for (int i = 0; i < kBurst; ++i) burst.push_back(req.add(good_request("burst-" + std::to_string(i))));
   ASSERT_TRUE(req.wait_for_planner(20s)) << planner.stderr_text();
   ASSERT_EQ(req.probe(probe, 1s, Clock::now() + 20s, nullptr), client::Outcome::done) << planner.stderr_text();
