@@ -37,11 +37,9 @@ struct OptimalOptions {
   /// and always when the short way fails. Several extremals can exist; the lowest J is returned. Measured on 3000
   /// random manoeuvres (angles to 180°, rates to 1.5): the long way won in 137, always with a cost ratio ≤ 1.05.
   double other_way_cost_ratio = 1.5;
-  bool quasi_optimal_seed = true;  ///< use the quasi-optimal law as a seed (see quasi_seed_rate)
-  /// Above this boundary rate (max |ω0|, |ωT|, rad per manoeuvre time) the quasi-optimal seed is tried even when a
-  /// cubic seed converged, if the conical law's J is lower: fast rates make the cubic seeds land on costlier
-  /// extremals. Below it, only when no cubic seed converged.
-  double quasi_seed_rate = 2.0;
+  /// Use the quasi-optimal law as a seed, at any rate, whenever its J is below the best extremal found so far (or
+  /// nothing was found): the extremal next to a feasible near-optimal trajectory is at most as costly.
+  bool quasi_optimal_seed = true;
   /// Above this boundary rate (max |ω0|, |ωT|, rad per manoeuvre time) seeds are whole trajectories solved by
   /// multiple shooting; below it, points for single shooting (faster where single shooting is reliable).
   double multiple_shooting_rate = 2.0;
