@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   solver::SolveOptions options;
   options.method = req->method;
-  const solver::Result<solver::Profile> r = solver::solve(req->spec, options);
+  const solver::Result<solver::VerifiedProfile> r = solver::solve(req->spec, options);
   if (!r.ok()) {
     (void)tools::error_to_json(r.error()).dump();
     return 0;

@@ -91,7 +91,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const solver::Result<solver::Profile> r = solver::solve(spec, options);
+  const solver::Result<solver::VerifiedProfile> r = solver::solve(spec, options);
   if (std::getenv("POINSOT_FUZZ_PRINT") != nullptr) {  // replaying a reproducer: say what it was
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf(

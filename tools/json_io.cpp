@@ -349,7 +349,7 @@ json parameters_to_json(const solver::Profile& p) {
   return {{"eps0_nd", vec_json(law.eps0)}, {"c_nd", vec_json(law.c)}};
 }
 
-json profile_to_json(const solver::Profile& p, const std::vector<double>& sample_times_s) {
+json profile_to_json(const solver::VerifiedProfile& p, const std::vector<double>& sample_times_s) {
   json j{{"status", "ok"},
          {"method", std::string(solver::to_string(p.method()))},
          {"T_s", p.T_s()},

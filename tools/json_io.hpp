@@ -35,7 +35,8 @@ struct SolveRequest {
 [[nodiscard]] nlohmann::json error_to_json(const solver::Error& e);
 
 /// The full "ok" answer: method, J, J_nd, parameters, residual, peaks, samples at the requested times.
-[[nodiscard]] nlohmann::json profile_to_json(const solver::Profile& p, const std::vector<double>& sample_times_s);
+[[nodiscard]] nlohmann::json profile_to_json(const solver::VerifiedProfile& p,
+                                             const std::vector<double>& sample_times_s);
 
 /// Adds what solve() reported besides the profile: "warnings" (when there are any) and, for `auto`, "candidates"
 /// ([{"method","status","J_nd"|"code"}], in the order tried).

@@ -60,7 +60,7 @@ MethodOutcome run_method(const BenchCase& c, Method m) {
   const solver::ManeuverSpec spec = test::to_spec(c.bc, kT_s);
   const solver::SolveOptions opt = options_for(m);
   MethodOutcome out;
-  const solver::Result<solver::Profile> r = solver::solve(spec, opt);
+  const solver::Result<solver::VerifiedProfile> r = solver::solve(spec, opt);
   out.ok = r.ok();
   out.status = r.ok() ? "ok" : std::string(solver::to_string(r.error().code()));
   if (r.ok()) out.J_nd = r->J_nd();

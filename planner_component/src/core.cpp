@@ -113,7 +113,7 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
   if (config_.inject_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(config_.inject_delay_ms));
   const auto t0 = Clock::now();
   solver::SolveReport report;
-  const solver::Result<solver::Profile> result = solver::solve(spec, options, &report);
+  const solver::Result<solver::VerifiedProfile> result = solver::solve(spec, options, &report);
   const double solve_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   solves_.fetch_add(1, std::memory_order_relaxed);
   solve_time_sum_us_.store(solve_time_sum_us_.load() + solve_us);

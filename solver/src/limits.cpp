@@ -57,11 +57,11 @@ Result<MinTResult> solve_min_T(const ManeuverSpec& raw, const SolveOptions& opti
   base.actuator_limits = {};
   int solves = 0;
   Error last_error(ErrorCode::limit_exceeded, "no T tried");
-  auto attempt = [&](double T, Trial& trial) -> Result<Profile> {
+  auto attempt = [&](double T, Trial& trial) -> Result<VerifiedProfile> {
     ManeuverSpec s = base;
     s.T_s = T;
     ++solves;
-    Result<Profile> p = solve(s, options);
+    Result<VerifiedProfile> p = solve(s, options);
     trial = {};
     if (!p.ok()) {
       last_error = p.error();
@@ -129,7 +129,7 @@ Result<MinTResult> solve_min_T(const ManeuverSpec& raw, const SolveOptions& opti
     }
   }
   Trial t;
-  Result<Profile> p = attempt(hi, t);
+  Result<VerifiedProfile> p = attempt(hi, t);
   if (!p.ok() || !t.feasible) return Error(ErrorCode::limit_exceeded, "the minimum-T profile could not be rebuilt");
   const LimitKind binding = lo_trial.solved ? lo_trial.check.worst : hi_trial.check.worst;
   return MinTResult{std::move(p).value(), binding, t.check, solves};

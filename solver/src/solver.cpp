@@ -21,7 +21,7 @@ void note_normalisation(const ManeuverSpec& raw, SolveReport& report) noexcept {
   }
 }
 
-void note_candidate(SolveReport* report, Method method, const Result<Profile>& r) noexcept {
+void note_candidate(SolveReport* report, Method method, const Result<VerifiedProfile>& r) noexcept {
   if (!report || report->candidate_count >= SolveReport::kMaxCandidates) return;
   SolveCandidate& c = report->candidates[static_cast<std::size_t>(report->candidate_count++)];
   c.method = method;
@@ -33,28 +33,15 @@ void note_candidate(SolveReport* report, Method method, const Result<Profile>& r
   }
 }
 
-Result<Profile> verified(Profile profile, const BoundaryConditions& bc, double tolerance) noexcept {
-  const BoundaryCheck check = check_boundary(profile, bc);
-  if (!(check.max() <= tolerance)) {
-    return Error(ErrorCode::verification_failed,
-                 "%s profile failed the independent boundary check: attitude %.3g, w0 %.3g, wT %.3g, "
-                 "law vs integrated %.3g (tolerance %.1g)",
-                 to_string(profile.method()).data(), check.attitude, check.w0, check.wT, check.law_vs_integrated,
-                 tolerance);
-  }
-  profile.set_bc_residual(check.max());
-  return profile;
-}
-
 template <class Law>
-Result<Profile> finish(Method method, const Result<Law>& law, const ManeuverSpec& spec, const BoundaryConditions& bc,
+Result<VerifiedProfile> finish(Method method, const Result<Law>& law, const ManeuverSpec& spec, const BoundaryConditions& bc,
                        double tolerance) noexcept {
   if (!law.ok()) return law.error();
-  return verified(Profile(method, spec.T_s, law.value()), bc, tolerance);
+  return verify(Profile(method, spec.T_s, law.value()), bc, tolerance);
 }
 
 // optimal_torque needs the vehicle; the law is solved with the inertia scaled by trace/3 (vehicle.hpp).
-Result<Profile> solve_optimal_torque_profile(const ManeuverSpec& spec, const BoundaryConditions& bc,
+Result<VerifiedProfile> solve_optimal_torque_profile(const ManeuverSpec& spec, const BoundaryConditions& bc,
                                              const SolveOptions& o) noexcept {
   if (!spec.vehicle) return Error(ErrorCode::bad_request, "optimal_torque needs the vehicle's inertia_kg_m2");
   const double scale = inertia_scale_kg_m2(*spec.vehicle);
@@ -62,10 +49,10 @@ Result<Profile> solve_optimal_torque_profile(const ManeuverSpec& spec, const Bou
   if (!law.ok()) return law.error();
   TorqueLaw l = law.value();
   l.scale_kg_m2 = scale;
-  return verified(Profile(Method::optimal_torque, spec.T_s, l), bc, o.verify_tolerance);
+  return verify(Profile(Method::optimal_torque, spec.T_s, l), bc, o.verify_tolerance);
 }
 
-Result<Profile> solve_with(Method method, const ManeuverSpec& spec, const BoundaryConditions& bc,
+Result<VerifiedProfile> solve_with(Method method, const ManeuverSpec& spec, const BoundaryConditions& bc,
                            const SolveOptions& o) noexcept {
   const double tol = o.verify_tolerance;
   switch (method) {
@@ -89,14 +76,14 @@ Result<Profile> solve_with(Method method, const ManeuverSpec& spec, const Bounda
 
 }  // namespace
 
-Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
+Result<VerifiedProfile> solve(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
   if (raw.vehicle || raw.actuator_limits.any()) return solve_for_vehicle(raw, options, report);
   const Result<ManeuverSpec> spec = validate(raw, options.limits);
   if (!spec.ok()) return spec.error();
   if (report) note_normalisation(raw, *report);
   const BoundaryConditions bc = to_dimensionless(spec.value());
   if (options.method != Method::auto_select) {
-    Result<Profile> r = solve_with(options.method, spec.value(), bc, options);
+    Result<VerifiedProfile> r = solve_with(options.method, spec.value(), bc, options);
     note_candidate(report, options.method, r);
     return r;
   }
@@ -104,16 +91,16 @@ Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options, Solv
   // auto: the exact cases first (they are the optimum where they apply); otherwise the closed form and the true
   // optimum seeded by it, and the cheaper of the two.
   for (Method m : {Method::eigenaxis, Method::regular_precession}) {
-    Result<Profile> r = solve_with(m, spec.value(), bc, options);
+    Result<VerifiedProfile> r = solve_with(m, spec.value(), bc, options);
     if (r.ok()) {
       note_candidate(report, m, r);
       return r;
     }
   }
   const Result<ConicalLaw> closed_form = solve_quasi_optimal(bc, options.quasi_optimal);
-  Result<Profile> quasi = finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
+  Result<VerifiedProfile> quasi = finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
   note_candidate(report, Method::quasi_optimal, quasi);
-  Result<Profile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form), spec.value(),
+  Result<VerifiedProfile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form), spec.value(),
                                bc, options.verify_tolerance);
   note_candidate(report, Method::optimal, opt);
   if (opt.ok() && (!quasi.ok() || opt->J_nd() <= quasi->J_nd())) return opt;
@@ -124,13 +111,13 @@ Result<Profile> solve(const ManeuverSpec& raw, const SolveOptions& options, Solv
 
 // ---- With a vehicle or limits (issue 11) ------------------------------------------------------------------------
 
-Result<Profile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
+Result<VerifiedProfile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
   const Result<ManeuverSpec> spec = validate(raw, options.limits);
   if (!spec.ok()) return spec.error();
   if (report) note_normalisation(raw, *report);
   const BoundaryConditions bc = to_dimensionless(spec.value());
   const Vehicle* vehicle = spec->vehicle ? &*spec->vehicle : nullptr;
-  Result<Profile> result = Error(ErrorCode::unknown_method, "no method");
+  Result<VerifiedProfile> result = Error(ErrorCode::unknown_method, "no method");
   if (options.method != Method::auto_select) {
     result = solve_with(options.method, spec.value(), bc, options);
     note_candidate(report, options.method, result);
@@ -144,7 +131,7 @@ Result<Profile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& o
     kinematic.vehicle.reset();
     kinematic.actuator_limits = {};
     result = solve(kinematic, options, report);
-    Result<Profile> dynamic = solve_with(Method::optimal_torque, spec.value(), bc, options);
+    Result<VerifiedProfile> dynamic = solve_with(Method::optimal_torque, spec.value(), bc, options);
     note_candidate(report, Method::optimal_torque, dynamic);
     if (dynamic.ok() &&
         (!result.ok() || torque_cost(dynamic.value(), *vehicle) <= torque_cost(result.value(), *vehicle))) {

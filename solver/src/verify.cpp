@@ -96,4 +96,16 @@ BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& b
   return r;
 }
 
+Result<VerifiedProfile> verify(const Profile& profile, const BoundaryConditions& bc, double tolerance) noexcept {
+  const BoundaryCheck check = check_boundary(profile, bc);
+  if (!(check.max() <= tolerance)) {
+    return Error(ErrorCode::verification_failed,
+                 "%s profile failed the independent boundary check: attitude %.3g, w0 %.3g, wT %.3g, "
+                 "law vs integrated %.3g (tolerance %.1g)",
+                 to_string(profile.method()).data(), check.attitude, check.w0, check.wT, check.law_vs_integrated,
+                 tolerance);
+  }
+  return VerifiedProfile(profile, check);
+}
+
 }  // namespace poinsot::solver

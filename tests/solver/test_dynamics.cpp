@@ -26,7 +26,7 @@ ManeuverSpec with_vehicle(const BoundaryConditions& bc, double T_s, const Vec3& 
 }
 
 Profile solved(const ManeuverSpec& spec, Method m) {
-  const Result<Profile> r = solve(spec, SolveOptions{.method = m});
+  const Result<VerifiedProfile> r = solve(spec, SolveOptions{.method = m});
   EXPECT_TRUE(r.ok()) << to_string(m) << ": " << (r.ok() ? "" : r.error().message());
   if (!r.ok()) std::abort();
   return r.value();
@@ -63,7 +63,7 @@ TEST(Vehicle, ValidationRejectsBadInertia) {
 
 TEST(Vehicle, SolveRejectsBadInertiaAndTorqueLimitsWithoutInertia) {
   ManeuverSpec s = with_vehicle(test::paper_case(), 60.0, {1, 1, 3});
-  Result<Profile> r = solve(s);
+  Result<VerifiedProfile> r = solve(s);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code(), ErrorCode::bad_inertia);
   s.vehicle.reset();
@@ -300,7 +300,7 @@ TEST(Limits, ViolatedFixedTIsLimitExceeded) {
   const Profile p = solved(s, Method::optimal);
   const TorqueSummary t = torque_summary(p, *s.vehicle);
   s.actuator_limits.torque_Nm = Vec3::Constant(0.9 * t.peak_axis_Nm.maxCoeff());
-  Result<Profile> r = solve(s, SolveOptions{.method = Method::optimal});
+  Result<VerifiedProfile> r = solve(s, SolveOptions{.method = Method::optimal});
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code(), ErrorCode::limit_exceeded);
   EXPECT_NE(r.error().message().find("torque_Nm"), std::string_view::npos) << r.error().message();
@@ -332,14 +332,14 @@ TEST(Limits, NeverExceededOnARandomSweep) {
     const Vec3 I{1.0 + std::abs(u(rng)), 1.0 + std::abs(u(rng)), 1.0 + std::abs(u(rng))};
     ManeuverSpec s{q0, Vec3(u(rng), u(rng), u(rng)) * 0.02, qT, Vec3(u(rng), u(rng), u(rng)) * 0.02, T};
     s.vehicle = vehicle(I);
-    const Result<Profile> free = solve(s);
+    const Result<VerifiedProfile> free = solve(s);
     ASSERT_TRUE(free.ok()) << c;
     const TorqueSummary ts = torque_summary(free.value(), *s.vehicle);
     // Limits just above or just below the peaks.
     const double f = 1.0 + 0.02 * u(rng);
     s.actuator_limits.torque_Nm = ts.peak_axis_Nm * f + Vec3::Constant(1e-12);
     s.actuator_limits.rate_rad_s = free->peak_w_rad_s() * (1.0 + 0.02 * std::abs(u(rng)));
-    const Result<Profile> r = solve(s);
+    const Result<VerifiedProfile> r = solve(s);
     if (!r.ok()) {
       EXPECT_EQ(r.error().code(), ErrorCode::limit_exceeded);
       ++refused;
@@ -389,7 +389,7 @@ TEST(Limits, MinimumTIsWithinATenthOfAPercent) {
     at.T_s = T;
     EXPECT_TRUE(solve(at, o).ok()) << T;
     at.T_s = 0.999 * T;
-    const Result<Profile> below = solve(at, o);
+    const Result<VerifiedProfile> below = solve(at, o);
     ASSERT_FALSE(below.ok()) << T;
     EXPECT_EQ(below.error().code(), ErrorCode::limit_exceeded);
     at.T_s = 0.99 * T;

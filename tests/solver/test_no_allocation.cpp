@@ -77,7 +77,7 @@ TEST(NoAllocation, EveryMethodSolveAndEvaluate) {
       double sink = 0.0;
       SolveReport report;
       const long n = allocations_during([&] {
-        const Result<Profile> r = solve(*spec, SolveOptions{.method = m}, &report);
+        const Result<VerifiedProfile> r = solve(*spec, SolveOptions{.method = m}, &report);
         if (r.ok()) {
           for (int i = 0; i <= 10; ++i) sink += r->at(6.0 * i).eps.norm();
           const auto back = Profile::from_parameters(r->method(), r->T_s(), r->parameters());
@@ -98,7 +98,7 @@ TEST(NoAllocation, VehicleTorqueLimitsAndMinimumT) {
   double sink = 0.0;
   for (Method m : {Method::auto_select, Method::optimal, Method::optimal_torque}) {
     const long n = allocations_during([&] {
-      const Result<Profile> r = solve(spec, SolveOptions{.method = m});
+      const Result<VerifiedProfile> r = solve(spec, SolveOptions{.method = m});
       if (r.ok()) {
         const TorqueSummary t = torque_summary(r.value(), *spec.vehicle);
         sink += t.J_torque + t.peak_norm_Nm;
@@ -114,7 +114,7 @@ TEST(NoAllocation, VehicleTorqueLimitsAndMinimumT) {
   limited.actuator_limits.torque_Nm = Vec3::Constant(2000.0);
   limited.actuator_limits.rate_rad_s = 0.05;
   const long n = allocations_during([&] {
-    const Result<Profile> fixed = solve(limited);  // limit_exceeded or ok, either way without allocating
+    const Result<VerifiedProfile> fixed = solve(limited);  // limit_exceeded or ok, either way without allocating
     sink += fixed.ok() ? fixed->J() : static_cast<double>(fixed.error().message().size());
     const Result<MinTResult> r = solve_min_T(limited, SolveOptions{.method = Method::optimal_torque});
     sink += r.ok() ? r->profile.T_s() : static_cast<double>(r.error().message().size());

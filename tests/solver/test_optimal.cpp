@@ -231,7 +231,7 @@ TEST(Optimal, FirstIntegralAndIndependentIntegration) {
 
 TEST(Optimal, ProfileRoundTripAndSolveVerifies) {
   const ManeuverSpec spec = test::to_spec(test::paper_case(), 60.0);
-  const Result<Profile> p = solve(spec, optimal_untimed());
+  const Result<VerifiedProfile> p = solve(spec, optimal_untimed());
   ASSERT_TRUE(p.ok()) << p.error().message();
   EXPECT_EQ(p->method(), Method::optimal);
   EXPECT_NEAR(p->J_nd(), 0.47813, 5e-6);
@@ -284,7 +284,7 @@ TEST(Optimal, FuzzFinding180DegreesAboutZ) {
   // peer finds J_nd = 129.1258.
   const ManeuverSpec spec{Quat{-1, 0, 0, 0}, Vec3{-0.11214680435390384, -0.23031000783835054, 0}, Quat{0, 0, 0, -1},
                           Vec3::Zero(), 8.6839474270859967};
-  const Result<Profile> p = solve(spec, optimal_untimed());
+  const Result<VerifiedProfile> p = solve(spec, optimal_untimed());
   ASSERT_TRUE(p.ok()) << p.error().message();
   EXPECT_NEAR(p->J_nd(), 129.1258, 1e-4);
 }
@@ -296,13 +296,13 @@ TEST(Optimal, RandomSweepConvergesAndBeatsQuasiOptimal) {
   for (int i = 0; i < n; ++i) {
     const BoundaryConditions bc = random_case(rng);
     const ManeuverSpec spec = test::to_spec(bc, 1.0);
-    const Result<Profile> opt = solve(spec, optimal_untimed());
+    const Result<VerifiedProfile> opt = solve(spec, optimal_untimed());
     if (!opt.ok()) {
       ADD_FAILURE() << "case " << i << ": " << opt.error().message();
       continue;
     }
     ++converged;
-    const Result<Profile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    const Result<VerifiedProfile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
     if (!quasi.ok()) continue;  // no root, or not available in this build
     ++compared;
     if (opt->J_nd() > quasi->J_nd() * (1.0 + 1e-9) + 1e-12) {
@@ -357,7 +357,7 @@ TEST(OptimalFast, RegularPrecessionAtFastRatesIsTheClosedForm) {
   ASSERT_TRUE(r.ok()) << r.error().message();
   // The lowest extremal found is at most the precession's cost (another extremal may be cheaper still).
   EXPECT_LE(r->J, beta * beta * gamma * gamma * (1.0 + 1e-9));
-  const Result<Profile> exact = solve(test::to_spec(bc, 10.0), SolveOptions{.method = Method::regular_precession});
+  const Result<VerifiedProfile> exact = solve(test::to_spec(bc, 10.0), SolveOptions{.method = Method::regular_precession});
   ASSERT_TRUE(exact.ok()) << exact.error().message();
   EXPECT_NEAR(exact->J_nd(), beta * beta * gamma * gamma, 1e-9 * 2916.0);
 }
@@ -377,10 +377,10 @@ TEST(OptimalFast, FastSweepConvergesAndNeverLosesToTheClosedForm) {
   for (int i = 0; i < 40; ++i) {
     const BoundaryConditions bc = random_fast_case(rng, 15.0);
     const ManeuverSpec spec = test::to_spec(bc, 10.0);
-    const Result<Profile> opt = solve(spec, optimal_untimed());
+    const Result<VerifiedProfile> opt = solve(spec, optimal_untimed());
     ASSERT_TRUE(opt.ok()) << "case " << i << ": " << opt.error().message();
     EXPECT_LE(opt->bc_residual(), 1e-9);
-    const Result<Profile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    const Result<VerifiedProfile> quasi = solve(spec, SolveOptions{.method = Method::quasi_optimal});
     if (quasi.ok()) {
       EXPECT_LE(opt->J_nd(), quasi->J_nd() * (1.0 + 1e-9)) << "case " << i;
     }
@@ -435,9 +435,9 @@ TEST(Auto, ReturnsTheCheaperOfTheClosedFormAndTheOptimum) {
   for (int i = 0; i < 60; ++i) {
     const ManeuverSpec spec = test::to_spec(random_fast_case(rng, 5.0), 10.0);
     SolveReport report;
-    const Result<Profile> a = solve(spec, SolveOptions{}, &report);
-    const Result<Profile> q = solve(spec, SolveOptions{.method = Method::quasi_optimal});
-    const Result<Profile> o = solve(spec, SolveOptions{.method = Method::optimal});
+    const Result<VerifiedProfile> a = solve(spec, SolveOptions{}, &report);
+    const Result<VerifiedProfile> q = solve(spec, SolveOptions{.method = Method::quasi_optimal});
+    const Result<VerifiedProfile> o = solve(spec, SolveOptions{.method = Method::optimal});
     ASSERT_TRUE(a.ok()) << "case " << i << ": " << a.error().message();
     ASSERT_TRUE(o.ok()) << "case " << i << ": " << o.error().message();
     const double want = q.ok() ? std::min(q->J_nd(), o->J_nd()) : o->J_nd();
@@ -457,7 +457,7 @@ TEST(Auto, AnExactCaseIsReturnedAlone) {
   const Vec3 e = Vec3{0.3, -0.5, 0.8}.normalized();
   const ManeuverSpec spec = test::to_spec(BoundaryConditions{q0, 0.4 * e, q0 * exp_unit(e, 1.0), 0.2 * e}, 10.0);
   SolveReport report;
-  const Result<Profile> a = solve(spec, SolveOptions{}, &report);
+  const Result<VerifiedProfile> a = solve(spec, SolveOptions{}, &report);
   ASSERT_TRUE(a.ok());
   EXPECT_EQ(a->method(), Method::eigenaxis);
   ASSERT_EQ(report.candidate_count, 1);
@@ -468,12 +468,12 @@ TEST(Validation, TypedQuaternionsAreNormalisedAndReported) {
   ManeuverSpec spec = test::to_spec(test::paper_case(), 60.0);
   spec.q0 = Quat{0.7071, 0.7071, 0.0, 0.0};  // norm 0.99999041
   SolveReport report;
-  const Result<Profile> r = solve(spec, SolveOptions{.method = Method::optimal}, &report);
+  const Result<VerifiedProfile> r = solve(spec, SolveOptions{.method = Method::optimal}, &report);
   ASSERT_TRUE(r.ok()) << r.error().message();
   ASSERT_EQ(report.warning_count, 1);
   EXPECT_EQ(report.warning(0), "q0 normalised from norm 0.99999041");
   spec.q0 = Quat{0.7071, 0.7071, 0.05, 0.0};  // norm 1.00124: beyond 1e-3
-  const Result<Profile> bad = solve(spec);
+  const Result<VerifiedProfile> bad = solve(spec);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().code(), ErrorCode::non_unit_quaternion);
 }

@@ -208,7 +208,7 @@ TEST(QuasiOptimalPaper, Case68HasNoRoot) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code(), ErrorCode::no_root);
   EXPECT_FALSE(r.error().message().empty());
-  const Result<Profile> p = solve(to_spec(test::case_6_8(), 1.0), quasi_only());
+  const Result<VerifiedProfile> p = solve(to_spec(test::case_6_8(), 1.0), quasi_only());
   ASSERT_FALSE(p.ok());
   EXPECT_EQ(p.error().code(), ErrorCode::no_root);
   EXPECT_FALSE(is_rejection(p.error().code()));
@@ -275,7 +275,7 @@ class QuasiOptimalRandom : public ::testing::Test {
     int solved = 0;
     for (int i = 0; solved < kCases && i < 20 * kCases; ++i) {
       const BoundaryConditions bc = random_case(rng);
-      const Result<Profile> p = solve(to_spec(bc, 1.0), quasi_only());
+      const Result<VerifiedProfile> p = solve(to_spec(bc, 1.0), quasi_only());
       if (!p.ok()) continue;
       ++solved;
       check(bc, p.value(), std::get<ConicalLaw>(p.value().law()));
@@ -285,7 +285,7 @@ class QuasiOptimalRandom : public ::testing::Test {
 };
 
 TEST_F(QuasiOptimalRandom, VerifiesIndependently) {
-  for_each_solved([](const BoundaryConditions& bc, const Profile& p, const ConicalLaw&) {
+  for_each_solved([](const BoundaryConditions& bc, const VerifiedProfile& p, const ConicalLaw&) {
     EXPECT_LE(check_boundary(p, bc).max(), 1e-9);
     EXPECT_LE(p.bc_residual(), 1e-9);
     for (int k = 0; k <= 10; ++k) EXPECT_NEAR(p.at_nd(0.1 * k).q.norm(), 1.0, 1e-12);
@@ -320,7 +320,7 @@ TEST_F(QuasiOptimalRandom, CostIsTheIntegralOfEpsSquared) {
 
 TEST_F(QuasiOptimalRandom, ScalesWithDuration) {
   for_each_solved([](const BoundaryConditions& bc, const Profile& p, const ConicalLaw&) {
-    const Result<Profile> slow = solve(to_spec(bc, 60.0), quasi_only());
+    const Result<VerifiedProfile> slow = solve(to_spec(bc, 60.0), quasi_only());
     ASSERT_TRUE(slow.ok());
     EXPECT_NEAR(slow.value().J_nd(), p.J_nd(), 1e-9 * (1.0 + p.J_nd()));
     EXPECT_NEAR(slow.value().J() * 60.0 * 60.0 * 60.0, p.J_nd(), 1e-9 * (1.0 + p.J_nd()));
@@ -336,7 +336,7 @@ TEST_F(QuasiOptimalRandom, QuaternionSignsChangeNothing) {
       BoundaryConditions flipped = bc;
       flipped.q0.coeffs() *= s0;
       flipped.qT.coeffs() *= sT;
-      const Result<Profile> f = solve(to_spec(flipped, 1.0), quasi_only());
+      const Result<VerifiedProfile> f = solve(to_spec(flipped, 1.0), quasi_only());
       ASSERT_TRUE(f.ok());
       EXPECT_NEAR(f.value().J_nd(), p.J_nd(), 1e-9 * (1.0 + p.J_nd()));
     }
@@ -357,7 +357,7 @@ TEST(QuasiOptimalAllocation, SolveDoesNotAllocate) {
     g_allocations = 0;
     g_count_allocations = true;
     const Result<ConicalLaw> r = solve_quasi_optimal(bc);
-    const Result<Profile> p = solve(to_spec(bc, 10.0), quasi_only());
+    const Result<VerifiedProfile> p = solve(to_spec(bc, 10.0), quasi_only());
     g_count_allocations = false;
     EXPECT_EQ(g_allocations.load(), 0);
     EXPECT_EQ(r.ok(), p.ok());
@@ -376,7 +376,7 @@ TEST(QuasiOptimalSweep, ThousandRandomManoeuvres) {
     BoundaryConditions bc = random_case(rng);
     if (i % 50 == 0) bc.wT = Vec3::Zero();  // exercise the family branch too
     const double T = duration(rng);
-    const Result<Profile> p = solve(to_spec(bc, T), quasi_only());
+    const Result<VerifiedProfile> p = solve(to_spec(bc, T), quasi_only());
     if (p.ok()) {
       ++ok;
       const double r = check_boundary(p.value(), bc).max();

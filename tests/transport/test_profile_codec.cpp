@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include "poinsot/solver/quaternion.hpp"
+#include "poinsot/solver/solver.hpp"
 #include "poinsot/transport/profile_codec.hpp"
 
 namespace pt = poinsot::transport;
@@ -12,15 +15,21 @@ namespace ps = poinsot::solver;
 
 namespace {
 
-ps::Profile conical_profile() {
-  ps::ConicalLaw law;
-  law.q0 = ps::Quat(0.9, 0.1, -0.3, 0.2).normalized();
-  law.alpha1 = 0.3;
-  law.alpha2 = -0.7;
-  law.c = {0.5, -1.25, 0.75, 2.0, -0.5, 0.0, 0.125, 1.5};
-  ps::Profile p(ps::Method::quasi_optimal, 20.0, law);
-  p.set_bc_residual(3e-13);
-  return p;
+// A quasi-optimal profile of a 20 s manoeuvre with non-zero boundary rates, as the planner publishes it.
+ps::ManeuverSpec spec() {
+  ps::ManeuverSpec s;
+  s.q0 = ps::Quat(0.9, 0.1, -0.3, 0.2).normalized();
+  s.w0_rad_s = {0.01, -0.02, 0.005};
+  s.qT = ps::Quat(0.2, 0.7, 0.1, -0.4).normalized();
+  s.wT_rad_s = {-0.01, 0.0, 0.015};
+  s.T_s = 20.0;
+  return s;
+}
+
+ps::VerifiedProfile conical_profile() {
+  ps::SolveOptions o;
+  o.method = ps::Method::quasi_optimal;
+  return ps::solve(spec(), o).value();
 }
 
 void expect_same_state(const ps::KinematicState& a, const ps::KinematicState& b) {
@@ -32,7 +41,7 @@ void expect_same_state(const ps::KinematicState& a, const ps::KinematicState& b)
 }  // namespace
 
 TEST(ProfileCodec, RoundTripEvaluatesIdentically) {
-  const ps::Profile original = conical_profile();
+  const ps::VerifiedProfile original = conical_profile();
   auto msg = pt::make_reference_profile(original, "sc-1", "req-7", 1.0e9, 0.0);
   ASSERT_TRUE(msg.ok()) << msg.error().message();
   EXPECT_EQ(msg->method, "quasi_optimal");
@@ -40,17 +49,37 @@ TEST(ProfileCodec, RoundTripEvaluatesIdentically) {
   EXPECT_EQ(msg->law_parameter_count, 14);
   EXPECT_TRUE(msg->samples.empty());
   EXPECT_EQ(msg->J_rad2_s3, original.J());
-  EXPECT_EQ(msg->bc_residual, 3e-13);
+  EXPECT_EQ(msg->bc_residual, original.bc_residual());
+  EXPECT_LE(original.bc_residual(), 1e-9);
   auto back = pt::to_solver_profile(*msg);
   ASSERT_TRUE(back.ok()) << back.error().message();
   EXPECT_EQ(back->method(), ps::Method::quasi_optimal);
   EXPECT_EQ(back->T_s(), 20.0);
-  EXPECT_EQ(back->bc_residual(), 3e-13);
   for (double t : {0.0, 0.1, 5.0, 13.3, 20.0}) expect_same_state(back->at(t), original.at(t));
+  // The decoded law is a plain Profile: verified again against the request's boundary conditions, it gives the
+  // publisher's residual, since it is the same law.
+  const auto verified = ps::verify(back.value(), ps::to_dimensionless(spec()), 1e-9);
+  ASSERT_TRUE(verified.ok()) << verified.error().message();
+  EXPECT_EQ(verified->bc_residual(), original.bc_residual());
+}
+
+TEST(ProfileCodec, ADecodedProfileIsUnverifiedUntilCheckedAgainstItsRequest) {
+  static_assert(std::is_same_v<decltype(pt::to_solver_profile(std::declval<const pt::ReferenceProfile&>())),
+                               ps::Result<ps::Profile>>);
+  static_assert(!std::is_constructible_v<ps::VerifiedProfile, const ps::Profile&>);
+  auto msg = pt::make_reference_profile(conical_profile(), "sc-1", "req-7", 0.0).value();
+  msg.bc_residual = 0.0;  // what the sender claims does not make it verified
+  auto back = pt::to_solver_profile(msg);
+  ASSERT_TRUE(back.ok());
+  ps::ManeuverSpec other = spec();
+  other.qT = ps::Quat(1.0, 0.0, 0.0, 0.0);  // a request the law does not answer
+  const auto verified = ps::verify(back.value(), ps::to_dimensionless(other), 1e-9);
+  ASSERT_FALSE(verified.ok());
+  EXPECT_EQ(verified.error().code(), ps::ErrorCode::verification_failed);
 }
 
 TEST(ProfileCodec, SamplesAreTheLawsStatesAndIncludeTheEnd) {
-  const ps::Profile original = conical_profile();
+  const ps::VerifiedProfile original = conical_profile();
   auto msg = pt::make_reference_profile(original, "sc-1", "req-7", 0.0, 3.0);  // 0, 3, ..., 18, then 20
   ASSERT_TRUE(msg.ok());
   ASSERT_EQ(msg->samples.size(), 8U);

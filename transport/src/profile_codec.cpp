@@ -16,7 +16,7 @@ ProfileSample sample_at(const solver::Profile& p, double t_s) {
 
 }  // namespace
 
-Result<ReferenceProfile> make_reference_profile(const solver::Profile& profile, std::string spacecraft_id,
+Result<ReferenceProfile> make_reference_profile(const solver::VerifiedProfile& profile, std::string spacecraft_id,
                                                 std::string request_id, double epoch_s, double sample_period_s) {
   if (!std::isfinite(sample_period_s) || sample_period_s < 0.0) {
     return Error(ErrorCode::invalid_argument, "sample_period_s must be finite and >= 0");
@@ -78,9 +78,7 @@ solver::Result<solver::Profile> to_solver_profile(const ReferenceProfile& msg) {
   law.count = msg.law_parameter_count;
   auto profile = solver::Profile::from_parameters(*method, msg.T_s, law);
   if (!profile) return profile.error();
-  solver::Profile p = std::move(profile).value();
-  p.set_bc_residual(msg.bc_residual);
-  return p;
+  return profile;
 }
 
 }  // namespace poinsot::transport

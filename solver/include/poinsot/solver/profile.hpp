@@ -1,5 +1,6 @@
 // The answer of every method: a law that evaluates q(t), ω(t), ε(t) at any t ∈ [0, T] in physical units,
-// with its cost and peaks.
+// with its cost and peaks. A Profile by itself is unverified (a law just solved, or decoded from the wire); the
+// type that says it meets its boundary conditions is VerifiedProfile (verify.hpp), which only verify() makes.
 //
 // Contract: construction and evaluation are allocation-free; a Profile is a value type, const-thread-safe.
 #pragma once
@@ -67,10 +68,6 @@ class Profile {
   /// Largest value of the paper's bound on |ε|² over [0, T]: (8.8) for conical laws, (4.11) for extremals.
   [[nodiscard]] double eps_sq_bound_rad2_s4() const noexcept { return eps_sq_bound_nd_ / (T_s_ * T_s_ * T_s_ * T_s_); }
 
-  /// Largest dimensionless boundary residual found by the independent check (set by solve()).
-  [[nodiscard]] double bc_residual() const noexcept { return bc_residual_; }
-  void set_bc_residual(double r) noexcept { bc_residual_ = r; }
-
  private:
   void compute_peaks() noexcept;
 
@@ -81,7 +78,6 @@ class Profile {
   double peak_eps_nd_ = 0.0;
   double peak_w_nd_ = 0.0;
   double eps_sq_bound_nd_ = 0.0;
-  double bc_residual_ = 0.0;
 };
 
 }  // namespace poinsot::solver

@@ -61,12 +61,12 @@ struct SolveReport {
 ///
 /// With a vehicle or actuator limits in the spec (solve_for_vehicle): optimal_torque is available, "auto" returns
 /// the candidate cheapest in ∫|M|² dt (torque_cost), and a profile exceeding a limit is limit_exceeded.
-[[nodiscard]] Result<Profile> solve(const ManeuverSpec& spec, const SolveOptions& options = {},
-                                    SolveReport* report = nullptr) noexcept;
+[[nodiscard]] Result<VerifiedProfile> solve(const ManeuverSpec& spec, const SolveOptions& options = {},
+                                            SolveReport* report = nullptr) noexcept;
 
 /// solve() for a spec with a vehicle or limits (solve() forwards there). Allocation-free.
-[[nodiscard]] Result<Profile> solve_for_vehicle(const ManeuverSpec& spec, const SolveOptions& options,
-                                                SolveReport* report = nullptr) noexcept;
+[[nodiscard]] Result<VerifiedProfile> solve_for_vehicle(const ManeuverSpec& spec, const SolveOptions& options,
+                                                        SolveReport* report = nullptr) noexcept;
 
 /// The shortest T for which options.method's profile meets every limit in spec.actuator_limits (spec.T_s ignored).
 struct MinTOptions {
@@ -76,7 +76,7 @@ struct MinTOptions {
   double scan_span = 1e-6;           ///< the scan starts at T_max·scan_span (or the rate bound's T, if smaller)
 };
 struct MinTResult {
-  Profile profile;
+  VerifiedProfile profile;
   LimitKind binding = LimitKind::none;  ///< the limit violated just below the returned T
   LimitCheck check{};                   ///< the limits at the returned T
   int solves = 0;

@@ -23,4 +23,28 @@ struct BoundaryCheck {
 /// Integrates the kinematics with the profile's ω(τ) and measures the boundary residuals. Allocation-free.
 [[nodiscard]] BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& bc) noexcept;
 
+class VerifiedProfile;
+
+/// The only way to a VerifiedProfile: check_boundary() within `tolerance` (dimensionless), else
+/// verification_failed with the residuals in the message. Allocation-free.
+[[nodiscard]] Result<VerifiedProfile> verify(const Profile& profile, const BoundaryConditions& bc,
+                                             double tolerance) noexcept;
+
+/// A profile that the independent check found to meet its boundary conditions. Every solver answer is one, and
+/// only verified profiles are published (transport::make_reference_profile takes this type); a profile decoded
+/// from the wire is a plain Profile until verify() is run on it against the request it answers.
+class VerifiedProfile : public Profile {
+ public:
+  /// Largest dimensionless boundary residual found by the independent check.
+  [[nodiscard]] double bc_residual() const noexcept { return check_.max(); }
+  [[nodiscard]] const BoundaryCheck& boundary_check() const noexcept { return check_; }
+
+ private:
+  friend Result<VerifiedProfile> verify(const Profile& profile, const BoundaryConditions& bc,
+                                        double tolerance) noexcept;
+  VerifiedProfile(const Profile& profile, const BoundaryCheck& check) noexcept : Profile(profile), check_(check) {}
+
+  BoundaryCheck check_;
+};
+
 }  // namespace poinsot::solver
