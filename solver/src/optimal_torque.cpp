@@ -30,6 +30,30 @@ constexpr double kCheckStepsPerRadian = 60.0;
 constexpr int kCheckMinSteps = 128;
 constexpr int kCheckMaxSteps = 40000;
 
+enum class Outcome { converged, failed, iteration_limit, time_budget };
+
+// The work budget of one call: Taylor steps of the shooting integrator (plain and dual alike), the deterministic
+// stopping rule; the wall clock is only a guard against a starved machine.
+struct Budget {
+  Clock::time_point deadline;
+  long steps_left = 0;
+  long steps_spent = 0;
+  bool out_of_steps = false;
+  bool out_of_time = false;
+  void spend(int steps) noexcept {
+    steps_left -= steps;
+    steps_spent += steps;
+    if (steps_left <= 0) out_of_steps = true;
+  }
+  [[nodiscard]] bool exhausted() noexcept {
+    if (!out_of_steps && !out_of_time && Clock::now() > deadline) out_of_time = true;
+    return out_of_steps || out_of_time;
+  }
+  [[nodiscard]] Outcome outcome() const noexcept {
+    return out_of_time ? Outcome::time_budget : Outcome::iteration_limit;
+  }
+};
+
 struct Evaluation {
   bool ok = false;
   Vec6 F = Vec6::Zero();
@@ -38,12 +62,14 @@ struct Evaluation {
 };
 
 // Residuals at z = (M(0), μ(0)): the trajectory to t = 1 at rounding level (plain doubles).
-Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z) noexcept {
+Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z, Budget& budget) noexcept {
   tt::State<double> x{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
                       z[0],      z[1],      z[2],      z[3],      z[4],      z[5],      0.0};
   tt::Work<double> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   Evaluation e;
-  e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work);
+  int steps = 0;
+  e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work, &steps);
+  budget.spend(steps);
   const Quat q1{x[tt::kQ], x[tt::kQ + 1], x[tt::kQ + 2], x[tt::kQ + 3]};
   e.F.head<3>() = vect(q1 * bc.qT.conjugate());
   e.F.tail<3>() = Vec3{x[tt::kW], x[tt::kW + 1], x[tt::kW + 2]} - bc.wT;
@@ -54,7 +80,7 @@ Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const V
 
 // The Jacobian of the residuals: the six derivatives carried through the Taylor steps (forward mode), at a looser
 // tolerance than the residuals, which only slows Newton's last step by a factor near 1 + 1e-10.
-bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z, Mat6& dF) noexcept {
+bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z, Mat6& dF, Budget& budget) noexcept {
   using tt::Dual;
   tt::State<Dual> x{};
   const double init[tt::kDim] = {bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(),
@@ -62,7 +88,10 @@ bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z,
   for (int i = 0; i < tt::kDim; ++i) x[static_cast<std::size_t>(i)].v = init[i];
   for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(tt::kM + i)].d[static_cast<std::size_t>(i)] = 1.0;
   tt::Work<Dual> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
-  if (!tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, kMaxShootSteps, work)) return false;
+  int steps = 0;
+  const bool ok = tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, kMaxShootSteps, work, &steps);
+  budget.spend(steps);
+  if (!ok) return false;
   // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1): its derivative is the same map applied to δΛ(1).
   const double b0 = bc.qT.w();
   const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
@@ -75,13 +104,6 @@ bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z,
   return dF.allFinite();
 }
 
-enum class Outcome { converged, failed, iteration_limit, time_budget };
-
-struct Budget {
-  Clock::time_point deadline;
-  [[nodiscard]] bool exhausted() const noexcept { return Clock::now() > deadline; }
-};
-
 struct NewtonResult {
   Outcome outcome = Outcome::failed;
   Vec6 z = Vec6::Zero();
@@ -89,10 +111,10 @@ struct NewtonResult {
 };
 
 NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Vec6& seed, double tolerance,
-                    int max_iterations, const Budget& budget, int& iterations) noexcept {
+                    int max_iterations, Budget& budget, int& iterations) noexcept {
   NewtonResult r;
   r.z = seed;
-  Evaluation e = residuals(bc, body, r.z);
+  Evaluation e = residuals(bc, body, r.z, budget);
   if (!e.ok) return r;
   for (int it = 0;; ++it) {
     r.residual = e.norm;
@@ -105,11 +127,11 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
       return r;
     }
     if (budget.exhausted()) {
-      r.outcome = Outcome::time_budget;
+      r.outcome = budget.outcome();
       return r;
     }
     ++iterations;
-    if (!jacobian(bc, body, r.z, e.dF)) return r;
+    if (!jacobian(bc, body, r.z, e.dF, budget)) return r;
     const Eigen::FullPivLU<Mat6> lu(e.dF);
     if (!lu.isInvertible()) return r;
     const Vec6 dz = -lu.solve(e.F);
@@ -119,10 +141,10 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
     bool accepted = false;
     for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
       if (h > 0 && budget.exhausted()) {
-        r.outcome = Outcome::time_budget;
+        r.outcome = budget.outcome();
         return r;
       }
-      trial = residuals(bc, body, r.z + lambda * dz);
+      trial = residuals(bc, body, r.z + lambda * dz, budget);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
@@ -181,14 +203,16 @@ struct Search {
   int n_found = 0;
   bool have_best = false;
   bool hit_iteration_limit = false;
-  bool hit_time_budget = false;
   bool failed_verification = false;
   double best_check = 0.0;
   double best_residual = 0.0;
 
   void note(Outcome o) noexcept {
     if (o == Outcome::iteration_limit) hit_iteration_limit = true;
-    if (o == Outcome::time_budget) hit_time_budget = true;
+  }
+  // The whole call's budget is gone (not only one Newton run's iterations): every search stops.
+  [[nodiscard]] bool stopped(Outcome o) const noexcept {
+    return o == Outcome::time_budget || (o == Outcome::iteration_limit && budget.out_of_steps);
   }
 
   bool seen(const Vec6& z) const noexcept {
@@ -246,7 +270,7 @@ struct Search {
     bool have_prev = false;
     for (int step = 0; step < opt.max_continuation_steps; ++step) {
       if (budget.exhausted()) {
-        hit_time_budget = true;
+        note(budget.outcome());
         return false;
       }
       const double s_new = std::min(1.0, s + ds);
@@ -255,8 +279,8 @@ struct Search {
       const double tol = s_new < 1.0 ? 1e-8 : opt.residual_tolerance;
       ++rep.continuation_steps;
       const NewtonResult r = newton(bs, body, pred, tol, opt.max_newton_iterations, budget, rep.newton_iterations);
-      if (r.outcome == Outcome::time_budget) {
-        hit_time_budget = true;
+      if (stopped(r.outcome)) {
+        note(r.outcome);
         return false;
       }
       if (r.outcome == Outcome::converged) {
@@ -298,7 +322,7 @@ struct Search {
     }
     for (int step = 0; step < opt.max_continuation_steps; ++step) {
       if (budget.exhausted()) {
-        hit_time_budget = true;
+        note(budget.outcome());
         return false;
       }
       const double s_new = std::min(1.0, s + ds);
@@ -308,8 +332,8 @@ struct Search {
       const double tol = s_new < 1.0 ? 1e-8 : opt.residual_tolerance;
       ++rep.continuation_steps;
       const NewtonResult r = newton(bc, body, pred, tol, opt.max_newton_iterations, budget, rep.newton_iterations);
-      if (r.outcome == Outcome::time_budget) {
-        hit_time_budget = true;
+      if (stopped(r.outcome)) {
+        note(r.outcome);
         return false;
       }
       if (r.outcome == Outcome::converged) {
@@ -403,9 +427,9 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
   }
   const Mat3 I = 0.5 * (inertia_nd + inertia_nd.transpose());
   const Mat3 Iinv = I.inverse();
-  const auto budget_ns = std::chrono::duration_cast<Clock::duration>(
+  const auto guard = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(std::clamp(opt.time_budget_s, 0.0, 1e6)));
-  const Clock::time_point deadline = Clock::now() + budget_ns;
+  const Clock::time_point deadline = Clock::now() + guard;
 
   OptimalOptions kopt = opt.kinematic;
   kopt.time_budget_s = std::min(kopt.time_budget_s, opt.time_budget_s);
@@ -414,7 +438,10 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
     return Error(kin.error().code(), "optimal_torque: the kinematic seed failed: %.140s", kin.error().message().data());
   }
 
-  Search search{.bc = bc, .opt = opt, .inertia = I, .budget = Budget{deadline}};
+  Search search{.bc = bc,
+                .opt = opt,
+                .inertia = I,
+                .budget = Budget{.deadline = deadline, .steps_left = std::max(0L, opt.max_taylor_steps)}};
   const tt::Body body{I, Iinv};
   const bool direct = search.try_seed(body, kinematic_seed(bc, kin.value(), I));
 
@@ -434,14 +461,12 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
     const double phi = 2.0 * std::atan2(sn, rel.w());
     search.bc_continuation(body, (way == 0 ? phi : phi - 2.0 * std::numbers::pi) * axis);
   }
-  if (report) report->kinematic_torque_cost = kinematic_cost;
-
   if (report) {
-    const double k = report->kinematic_torque_cost;
     *report = search.rep;
-    report->kinematic_torque_cost = k;
+    report->kinematic_torque_cost = kinematic_cost;
     report->residual = search.best_residual;
     report->check_residual = search.best_check;
+    report->taylor_steps = search.budget.steps_spent;
   }
   if (search.have_best && search.best.J <= kinematic_cost * (1.0 + 1e-9)) return search.best;
   if (search.have_best) {
@@ -452,9 +477,15 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
                  search.best.J, kinematic_cost);
   }
   const OptimalTorqueReport& r = search.rep;
-  if (search.hit_time_budget) {
-    return Error(ErrorCode::time_budget, "optimal_torque: time budget of %.3g s exhausted after %d Newton iterations",
+  if (search.budget.out_of_time) {
+    return Error(ErrorCode::time_budget,
+                 "optimal_torque: the %.3g s wall-clock guard expired after %d Newton iterations (machine starved?)",
                  opt.time_budget_s, r.newton_iterations);
+  }
+  if (search.budget.out_of_steps) {
+    return Error(ErrorCode::iteration_limit,
+                 "optimal_torque: work budget of %ld Taylor steps spent (%d seeds, %d Newton iterations)",
+                 opt.max_taylor_steps, r.seeds_tried, r.newton_iterations);
   }
   if (search.failed_verification) {
     return Error(ErrorCode::verification_failed,

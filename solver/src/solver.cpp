@@ -34,15 +34,15 @@ void note_candidate(SolveReport* report, Method method, const Result<VerifiedPro
 }
 
 template <class Law>
-Result<VerifiedProfile> finish(Method method, const Result<Law>& law, const ManeuverSpec& spec, const BoundaryConditions& bc,
-                       double tolerance) noexcept {
+Result<VerifiedProfile> finish(Method method, const Result<Law>& law, const ManeuverSpec& spec,
+                               const BoundaryConditions& bc, double tolerance) noexcept {
   if (!law.ok()) return law.error();
   return verify(Profile(method, spec.T_s, law.value()), bc, tolerance);
 }
 
 // optimal_torque needs the vehicle; the law is solved with the inertia scaled by trace/3 (vehicle.hpp).
 Result<VerifiedProfile> solve_optimal_torque_profile(const ManeuverSpec& spec, const BoundaryConditions& bc,
-                                             const SolveOptions& o) noexcept {
+                                                     const SolveOptions& o) noexcept {
   if (!spec.vehicle) return Error(ErrorCode::bad_request, "optimal_torque needs the vehicle's inertia_kg_m2");
   const double scale = inertia_scale_kg_m2(*spec.vehicle);
   Result<TorqueLaw> law = solve_optimal_torque(bc, spec.vehicle->inertia_kg_m2 / scale, o.optimal_torque);
@@ -53,7 +53,7 @@ Result<VerifiedProfile> solve_optimal_torque_profile(const ManeuverSpec& spec, c
 }
 
 Result<VerifiedProfile> solve_with(Method method, const ManeuverSpec& spec, const BoundaryConditions& bc,
-                           const SolveOptions& o) noexcept {
+                                   const SolveOptions& o) noexcept {
   const double tol = o.verify_tolerance;
   switch (method) {
     case Method::eigenaxis:
@@ -98,10 +98,11 @@ Result<VerifiedProfile> solve(const ManeuverSpec& raw, const SolveOptions& optio
     }
   }
   const Result<ConicalLaw> closed_form = solve_quasi_optimal(bc, options.quasi_optimal);
-  Result<VerifiedProfile> quasi = finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
+  Result<VerifiedProfile> quasi =
+      finish(Method::quasi_optimal, closed_form, spec.value(), bc, options.verify_tolerance);
   note_candidate(report, Method::quasi_optimal, quasi);
-  Result<VerifiedProfile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form), spec.value(),
-                               bc, options.verify_tolerance);
+  Result<VerifiedProfile> opt = finish(Method::optimal, solve_optimal(bc, options.optimal, nullptr, &closed_form),
+                                       spec.value(), bc, options.verify_tolerance);
   note_candidate(report, Method::optimal, opt);
   if (opt.ok() && (!quasi.ok() || opt->J_nd() <= quasi->J_nd())) return opt;
   if (quasi.ok()) return quasi;
@@ -111,7 +112,8 @@ Result<VerifiedProfile> solve(const ManeuverSpec& raw, const SolveOptions& optio
 
 // ---- With a vehicle or limits (issue 11) ------------------------------------------------------------------------
 
-Result<VerifiedProfile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& options, SolveReport* report) noexcept {
+Result<VerifiedProfile> solve_for_vehicle(const ManeuverSpec& raw, const SolveOptions& options,
+                                          SolveReport* report) noexcept {
   const Result<ManeuverSpec> spec = validate(raw, options.limits);
   if (!spec.ok()) return spec.error();
   if (report) note_normalisation(raw, *report);

@@ -201,19 +201,30 @@ inline StepResult step(const Body& body, State<S>& x, double h_want, double tol,
   return {signed_h, kOrder};
 }
 
-/// Integrates over a signed span in at most max_steps steps; false if not enough or non-finite.
+/// Integrates over a signed span in at most max_steps steps; false if not enough or non-finite. `steps_taken`, when
+/// given, receives the steps spent (also on failure).
 template <class S, bool kCost>
-inline bool integrate(const Body& body, State<S>& x, double span, double tol, int max_steps, Work<S>& w) noexcept {
+inline bool integrate(const Body& body, State<S>& x, double span, double tol, int max_steps, Work<S>& w,
+                      int* steps_taken = nullptr) noexcept {
   double done = 0.0;
   int steps = 0;
+  bool ok = true;
   while (std::abs(span - done) > 0.0) {
-    if (steps >= max_steps) return false;
+    if (steps >= max_steps) {
+      ok = false;
+      break;
+    }
     const double remaining = span - done;
     const StepResult r = step<S, kCost>(body, x, remaining, tol, w);
-    if (r.h == 0.0) return false;
+    if (r.h == 0.0) {
+      ok = false;
+      break;
+    }
     ++steps;
     done = (r.h == remaining || std::abs(remaining - r.h) <= 1e-15 * std::abs(span)) ? span : done + r.h;
   }
+  if (steps_taken) *steps_taken = steps;
+  if (!ok) return false;
   for (int i = 0; i < kDim; ++i) {
     if (!std::isfinite(value(x[i]))) return false;
   }

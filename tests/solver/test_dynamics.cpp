@@ -1,8 +1,12 @@
 // The dynamic problem (NOTES.md §6, issue 11): feedforward torque, optimal_torque, limits and the shortest T.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "paper_cases.hpp"
 #include "poinsot/solver/solver.hpp"
@@ -271,6 +275,59 @@ TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
   const BoundaryConditions bc{test::paper_q0(), Vec3::Zero(), test::paper_q0() * exp_axis(1, phi), Vec3::Zero()};
   const Profile p = solved(with_vehicle(bc, 1.0, I), Method::optimal_torque);
   EXPECT_NEAR(torque_cost(p, vehicle(I)) / (I.y() * I.y() * 12.0 * phi * phi), 1.0, 1e-9);
+}
+
+// A 170° turn of the Shuttle-like body with boundary rates of 1 rad per manoeuvre time: the kinematic seed lands
+// on a dearer extremal and the inertia homotopy is needed (about 27,000 Taylor steps, measured).
+BoundaryConditions hard_shuttle_case() {
+  const Quat q0 = Quat(0.9, 0.1, -0.3, 0.2).normalized();
+  return {q0, Vec3{1.0, 0.0, -1.0}, q0 * exp_unit(Vec3{1.0, 1.0, 0.0}.normalized(), test::deg(170)),
+          Vec3{0.0, 1.0, 0.0}};
+}
+
+Mat3 shuttle_nd() {
+  const Mat3 I = Vec3{0.197, 1.217, 1.217}.asDiagonal();
+  return I / (I.trace() / 3.0);
+}
+
+TEST(OptimalTorque, SameRequestSameBitsUnderLoad) {
+  // The work is bounded by Taylor steps, not by the clock: solved idle and with every core busy, the same bits.
+  OptimalTorqueReport idle_rep, busy_rep;
+  const Result<TorqueLaw> idle = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &idle_rep);
+  ASSERT_TRUE(idle.ok()) << idle.error().message();
+  EXPECT_GT(idle_rep.seeds_tried, 1);  // the hard path, not the direct seed
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < cores; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  const Result<TorqueLaw> busy = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &busy_rep);
+  stop = true;
+  for (std::thread& t : load) t.join();
+  ASSERT_TRUE(busy.ok()) << busy.error().message();
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bits(idle->M0[i]), bits(busy->M0[i])) << "M0[" << i << "]";
+    EXPECT_EQ(bits(idle->c[i]), bits(busy->c[i])) << "c[" << i << "]";
+  }
+  EXPECT_EQ(bits(idle->J), bits(busy->J));
+  EXPECT_EQ(idle_rep.taylor_steps, busy_rep.taylor_steps);
+  EXPECT_LT(idle->J, idle_rep.kinematic_torque_cost);
+}
+
+TEST(OptimalTorque, WorkBudgetIsADeterministicCodedFailure) {
+  OptimalTorqueOptions o;
+  o.max_taylor_steps = 500;  // the direct seed's Newton run alone needs more on this case
+  OptimalTorqueReport rep;
+  const Result<TorqueLaw> r = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &rep);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::iteration_limit) << r.error().message();
+  EXPECT_GE(rep.taylor_steps, 500);
+  EXPECT_LT(rep.taylor_steps, 500 + 4000);  // stops within one integration of the budget
 }
 
 TEST(OptimalTorque, IndependentCheckAndParametersRoundTrip) {

@@ -18,9 +18,15 @@
 namespace poinsot::solver {
 
 struct OptimalTorqueOptions {
-  int max_newton_iterations = 40;     ///< per seed and per continuation step
-  int max_continuation_steps = 48;    ///< along the inertia homotopy
-  double time_budget_s = 0.5;         ///< wall-clock budget for the whole call (kinematic seed included)
+  int max_newton_iterations = 40;   ///< per seed and per continuation step
+  int max_continuation_steps = 48;  ///< along the inertia homotopy
+  /// Taylor steps of the shooting integrator over the whole call (residuals and Jacobians, every seed, line-search
+  /// trial and continuation step): the deterministic work budget; spent → iteration_limit. The kinematic seed has
+  /// its own (kinematic.max_taylor_steps). Measured on sweeps: docs/dynamics.md.
+  long max_taylor_steps = 120000;
+  /// Last-resort wall-clock guard for the whole call (kinematic seed included); expired → time_budget. Far above
+  /// what max_taylor_steps takes on an idle machine: results do not depend on load below it.
+  double time_budget_s = 10.0;
   double residual_tolerance = 1e-11;  ///< max-norm of the six terminal residuals at convergence
   double verify_tolerance = 1e-9;     ///< independent check: terminal residuals accepted
   OptimalOptions kinematic{};         ///< for the kinematic optimum that seeds the search
@@ -34,6 +40,7 @@ struct OptimalTorqueReport {
   double residual = 0.0;               ///< Newton's terminal residual of the returned extremal (max-norm)
   double check_residual = 0.0;         ///< the independent check's terminal residual
   double kinematic_torque_cost = 0.0;  ///< ∫|M|² of the kinematic optimum flown by the same body (dimensionless)
+  long taylor_steps = 0;               ///< Taylor steps spent (the deterministic work measure)
 };
 
 /// The dynamic optimum, or a coded error (no_convergence, time_budget, verification_failed, ...).
