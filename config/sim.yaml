@@ -10,6 +10,8 @@ sim:
   spacecraft: sc-1
   time_mode: realtime         # realtime | scaled | afap (as fast as possible; tests)
   time_scale: 10.0            # scaled mode: sim seconds per wall second
+  dynamics: kinematic         # kinematic (w' = eps) | rigid_body (I w' + w x I w = M, M = the profile's feedforward torque)
+  inertia_kg_m2: []           # rigid_body: simulated inertia [kg m^2], [I1, I2, I3] or 9 row-major; [] = the profile's
   integration_rate_hz: 100.0  # fixed-step RK4
   telemetry_rate_hz: 10.0     # in sim time
   feedback: false             # open loop: ε straight from the profile

@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "json_io.hpp"
 #include "poinsot/client/requester.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::tools {
@@ -37,6 +38,8 @@ Answer line:
   {"id":..., "request_id":..., "status":"ok"|"rejected"|"failed"|"timeout", "error":{"code","message"},
    "solve_time_us":..., "latency_ms":<first send to status>, "sends":<1 + re-sends>, "statuses_received":<n>,
    "profile":{"method","J","J_nd","peak_eps_rad_s2","peak_w_rad_s","bc_residual","epoch_s","T_s"} | "superseded" | null}
+  With a vehicle the profile also has "J_torque", "peak_torque_Nm", "peak_torque_norm_Nm"; with "T_s":"min" its
+  T_s is the one found and "binding_limit" names the limit that binds there.
   Lines that do not parse are answered locally ("status":"rejected", "local":true) and never sent.
 Delivery: the first request is a probe, re-sent every 20, 40, 80 ms ... (up to --resend-period) until the
   planner answers it, and only then are the others sent (a fresh writer's first samples can be lost while the
@@ -133,6 +136,17 @@ std::vector<Pending> build_requests(const RequestArgs& a, const std::vector<std:
       r.method = std::string(solver::to_string(parsed->method));
       r.epoch_s = j.is_object() ? field_or<double>(j, "epoch_s", a.epoch_s) : a.epoch_s;
       r.sample_period_s = j.is_object() ? field_or<double>(j, "sample_period_s", a.sample_period_s) : a.sample_period_s;
+      // Vehicle, limits and minimum T: the JSON's, in the message's fixed fields (zero = none).
+      if (parsed->spec.vehicle) r.inertia_kg_m2 = tp::to_matrix3(parsed->spec.vehicle->inertia_kg_m2);
+      const solver::ActuatorLimits& limits = parsed->spec.actuator_limits;
+      r.limit_torque_Nm = {limits.torque_Nm.x(), limits.torque_Nm.y(), limits.torque_Nm.z()};
+      r.limit_rate_rad_s = limits.rate_rad_s;
+      r.limit_accel_rad_s2 = limits.accel_rad_s2;
+      r.min_T = parsed->min_T;
+      if (parsed->min_T) {
+        r.T_max_s = parsed->T_max_s;
+        r.T_s = 0.0;  // chosen by the planner
+      }
       p.request = std::move(r);
       out.push_back(std::move(p));
     }
@@ -141,14 +155,21 @@ std::vector<Pending> build_requests(const RequestArgs& a, const std::vector<std:
 }
 
 json profile_json(const tp::ReferenceProfile& p) {
-  return {{"method", p.method},
-          {"J", p.J_rad2_s3},
-          {"J_nd", p.J_nd},
-          {"peak_eps_rad_s2", p.peak_eps_rad_s2},
-          {"peak_w_rad_s", p.peak_w_rad_s},
-          {"bc_residual", p.bc_residual},
-          {"epoch_s", p.epoch_s},
-          {"T_s", p.T_s}};
+  json out = {{"method", p.method},
+              {"J", p.J_rad2_s3},
+              {"J_nd", p.J_nd},
+              {"peak_eps_rad_s2", p.peak_eps_rad_s2},
+              {"peak_w_rad_s", p.peak_w_rad_s},
+              {"bc_residual", p.bc_residual},
+              {"epoch_s", p.epoch_s},
+              {"T_s", p.T_s}};
+  if (tp::vehicle_from(p.inertia_kg_m2)) {
+    out["J_torque"] = p.J_torque_N2m2s;
+    out["peak_torque_Nm"] = p.peak_torque_Nm;
+    out["peak_torque_norm_Nm"] = p.peak_torque_norm_Nm;
+  }
+  if (p.min_T) out["binding_limit"] = p.binding_limit;
+  return out;
 }
 
 Clock::duration seconds(double s) {

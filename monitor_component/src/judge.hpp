@@ -44,6 +44,21 @@ struct JudgeLimits {
   double reference_tolerance_rad = 1e-6;     ///< the sim's q_ref against the monitor's own evaluation of the law
 };
 
+/// The manoeuvre against its actuator limits (the request's when the monitor saw it, else those the profile
+/// carries): the monitor's own dense check of the law (solver::check_limits with the profile's inertia) and the
+/// peaks of what was flown (telemetry's commanded torque, rate and acceleration at the samples).
+struct LimitVerdict {
+  bool judged = false;  ///< a limit was given
+  bool ok = true;       ///< every given limit holds, on the law and as flown
+  solver::ActuatorLimits limits{};
+  std::string worst;                           ///< the limit with the largest peak/limit ratio (law or flown)
+  double worst_ratio = 0.0;                    ///< its peak / limit
+  solver::Vec3 law_peak_torque_Nm{0, 0, 0};    ///< max |M_i| of the law over [0, T] (needs the inertia)
+  solver::Vec3 flown_peak_torque_Nm{0, 0, 0};  ///< max |torque_cmd_i| over the telemetry
+  double law_peak_rate_rad_s = 0.0, flown_peak_rate_rad_s = 0.0;
+  double law_peak_accel_rad_s2 = 0.0, flown_peak_accel_rad_s2 = 0.0;
+};
+
 struct Verdict {
   std::string spacecraft_id, request_id;
   bool pass = false;
@@ -60,7 +75,16 @@ struct Verdict {
   double terminal_error_bound_arcsec = 0.0;
   bool against_request = false;            ///< terminal error against the request's qT, ωT (else the profile's end)
   double first_t_s = 0.0, last_t_s = 0.0;  ///< telemetry span
+  bool vehicle = false;                    ///< the profile carries an inertia
+  double J_torque_N2m2s = 0.0;             ///< the monitor's own ∫|M|² dt of the law (with a vehicle)
+  bool min_T = false;
+  std::string binding_limit;
+  LimitVerdict limit;
 };
+
+/// Peaks flown above a limit by less than this (relative) are rounding: the sim's rate is integrated, the law's is
+/// exact, and a minimum-T profile sits on its binding limit.
+inline constexpr double kFlownLimitTolerance = 1e-9;
 
 /// Evaluates the law at each row (fills Row::ref, error_rad, ref_mismatch_rad) and decides. Requires m.profile,
 /// m.profile_msg and at least one row.

@@ -272,6 +272,27 @@ void Monitor::judge(Manoeuvre& m) {
               v.terminal_attitude_error_arcsec, v.terminal_error_bound_arcsec,
               v.against_request ? "request" : "profile end");
   std::printf("  terminal rate error: %.3g rad/s\n", v.terminal_rate_error_rad_s);
+  if (v.vehicle) std::printf("  torque energy: J_torque = %.6g N^2 m^2 s\n", v.J_torque_N2m2s);
+  if (v.min_T) std::printf("  minimum T: %g s (binding limit %s)\n", v.T_s, v.binding_limit.c_str());
+  if (v.limit.judged) {
+    const LimitVerdict& l = v.limit;
+    std::printf("  limits: %s; worst %s at %.6g of its limit\n", l.ok ? "within" : "EXCEEDED", l.worst.c_str(),
+                l.worst_ratio);
+    if (l.limits.torque_Nm.maxCoeff() > 0.0) {
+      std::printf("  peak torque [N m]: law %.6g %.6g %.6g, flown %.6g %.6g %.6g, limit %g %g %g\n",
+                  l.law_peak_torque_Nm.x(), l.law_peak_torque_Nm.y(), l.law_peak_torque_Nm.z(),
+                  l.flown_peak_torque_Nm.x(), l.flown_peak_torque_Nm.y(), l.flown_peak_torque_Nm.z(),
+                  l.limits.torque_Nm.x(), l.limits.torque_Nm.y(), l.limits.torque_Nm.z());
+    }
+    if (l.limits.rate_rad_s > 0.0) {
+      std::printf("  peak rate: law %.6g, flown %.6g rad/s, limit %g\n", l.law_peak_rate_rad_s, l.flown_peak_rate_rad_s,
+                  l.limits.rate_rad_s);
+    }
+    if (l.limits.accel_rad_s2 > 0.0) {
+      std::printf("  peak acceleration: law %.6g, flown %.6g rad/s^2, limit %g\n", l.law_peak_accel_rad_s2,
+                  l.flown_peak_accel_rad_s2, l.limits.accel_rad_s2);
+    }
+  }
   if (out.contains("csv")) {
     std::printf("  wrote %s and %s\n", out["csv"].get<std::string>().c_str(),
                 out.value("plot", std::string("no plot")).c_str());

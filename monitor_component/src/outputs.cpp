@@ -37,18 +37,19 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
     }
     out << "t_s,q0,q1,q2,q3,w_x_rad_s,w_y_rad_s,w_z_rad_s,eps_cmd_x_rad_s2,eps_cmd_y_rad_s2,eps_cmd_z_rad_s2,"
            "q_ref0,q_ref1,q_ref2,q_ref3,w_ref_x_rad_s,w_ref_y_rad_s,w_ref_z_rad_s,eps_ref_x_rad_s2,eps_ref_y_rad_s2,"
-           "eps_ref_z_rad_s2,error_arcsec,sim_error_arcsec,ref_mismatch_rad\n";
+           "eps_ref_z_rad_s2,error_arcsec,sim_error_arcsec,ref_mismatch_rad,torque_cmd_x_Nm,torque_cmd_y_Nm,"
+           "torque_cmd_z_Nm\n";
     char line[1024];
     for (const Row& r : m.rows) {
       const auto& t = r.tm;
       std::snprintf(line, sizeof line,
                     "%.9g,%.17g,%.17g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.12g,"
-                    "%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.3g\n",
+                    "%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.3g,%.12g,%.12g,%.12g\n",
                     r.t_s - epoch_s, t.q[0], t.q[1], t.q[2], t.q[3], t.w_rad_s[0], t.w_rad_s[1], t.w_rad_s[2],
                     t.eps_cmd_rad_s2[0], t.eps_cmd_rad_s2[1], t.eps_cmd_rad_s2[2], r.ref.q.w(), r.ref.q.x(),
                     r.ref.q.y(), r.ref.q.z(), r.ref.w.x(), r.ref.w.y(), r.ref.w.z(), r.ref.eps.x(), r.ref.eps.y(),
                     r.ref.eps.z(), r.error_rad * kArcsecPerRad, t.attitude_error_rad * kArcsecPerRad,
-                    r.ref_mismatch_rad);
+                    r.ref_mismatch_rad, t.torque_cmd_Nm[0], t.torque_cmd_Nm[1], t.torque_cmd_Nm[2]);
       out << line;
     }
   }
@@ -81,6 +82,26 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
     }
     panels[3].series[0].x.push_back(t);
     panels[3].series[0].y.push_back(r.error_rad * kArcsecPerRad);
+  }
+  // With a vehicle or a torque limit: the commanded torque against its limits (±limit per axis, a lighter colour).
+  const solver::Vec3& torque_limit = v.limit.limits.torque_Nm;
+  if (v.vehicle || torque_limit.maxCoeff() > 0.0) {
+    Panel torque{"commanded torque M against its limits (+-limit per axis)", "N m", {}};
+    const char* light[] = {"#9ecae1", "#f4a6a6", "#a1d99b"};
+    const double t0 = m.rows.front().t_s - epoch_s, t1 = m.rows.back().t_s - epoch_s;
+    for (std::size_t k = 0; k < 3; ++k) {
+      Series flown{std::string("M_") + xn[k], colors[k], {}, {}};
+      for (const Row& r : m.rows) {
+        flown.x.push_back(r.t_s - epoch_s);
+        flown.y.push_back(r.tm.torque_cmd_Nm[k]);
+      }
+      torque.series.push_back(std::move(flown));
+      const double limit = torque_limit[static_cast<Eigen::Index>(k)];
+      if (!(limit > 0.0)) continue;
+      torque.series.push_back({std::string("+limit_") + xn[k], light[k], {t0, t1}, {limit, limit}});
+      torque.series.push_back({std::string("-limit_") + xn[k], light[k], {t0, t1}, {-limit, -limit}});
+    }
+    panels.push_back(std::move(torque));
   }
   const std::string svg = base.string() + ".svg";
   // fmt's {:g}, not std::to_string: an error of 7e-9 arcsec must not print as 0.000000.

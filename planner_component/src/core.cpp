@@ -101,19 +101,27 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
     return answer(solver::ErrorCode::bad_request, "sample_period_s and epoch_s must be finite, period >= 0", 0.0);
   }
 
-  solver::ManeuverSpec spec;
-  spec.q0 = solver::from_wxyz(r.q0);
-  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
-  spec.qT = solver::from_wxyz(r.qT);
-  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
-  spec.T_s = r.T_s;
+  // On the bus a zero limit is "no limit" (the field's default); a negative one is a mistake, not a wish.
+  const bool negative_limit = r.limit_torque_Nm[0] < 0.0 || r.limit_torque_Nm[1] < 0.0 || r.limit_torque_Nm[2] < 0.0 ||
+                              r.limit_rate_rad_s < 0.0 || r.limit_accel_rad_s2 < 0.0 || r.T_max_s < 0.0;
+  if (negative_limit) return answer(solver::ErrorCode::bad_request, "limits and T_max_s must be >= 0 (0 = none)", 0.0);
+
+  // The same problem `poinsot solve` builds from its JSON (vehicle, limits, minimum T).
+  const solver::ManeuverSpec spec = tp::spec_of(r);
   solver::SolveOptions options;
   options.method = *method;
+  tp::PlanContext context{spec.vehicle, spec.actuator_limits, r.min_T, solver::LimitKind::none};
 
   if (config_.inject_delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(config_.inject_delay_ms));
   const auto t0 = Clock::now();
   solver::SolveReport report;
-  const solver::Result<solver::Profile> result = solver::solve(spec, options, &report);
+  const solver::Result<solver::Profile> result = [&]() -> solver::Result<solver::Profile> {
+    if (!r.min_T) return solver::solve(spec, options, &report);
+    auto found = solver::solve_min_T(spec, options, solver::MinTOptions{.T_max_s = tp::T_max_of(r)});
+    if (!found.ok()) return found.error();
+    context.binding = found->binding;
+    return std::move(found->profile);
+  }();
   const double solve_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   solves_.fetch_add(1, std::memory_order_relaxed);
   solve_time_sum_us_.store(solve_time_sum_us_.load() + solve_us);
@@ -123,7 +131,7 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
     return answer(result.error().code(), result.error().message(), solve_us);
   }
   auto encoded =
-      tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s);
+      tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s, context);
   if (!encoded) {
     // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
     return answer(solver::ErrorCode::bad_sample_time, encoded.error().message(), solve_us);

@@ -1,9 +1,10 @@
 // The simulator's flight, without DDS or wall clock: a stepper that flies the current profile from its epoch on
 // the sim's own mission clock (fixed-step RK4 of 2Λ' = Λ∘ω, ω' = ε; ε from the profile, optionally plus feedback on
-// noisy rates and a constant disturbance), schedules a take-over profile at its epoch, and says what the ports must
-// publish after each step (telemetry samples, the completed manoeuvre's report). The component (sim.hpp) adds the
-// readers, the telemetry writer and the pacing against the wall clock; tests drive the stepper directly
-// (tests/tester, label `tester`).
+// noisy rates and a constant disturbance; or, in rigid-body mode, Euler's equations I·ω' + ω × Iω = M driven by the
+// profile's feedforward torque plus the same feedback and disturbance as torques), schedules a take-over profile at its
+// epoch, and says what the ports must publish after each step (telemetry samples, the completed manoeuvre's report).
+// The component (sim.hpp) adds the readers, the telemetry writer and the pacing against the wall clock; tests drive the
+// stepper directly (tests/tester, label `tester`).
 //
 // Contract: one thread; offer() and step() allocate only when a flight starts (the Flight is moved in).
 #pragma once
@@ -24,7 +25,10 @@ namespace poinsot::sim {
 struct SimConfig {
   std::string spacecraft = "sc-1";
   std::string time_mode = "realtime";  ///< realtime | scaled | afap (as fast as possible)
-  double time_scale = 10.0;            ///< scaled mode: sim seconds per wall second
+  std::string dynamics = "kinematic";  ///< kinematic (ω' = ε) | rigid_body (Euler's equations, torque-driven)
+  /// rigid_body: the simulated vehicle [kg·m²], [I1, I2, I3] or 9 numbers row-major; empty = the profile's inertia
+  std::vector<double> inertia_kg_m2{};
+  double time_scale = 10.0;  ///< scaled mode: sim seconds per wall second
   double integration_rate_hz = 100.0;
   double telemetry_rate_hz = 10.0;
   bool feedback = false;
@@ -57,6 +61,12 @@ struct Flight {
   std::optional<solver::Vec3> wT;
 };
 
+/// rigid_body: the configured vehicle, if any (nullopt for an empty inertia_kg_m2); an error for a malformed one.
+[[nodiscard]] solver::Result<std::optional<solver::Mat3>> configured_inertia(const SimConfig& config);
+/// Why this sim cannot fly a profile (rigid_body without any inertia: neither configured nor in the profile), or
+/// empty. Reads only the config: callable from any thread.
+[[nodiscard]] std::string refusal(const SimConfig& config, const transport::ReferenceProfile& profile);
+
 struct Telemetry {
   transport::AttitudeTelemetry msg;
   int repeats = 1;  ///< how often to send it (the terminal sample is repeated: best effort)
@@ -86,8 +96,13 @@ class Stepper {
  private:
   void start(Flight f, bool idle);
   [[nodiscard]] ManeuverReport finish();
-  [[nodiscard]] Telemetry telemetry(double t_s, const solver::Vec3& eps_cmd, int repeats);
+  [[nodiscard]] Telemetry telemetry(double t_s, const solver::Vec3& eps_cmd, const solver::Vec3& torque_cmd,
+                                    int repeats);
   [[nodiscard]] solver::Vec3 command(double t_s);
+  /// rigid_body: the plant (simulated) inertia and the model the feedforward and feedback torques are computed with.
+  struct Rigid {
+    solver::Mat3 plant, plant_inv, model;
+  };
 
   SimConfig config_;
   double h_nominal_s_;
@@ -102,6 +117,10 @@ class Stepper {
   solver::Vec3 disturbance_{0.0, 0.0, 0.0};
   std::mt19937_64 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
+  bool rigid_mode_ = false;
+  std::optional<solver::Mat3> configured_;  ///< rigid_body: the configured vehicle
+  std::optional<Rigid> rigid_;              ///< rigid_body: the current (or last flown) vehicle; coasts torque-free
+  bool flight_rigid_ = false;               ///< the active flight is torque-driven
 };
 
 }  // namespace poinsot::sim

@@ -14,6 +14,11 @@ int run(int argc, char** argv) {
   t.add("spacecraft", "--spacecraft", c.spacecraft, "spacecraft flown")
       .add("time_mode", "--time-mode", c.time_mode, "realtime | scaled | afap",
            CLI::IsMember({"realtime", "scaled", "afap"}))
+      .add("dynamics", "--dynamics", c.dynamics,
+           "kinematic (w' = eps) | rigid_body (Euler's equations driven by the profile's feedforward torque)",
+           CLI::IsMember({"kinematic", "rigid_body"}))
+      .add("inertia_kg_m2", "--inertia", c.inertia_kg_m2,
+           "rigid_body: simulated inertia [kg m^2], I1 I2 I3 or 9 numbers row-major (empty: the profile's)")
       .add("time_scale", "--time-scale", c.time_scale, "scaled mode: sim seconds per wall second", positive)
       .add("integration_rate_hz", "--rate", c.integration_rate_hz, "RK4 rate [Hz]", positive)
       .add("telemetry_rate_hz", "--telemetry-rate", c.telemetry_rate_hz, "telemetry rate in sim time [Hz]", positive)

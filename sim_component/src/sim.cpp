@@ -42,16 +42,24 @@ bool Sim::on_configure() {
     spdlog::error("configure: rates and time_scale must be > 0, disturbance_rad_s2 three numbers");
     return false;
   }
+  if (config_.dynamics != "kinematic" && config_.dynamics != "rigid_body") {
+    spdlog::error("configure: dynamics '{}' is not kinematic or rigid_body", config_.dynamics);
+    return false;
+  }
+  if (const auto inertia = configured_inertia(config_); !inertia.ok()) {
+    spdlog::error("configure: sim.inertia_kg_m2: {}", inertia.error().message());
+    return false;
+  }
   telemetry_writer_ = make_writer<tp::AttitudeTelemetry>();
   if (!telemetry_writer_) return false;
   request_reader_ = make_reader<tp::ManeuverRequest>([this](const tp::ManeuverRequest& r) { on_request(r); });
   profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
   if (!request_reader_ || !profile_reader_) return false;
   spdlog::info(
-      "configured: spacecraft {}, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
+      "configured: spacecraft {}, {} dynamics, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
       "domain {}",
-      config_.spacecraft, config_.time_mode, config_.time_scale, config_.integration_rate_hz, config_.telemetry_rate_hz,
-      config_.feedback ? "on" : "off", common().transport, common().domain_id);
+      config_.spacecraft, config_.dynamics, config_.time_mode, config_.time_scale, config_.integration_rate_hz,
+      config_.telemetry_rate_hz, config_.feedback ? "on" : "off", common().transport, common().domain_id);
   return true;
 }
 
@@ -75,6 +83,11 @@ void Sim::on_request(const tp::ManeuverRequest& r) {
 void Sim::on_profile(const tp::ReferenceProfile& m) {
   if (m.spacecraft_id != config_.spacecraft) return;
   profiles_received_.fetch_add(1, std::memory_order_relaxed);
+  if (const std::string why = refusal(config_, m); !why.empty()) {
+    profiles_rejected_.fetch_add(1, std::memory_order_relaxed);
+    spdlog::error("profile {} refused: {}", m.request_id, why);
+    return;
+  }
   auto profile = tp::to_solver_profile(m);
   if (!profile) {
     profiles_rejected_.fetch_add(1, std::memory_order_relaxed);

@@ -1,5 +1,5 @@
 # Multi-process tests: real planner, sim, monitor and `poinsot request` processes on localhost.
-# Each test has its own DDS domain id (181..188 here, 190..199 for test_faults) so that ctest -j runs them in parallel; all use the project's
+# Each test has its own DDS domain id (181..188 and 135..138 here, 190..199 for test_faults) so that ctest -j runs them in parallel; all use the project's
 # loopback-only configuration. Labels: integration; interop where vendors are mixed.
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -22,6 +22,11 @@ poinsot_component_test(BadRequestRejectedPlannerKeepsServing "integration")
 poinsot_component_test(PlannerKilledAndRestartedAnswersEveryRequest "integration")
 poinsot_component_test(BurstOfThousandRequests "integration")
 poinsot_component_test(LateStartingSimFliesCurrentProfile "integration")
+# Issue 11: a vehicle, a torque limit and minimum T, flown by the rigid-body sim (domains 135..138).
+poinsot_component_test(RigidBodyMinTFastDds "integration")
+poinsot_component_test(RigidBodyMinTCyclone "integration")
+poinsot_component_test(RigidBodyMinTFastPlannerCycloneSimMonitor "integration;interop")
+poinsot_component_test(RigidBodyMinTCyclonePlannerFastSimMonitor "integration;interop")
 
 # Deployment (docs/deploy.md): cmake --install, then find_package(Poinsot COMPONENTS solver transport) from a separate
 # project; the installed planner run as its systemd unit says and `poinsot request` from the installed tree (domain

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -113,6 +115,114 @@ TEST_F(Components, FlightFastPlannerCycloneSimMonitor) {
 TEST_F(Components, FlightCyclonePlannerFastSimMonitor) {
   expect_paper_flight(
       fly_paper_case("FlightCyclonePlannerFastSimMonitor", 184, "cyclonedds", "fastdds", "fastdds", "fastdds"));
+}
+
+// ---- A real vehicle on the bus (issue 11)
+// ---------------------------------------------------------------------------- A request with an inertia (products of
+// inertia included), a 0.5 N·m torque limit and "T_s": "min", solved by optimal_torque, flown open loop by the
+// rigid-body sim (Euler's equations driven by the profile's feedforward torque), judged by the monitor. Expected
+// numbers: T is exactly what `poinsot solve` finds for the same line (the planner takes the same path; the solver is
+// deterministic); the torque peaks on its binding axis within the 0.1% of the minimum-T search below 0.5 N·m; the flown
+// attitude lands within 1e-3 arcsec (RK4 at 100 Hz of the exact dynamics; measured ~1e-8 arcsec in tester.sim).
+const std::string kRigidRequest =
+    R"({"id":"rigid-min-T","q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],)"
+    R"("w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],)"
+    R"("qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],)"
+    R"("wT_rad_s":[0,0,-0.0098333333333333328],"T_s":"min","T_max_s":600,"method":"optimal_torque",)"
+    R"("inertia_kg_m2":[[120,-4,2.5],[-4,210,-7],[2.5,-7,290]],"limits":{"torque_Nm":0.5}})";
+constexpr double kTorqueLimitNm = 0.5;
+
+void fly_rigid_min_T(const std::string& test, int domain, const std::string& planner_backend,
+                     const std::string& sim_backend, const std::string& monitor_backend) {
+  const std::string dir = test_dir(test);
+  // The same line through `poinsot solve`: the T the planner must find.
+  { std::ofstream(dir + "/rigid.jsonl") << kRigidRequest << "\n"; }
+  Process solve("solve", bin("poinsot"), {"solve", "--input", dir + "/rigid.jsonl"}, dir);
+  const auto solve_exit = solve.wait(60s);
+  ASSERT_TRUE(solve_exit && solve_exit->exited && solve_exit->code == 0) << solve.stdout_text();
+  const auto solved = json_lines(solve.stdout_text());
+  ASSERT_EQ(solved.size(), 1U);
+  const double T_solve = solved[0]["T_s"].get<double>();
+
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {}), dir, on(planner_backend));
+  Process sim("sim", bin("poinsot-sim"),
+              with_domain(domain, {"--time-mode", "afap", "--exit-after", "1", "--dynamics", "rigid_body"}), dir,
+              on(sim_backend));
+  Process monitor("monitor", bin("poinsot-monitor"),
+                  with_domain(domain, {"--exit-after", "1", "--timeout", "90", "--output-dir", dir, "--summary",
+                                       dir + "/monitor-summary.json", "--bound", "0.001"}),
+                  dir, on(monitor_backend));
+  Process request("request", bin("poinsot"),
+                  with_domain(domain, {"request", "--json", kRigidRequest, "--timeout", "60"}), dir,
+                  on(planner_backend));
+  const auto req_exit = request.wait(90s);
+  EXPECT_TRUE(req_exit && req_exit->exited && req_exit->code == 0) << request.stdout_text() << request.stderr_text();
+  const auto answers = json_lines(request.stdout_text());
+  ASSERT_EQ(answers.size(), 1U) << request.stdout_text();
+  const json& a = answers[0];
+  ASSERT_EQ(a.value("status", ""), "ok") << a.dump();
+  const json& p = a["profile"];
+  EXPECT_EQ(p["method"], "optimal_torque");
+  EXPECT_EQ(p["T_s"].get<double>(), T_solve);  // bit for bit: the same solver path
+  EXPECT_EQ(p["binding_limit"].get<std::string>().rfind("torque_Nm[", 0), 0U) << p.dump();
+  double peak = 0.0;
+  for (const auto& v : p["peak_torque_Nm"]) peak = std::max(peak, v.get<double>());
+  EXPECT_LE(peak, kTorqueLimitNm);
+  EXPECT_GT(peak, kTorqueLimitNm * 0.997);
+  EXPECT_NEAR(p["J_torque"].get<double>(), solved[0]["J_torque"].get<double>(), 1e-12 * p["J_torque"].get<double>());
+
+  const auto sim_exit = sim.wait(90s);
+  EXPECT_TRUE(sim_exit && sim_exit->exited && sim_exit->code == 0) << sim.stderr_text();
+  const auto reports = json_lines(sim.stdout_text());
+  ASSERT_EQ(reports.size(), 1U) << sim.stderr_text();
+  EXPECT_LT(reports[0].value("terminal_attitude_error_arcsec", 1e9), kTerminalBoundArcsec) << reports[0].dump();
+  EXPECT_LT(reports[0].value("terminal_rate_error_rad_s", 1e9), 1e-9);
+
+  const auto mon_exit = monitor.wait(90s);
+  EXPECT_TRUE(mon_exit && mon_exit->exited && mon_exit->code == 0) << monitor.stdout_text() << monitor.stderr_text();
+  const json summary = json::parse(read_file(dir + "/monitor-summary.json"), nullptr, false);
+  ASSERT_FALSE(summary.is_discarded());
+  ASSERT_EQ(summary["verdicts"].size(), 1U) << summary.dump();
+  const json& v = summary["verdicts"][0];
+  EXPECT_TRUE(v["pass"].get<bool>()) << v.dump();
+  EXPECT_LT(v["terminal_attitude_error_arcsec"].get<double>(), kTerminalBoundArcsec);
+  EXPECT_LT(v["reference_mismatch_rad"].get<double>(), 1e-9);
+  EXPECT_EQ(v["T_s"].get<double>(), T_solve);
+  EXPECT_TRUE(v.value("min_T", false));
+  ASSERT_TRUE(v.contains("limits")) << v.dump();
+  const json& l = v["limits"];
+  EXPECT_TRUE(l["ok"].get<bool>());
+  double law_peak = 0.0, flown_peak = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    law_peak = std::max(law_peak, l["law_peak_torque_Nm"][k].get<double>());
+    flown_peak = std::max(flown_peak, l["flown_peak_torque_Nm"][k].get<double>());
+  }
+  EXPECT_NEAR(law_peak, peak, 1e-9);             // the monitor's own dense check of the decoded law
+  EXPECT_LE(flown_peak, kTorqueLimitNm);         // commanded by the sim, at the telemetry samples
+  EXPECT_GT(flown_peak, 0.99 * kTorqueLimitNm);  // 10 Hz samples of a smooth torque near its peak
+  EXPECT_GE(v["telemetry_samples"].get<int>(), static_cast<int>(8 * T_solve));  // 10 Hz, best effort
+  EXPECT_EQ(summary["counts"]["missing_status"].get<int>(), 0);
+  EXPECT_EQ(summary["counts"]["incompatible_qos"].get<int>(), 0);
+  std::printf(
+      "rigid body, min T = %.6g s (binding %s), peak torque %.6f N m (flown %.6f), terminal error sim %.3g "
+      "arcsec, monitor %.3g arcsec\n",
+      T_solve, p["binding_limit"].get<std::string>().c_str(), peak, flown_peak,
+      reports[0].value("terminal_attitude_error_arcsec", -1.0), v["terminal_attitude_error_arcsec"].get<double>());
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0) << "planner did not exit cleanly on SIGTERM: " << pl.code;
+}
+
+TEST_F(Components, RigidBodyMinTFastDds) {
+  fly_rigid_min_T("RigidBodyMinTFastDds", 135, "fastdds", "fastdds", "fastdds");
+}
+TEST_F(Components, RigidBodyMinTCyclone) {
+  fly_rigid_min_T("RigidBodyMinTCyclone", 136, "cyclonedds", "cyclonedds", "cyclonedds");
+}
+TEST_F(Components, RigidBodyMinTFastPlannerCycloneSimMonitor) {
+  fly_rigid_min_T("RigidBodyMinTFastPlannerCycloneSimMonitor", 137, "fastdds", "cyclonedds", "cyclonedds");
+}
+TEST_F(Components, RigidBodyMinTCyclonePlannerFastSimMonitor) {
+  fly_rigid_min_T("RigidBodyMinTCyclonePlannerFastSimMonitor", 138, "cyclonedds", "fastdds", "fastdds");
 }
 
 // A bad request is answered "rejected" with its code, and the planner answers the next one.

@@ -149,3 +149,96 @@ TEST(MonitorTester, WithoutTheRequestTheProfileEndIsTheTarget) {
   EXPECT_DOUBLE_EQ(t.verdicts.last().status_latency_ms, -1.0);  // not measured
   EXPECT_EQ(poinsot::monitor::to_json(t.verdicts.last())["against"], "profile end");
 }
+
+// ---- Torque against the request's limits (issue 11) ----------------------------------------------------------------
+// Expected numbers: rest to rest by 90° about z in 60 s is the plane rotation θ(t) a cubic, so M_z = I3·θ'' peaks at
+// the ends at I3·6Φ/T² = 300·6·(π/2)/3600 = 0.785398 N·m, and M_x = M_y = 0 (closed form).
+
+namespace {
+
+constexpr double kPlanePeakNm = 300.0 * 6.0 * (M_PI / 2) / 3600.0;
+
+// The plane rotation flown perfectly by a rigid-body sim that commands the feedforward torque times `torque_scale`.
+Manoeuvre plane_followed(double limit_z_Nm, double torque_scale) {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = "sc-1";
+  r.request_id = "plane";
+  r.qT = {std::cos(M_PI / 4), 0, 0, std::sin(M_PI / 4)};
+  r.T_s = 60.0;
+  r.inertia_kg_m2 = {100, 0, 0, 0, 200, 0, 0, 0, 300};
+  r.limit_torque_Nm = {1.0, 1.0, limit_z_Nm};
+  const solver::ManeuverSpec spec = tp::spec_of(r);
+  solver::ManeuverSpec unlimited = spec;
+  unlimited.actuator_limits = {};  // the planner would refuse a violating one; the monitor must catch it anyway
+  const auto solved = solver::solve(unlimited);
+  EXPECT_TRUE(solved.ok());
+  auto msg = tp::make_reference_profile(solved.value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0,
+                                        tp::PlanContext{spec.vehicle, spec.actuator_limits, false, {}});
+  Manoeuvre m;
+  m.spacecraft_id = r.spacecraft_id;
+  m.request_id = r.request_id;
+  m.request = r;
+  m.profile_msg = msg.value();
+  m.profile = tp::to_solver_profile(msg.value()).value();
+  const solver::Mat3 I = spec.vehicle->inertia_kg_m2;
+  for (int k = 0; k <= 600; ++k) {
+    const double t = 0.1 * k;
+    const solver::KinematicState s = m.profile->at(t);
+    Row row;
+    row.t_s = t;
+    row.tm.t_s = t;
+    row.tm.q = solver::to_wxyz(s.q);
+    row.tm.q_ref = row.tm.q;
+    row.tm.w_rad_s = {s.w.x(), s.w.y(), s.w.z()};
+    row.tm.eps_cmd_rad_s2 = {s.eps.x(), s.eps.y(), s.eps.z()};
+    const solver::Vec3 M = torque_scale * solver::feedforward_torque(I, s.w, s.eps);
+    row.tm.torque_cmd_Nm = {M.x(), M.y(), M.z()};
+    m.rows.push_back(row);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST(MonitorTester, TorqueIsJudgedAgainstTheRequestsLimits) {
+  MonitorTester t({1e-3, 1e-6});
+  t.follow(plane_followed(1.0, 1.0));  // within: 0.785 of 1 N·m
+  t.follow(plane_followed(0.7, 1.0));  // the law itself exceeds 0.7 N·m
+  t.follow(plane_followed(1.0, 1.3));  // the law is within, but the flown torque is 1.3 × 0.785 = 1.021 N·m
+  POINSOT_ASSERT_HISTORY_SIZE(t.verdicts, 3);
+  const Verdict& ok = t.verdicts.at(0);
+  EXPECT_TRUE(ok.pass);
+  EXPECT_TRUE(ok.vehicle);
+  ASSERT_TRUE(ok.limit.judged);
+  EXPECT_TRUE(ok.limit.ok);
+  EXPECT_EQ(ok.limit.worst, "torque_Nm[2]");
+  EXPECT_NEAR(ok.limit.worst_ratio, kPlanePeakNm, 1e-9);
+  EXPECT_NEAR(ok.limit.law_peak_torque_Nm.z(), kPlanePeakNm, 1e-9);
+  EXPECT_NEAR(ok.limit.flown_peak_torque_Nm.z(), kPlanePeakNm, 1e-9);  // the ends are samples
+  EXPECT_LT(ok.limit.law_peak_torque_Nm.head<2>().norm(), 1e-12);
+  // J_torque = I3²·12Φ²/T³ (the plane rotation's closed form).
+  EXPECT_NEAR(ok.J_torque_N2m2s / (300.0 * 300.0 * 12 * (M_PI / 2) * (M_PI / 2) / (60.0 * 60.0 * 60.0)), 1.0, 1e-10);
+  const nlohmann::json j = poinsot::monitor::to_json(ok);
+  EXPECT_EQ(j["limits"]["ok"], true);
+  EXPECT_NEAR(j["limits"]["law_peak_torque_Nm"][2].get<double>(), kPlanePeakNm, 1e-9);
+
+  const Verdict& law = t.verdicts.at(1);
+  EXPECT_FALSE(law.pass);
+  EXPECT_FALSE(law.limit.ok);
+  EXPECT_NEAR(law.limit.worst_ratio, kPlanePeakNm / 0.7, 1e-9);
+  EXPECT_LT(law.terminal_attitude_error_arcsec, 1e-3);  // the flight itself was perfect
+
+  const Verdict& flown = t.verdicts.at(2);
+  EXPECT_FALSE(flown.pass);
+  EXPECT_FALSE(flown.limit.ok);
+  EXPECT_NEAR(flown.limit.worst_ratio, 1.3 * kPlanePeakNm, 1e-9);
+}
+
+TEST(MonitorTester, NoLimitsNoTorqueVerdict) {
+  MonitorTester t({1e-3, 1e-6});
+  t.follow(followed(paper_request("plain"), [](int, tp::AttitudeTelemetry&) {}));
+  EXPECT_TRUE(t.verdicts.last().pass);
+  EXPECT_FALSE(t.verdicts.last().limit.judged);
+  EXPECT_FALSE(t.verdicts.last().vehicle);
+  EXPECT_FALSE(poinsot::monitor::to_json(t.verdicts.last()).contains("limits"));
+}

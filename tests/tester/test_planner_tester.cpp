@@ -175,3 +175,78 @@ TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
   }
   EXPECT_NEAR(std::abs(dot), 1.0, 1e-9);
 }
+
+// ---- Vehicle, limits and minimum T over the bus (issue 11) ---------------------------------------------------------
+// Expected numbers: rest to rest by 90° about z for I3 = 300 kg·m² is the plane rotation, peak torque I3·6Φ/T² at the
+// ends: 0.785 N·m at T = 60 s, and the shortest T for 0.5 N·m is sqrt(I3·6Φ/0.5) = 75.20 s (closed form; the search
+// returns it to 0.1%, never below).
+
+namespace {
+
+tp::ManeuverRequest plane_request(const std::string& id) {
+  tp::ManeuverRequest r;
+  r.spacecraft_id = "sc-1";
+  r.request_id = id;
+  r.qT = {std::cos(M_PI / 4), 0, 0, std::sin(M_PI / 4)};
+  r.T_s = 60.0;
+  r.inertia_kg_m2 = {100, 0, 0, 0, 200, 0, 0, 0, 300};
+  return r;
+}
+
+}  // namespace
+
+TEST(PlannerTester, VehicleLimitsAndMinimumTArePlannedAsPoinsotSolveDoes) {
+  PlannerTester t;
+  t.send(plane_request("vehicle"));  // no limits: torque fields only
+  tp::ManeuverRequest violated = plane_request("violated");
+  violated.limit_torque_Nm = {0.5, 0.5, 0.5};
+  t.send(violated);
+  tp::ManeuverRequest min = violated;
+  min.request_id = "min";
+  min.min_T = true;
+  min.T_s = 0.0;  // ignored
+  t.send(min);
+  tp::ManeuverRequest negative = plane_request("negative");
+  negative.limit_rate_rad_s = -1.0;
+  t.send(negative);
+  tp::ManeuverRequest torque_law = min;
+  torque_law.request_id = "torque-law";
+  torque_law.method = "optimal_torque";
+  t.send(torque_law);
+
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 5);
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 3);
+  EXPECT_EQ(t.statuses.at(0).code, tp::StatusCode::ok);
+  const tp::ReferenceProfile& p = t.profiles.at(0);
+  EXPECT_EQ(p.inertia_kg_m2, plane_request("").inertia_kg_m2);
+  EXPECT_NEAR(p.peak_torque_Nm[2], 300.0 * 6 * (M_PI / 2) / 3600, 1e-9);
+  EXPECT_NEAR(p.J_torque_N2m2s, 300.0 * 300.0 * 12 * (M_PI / 2) * (M_PI / 2) / (60.0 * 60.0 * 60.0), 1e-9);
+  EXPECT_FALSE(p.min_T);
+
+  EXPECT_EQ(t.statuses.at(1).code, tp::StatusCode::failed);  // a limit exceeded is a failure, never a silent ok
+  EXPECT_EQ(t.statuses.at(1).error_code, "limit_exceeded");
+  EXPECT_NE(t.statuses.at(1).error_message.find("torque_Nm[2]"), std::string::npos) << t.statuses.at(1).error_message;
+
+  EXPECT_EQ(t.statuses.at(2).code, tp::StatusCode::ok) << t.statuses.at(2).error_message;
+  const tp::ReferenceProfile& m = t.profiles.at(1);
+  const double T_min = std::sqrt(300.0 * 6 * (M_PI / 2) / 0.5);
+  EXPECT_GE(m.T_s, T_min * (1 - 1e-9));
+  EXPECT_LE(m.T_s, T_min * 1.001);
+  EXPECT_TRUE(m.min_T);
+  EXPECT_EQ(m.binding_limit, "torque_Nm[2]");
+  EXPECT_LE(m.peak_torque_Nm[2], 0.5);
+  EXPECT_GT(m.peak_torque_Nm[2], 0.5 * 0.997);  // T within 0.1% of T_min: the peak within 0.2% of the limit
+  EXPECT_EQ(m.limit_torque_Nm, (tp::Vector3{0.5, 0.5, 0.5}));
+
+  EXPECT_EQ(t.statuses.at(3).code, tp::StatusCode::rejected);
+  EXPECT_EQ(t.statuses.at(3).error_code, "bad_request");
+
+  // optimal_torque's law travels whole (13 numbers + the inertia) and rebuilds to the same T and torque.
+  EXPECT_EQ(t.statuses.at(4).code, tp::StatusCode::ok) << t.statuses.at(4).error_message;
+  const tp::ReferenceProfile& q = t.profiles.at(2);
+  EXPECT_EQ(q.method, "optimal_torque");
+  EXPECT_EQ(q.law_kind, tp::kLawTorque);
+  EXPECT_EQ(q.law_parameter_count, 13);
+  EXPECT_LE(q.T_s, T_min * 1.001);  // about a principal axis the dynamic optimum is the plane rotation
+  EXPECT_GE(q.T_s, T_min * (1 - 1e-6));
+}

@@ -3,7 +3,9 @@
 // Expected numbers: open-loop RK4 at 100 Hz of the paper's case lands on the request's end state to far below an
 // arcsec (the demo measures 7e-9 arcsec); a constant disturbance d adds exactly d·T to the terminal rate (ω' = ε + d,
 // integrated exactly by RK4's Simpson weights); telemetry at 10 Hz over 60 s is 601 samples plus the terminal one.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "flight.hpp"
@@ -127,6 +129,132 @@ TEST(SimTester, LaterProfileTakesOverAtItsEpoch) {
   EXPECT_NEAR(t.telemetry.at(switch_at).msg.t_s, 30.0, 1e-9);
   EXPECT_EQ(t.telemetry.at(switch_at - 1).msg.request_id, "first");
   EXPECT_EQ(t.telemetry.count([](const Telemetry& s) { return s.msg.request_id == "first"; }), 300U);  // 0..29.9 s
+}
+
+// ---- Rigid-body mode (issue 11) -------------------------------------------------------------------------------------
+// Expected numbers: with the exact feedforward torque M = I·ε + ω × Iω, Euler's equations I·ω' + ω × Iω = M have the
+// profile itself as their solution, so open loop lands on the request's end state to RK4's error (measured ~1e-8
+// arcsec at 100 Hz); a plant inertia 10% off the planned one does not (the torque is then wrong by 10%: arcminutes).
+
+namespace {
+
+// The paper's attitudes and rates, a vehicle with products of inertia, a 0.5 N·m torque limit and minimum T, as the
+// planner solves such a request (tp::spec_of, solve_min_T, make_reference_profile with the plan's context).
+tp::ManeuverRequest vehicle_request(const std::string& id, const std::string& method) {
+  tp::ManeuverRequest r = paper_request(id, 0.0);
+  r.method = method;
+  r.inertia_kg_m2 = {120, -4, 2.5, -4, 210, -7, 2.5, -7, 290};
+  r.limit_torque_Nm = {0.5, 0.5, 0.5};
+  r.min_T = true;
+  r.T_max_s = 600;
+  return r;
+}
+
+Flight planned_flight(const tp::ManeuverRequest& r) {
+  const solver::ManeuverSpec spec = tp::spec_of(r);
+  const auto method = solver::method_from_string(r.method);
+  const auto found = solver::solve_min_T(spec, solver::SolveOptions{.method = *method},
+                                         solver::MinTOptions{.T_max_s = tp::T_max_of(r)});
+  EXPECT_TRUE(found.ok()) << found.error().message();
+  auto msg = tp::make_reference_profile(found->profile, r.spacecraft_id, r.request_id, r.epoch_s, 0.0,
+                                        tp::PlanContext{spec.vehicle, spec.actuator_limits, true, found->binding});
+  EXPECT_TRUE(msg.ok());
+  Flight f{msg.value(), tp::to_solver_profile(msg.value()).value(), std::nullopt, std::nullopt, std::nullopt};
+  f.initial = State{solver::from_wxyz(r.q0).normalized(), vec(r.w0_rad_s)};
+  f.qT = solver::from_wxyz(r.qT).normalized();
+  f.wT = vec(r.wT_rad_s);
+  return f;
+}
+
+SimConfig rigid_config() {
+  SimConfig c;
+  c.dynamics = "rigid_body";
+  return c;
+}
+
+}  // namespace
+
+TEST(SimTester, RigidBodyOpenLoopWithTheExactTorqueReproducesTheProfile) {
+  for (const char* method : {"optimal_torque", "auto"}) {
+    SCOPED_TRACE(method);
+    const Flight f = planned_flight(vehicle_request("rigid", method));
+    const double T = f.msg.T_s;
+    EXPECT_TRUE(f.msg.min_T);
+    EXPECT_EQ(f.msg.binding_limit.rfind("torque_Nm[", 0), 0U) << f.msg.binding_limit;
+    const solver::Mat3 I = tp::vehicle_from(f.msg.inertia_kg_m2)->inertia_kg_m2;
+    const solver::Profile profile = f.profile;
+    SimTester t(rigid_config());
+    t.stepper.offer(f);
+    t.fly(1, 1000000);
+    POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
+    const ManeuverReport& r = t.reports.at(0);
+    EXPECT_LT(r.terminal_attitude_error_arcsec, 1e-3);
+    EXPECT_LT(r.terminal_rate_error_rad_s, 1e-9);
+    EXPECT_LT(r.peak_tracking_error_arcsec, 1e-3);
+    EXPECT_EQ(r.steps, static_cast<std::uint64_t>(std::ceil(T * 100.0 - 1e-9)));
+    // The commanded torque is the profile's feedforward torque at each sample, within the 0.5 N·m limit, and the
+    // limit binds (minimum T: some axis reaches it to the search's 0.1%).
+    double peak = 0.0;
+    for (const Telemetry& s : t.telemetry.all()) {
+      const solver::KinematicState x = profile.at(s.msg.t_s - f.msg.epoch_s);
+      const solver::Vec3 M = solver::feedforward_torque(I, x.w, x.eps);
+      EXPECT_LT((vec(s.msg.torque_cmd_Nm) - M).norm(), 1e-12) << s.msg.t_s;
+      peak = std::max(peak, vec(s.msg.torque_cmd_Nm).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(peak, 0.5);
+    EXPECT_GT(peak, 0.5 * 0.99);  // sampled at 10 Hz: within 1% of the continuous peak
+    std::printf("%s: T = %.4f s, terminal error %.3g arcsec, rate error %.3g rad/s, peak torque %.6f N m\n", method, T,
+                r.terminal_attitude_error_arcsec, r.terminal_rate_error_rad_s, peak);
+  }
+}
+
+TEST(SimTester, RigidBodyIntegratesEulerNotTheKinematics) {
+  // A plant 10% heavier than planned gets 10% too little acceleration from the same torque.
+  const Flight f = planned_flight(vehicle_request("heavy", "optimal_torque"));
+  SimConfig c = rigid_config();
+  const auto& I = f.msg.inertia_kg_m2;
+  for (double v : I) c.inertia_kg_m2.push_back(1.1 * v);
+  SimTester heavy(c);
+  heavy.stepper.offer(f);
+  heavy.fly(1, 1000000);
+  POINSOT_ASSERT_HISTORY_SIZE(heavy.reports, 1);
+  EXPECT_GT(heavy.reports.at(0).terminal_attitude_error_arcsec, 60.0);
+  // Feedback (torque-level, on the planned inertia) brings it back to the reference.
+  c.feedback = true;
+  SimTester fb(c);
+  fb.stepper.offer(f);
+  fb.fly(1, 1000000);
+  EXPECT_LT(fb.reports.at(0).peak_tracking_error_arcsec, 0.2 * heavy.reports.at(0).peak_tracking_error_arcsec);
+  // A spherical inertia k·E has ω × Iω = 0: rigid body and kinematics are the same ODE, so the same flight.
+  SimConfig sphere = rigid_config();
+  sphere.inertia_kg_m2 = {7.0, 7.0, 7.0};
+  SimTester rigid(sphere), kinematic(SimConfig{});
+  rigid.stepper.offer(flight_for(paper_request("sphere", 0.0)));
+  kinematic.stepper.offer(flight_for(paper_request("sphere", 0.0)));
+  rigid.fly(1);
+  kinematic.fly(1);
+  ASSERT_EQ(rigid.telemetry.size(), kinematic.telemetry.size());
+  for (std::size_t i = 0; i < rigid.telemetry.size(); ++i) {
+    const auto& a = rigid.telemetry.at(i).msg;
+    const auto& b = kinematic.telemetry.at(i).msg;
+    EXPECT_LT(solver::attitude_error_angle_rad(solver::from_wxyz(a.q), solver::from_wxyz(b.q)), 1e-13);
+    EXPECT_LT((vec(a.torque_cmd_Nm) - 7.0 * vec(b.eps_cmd_rad_s2)).norm(), 1e-13);
+    EXPECT_EQ(b.torque_cmd_Nm, (std::array<double, 3>{0, 0, 0}));  // the kinematic sim commands no torque
+  }
+}
+
+TEST(SimTester, RigidBodyWithoutAnyInertiaIsRefused) {
+  const tp::ReferenceProfile none = flight_for(paper_request("none", 0.0)).msg;
+  EXPECT_FALSE(poinsot::sim::refusal(rigid_config(), none).empty());
+  EXPECT_TRUE(poinsot::sim::refusal(SimConfig{}, none).empty());
+  SimConfig c = rigid_config();
+  c.inertia_kg_m2 = {1, 2, 2.5};
+  EXPECT_TRUE(poinsot::sim::refusal(c, none).empty());
+  EXPECT_TRUE(poinsot::sim::configured_inertia(c).ok());
+  c.inertia_kg_m2 = {1, 2};
+  EXPECT_FALSE(poinsot::sim::configured_inertia(c).ok());
+  c.inertia_kg_m2 = {1, 1, 3};  // triangle inequality
+  EXPECT_EQ(poinsot::sim::configured_inertia(c).error().code(), solver::ErrorCode::bad_inertia);
 }
 
 TEST(SimTester, IdleStepperPublishesItsRestingState) {

@@ -25,6 +25,10 @@ static_assert(sizeof(poinsot_ManeuverStatus::error_code) == pt::kMaxErrorCodeLen
 static_assert(sizeof(poinsot_ManeuverStatus::error_message) == pt::kMaxErrorMessageLength + 1);
 static_assert(sizeof(poinsot_ReferenceProfile::method) == pt::kMaxMethodLength + 1);
 static_assert(sizeof(poinsot_ReferenceProfile::law_parameters) == pt::kMaxLawParameters * sizeof(double));
+static_assert(sizeof(poinsot_ReferenceProfile::binding_limit) == pt::kMaxLimitNameLength + 1);
+static_assert(sizeof(poinsot_ReferenceProfile::inertia_kg_m2) == 9 * sizeof(double));
+static_assert(sizeof(poinsot_ManeuverRequest::inertia_kg_m2) == 9 * sizeof(double));
+static_assert(sizeof(poinsot_AttitudeTelemetry::torque_cmd_Nm) == 3 * sizeof(double));
 static_assert(sizeof(poinsot_Heartbeat::component_name) == pt::kMaxIdLength + 1);
 static_assert(sizeof(poinsot_Heartbeat::lifecycle_state) == pt::kMaxShortNameLength + 1);
 static_assert(sizeof(poinsot_Heartbeat::transport) == pt::kMaxShortNameLength + 1);

@@ -48,8 +48,11 @@ TEST(Validate, SequenceAndCountBounds) {
   p.law_parameter_count = pt::kMaxLawParameters + 1;
   EXPECT_EQ(pt::validate(p).error().code(), pt::ErrorCode::invalid_value);
   p = make_sample<pt::ReferenceProfile>(1);
-  p.law_kind = 2;
+  p.law_kind = 3;  // 0 conical, 1 extremal, 2 torque
   EXPECT_EQ(pt::validate(p).error().code(), pt::ErrorCode::invalid_value);
+  p = make_sample<pt::ReferenceProfile>(1);
+  p.binding_limit.assign(pt::kMaxLimitNameLength + 1, 'x');
+  EXPECT_EQ(pt::validate(p).error().code(), pt::ErrorCode::bound_exceeded);
 }
 
 TEST(Validate, SchemaVersionMustMatch) {

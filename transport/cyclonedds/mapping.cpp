@@ -47,6 +47,12 @@ void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out) {
   put(in.method, out.method);
   out.epoch_s = in.epoch_s;
   out.sample_period_s = in.sample_period_s;
+  put(in.inertia_kg_m2, out.inertia_kg_m2);
+  put(in.limit_torque_Nm, out.limit_torque_Nm);
+  out.limit_rate_rad_s = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2;
+  out.min_T = in.min_T;
+  out.T_max_s = in.T_max_s;
 }
 
 Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out) {
@@ -62,6 +68,12 @@ Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out) {
   out.method = get(in.method);
   out.epoch_s = in.epoch_s;
   out.sample_period_s = in.sample_period_s;
+  out.inertia_kg_m2 = get(in.inertia_kg_m2);
+  out.limit_torque_Nm = get(in.limit_torque_Nm);
+  out.limit_rate_rad_s = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2;
+  out.min_T = in.min_T;
+  out.T_max_s = in.T_max_s;
   return validate(out);
 }
 
@@ -139,6 +151,15 @@ void to_wire(const ReferenceProfile& in, poinsot_ReferenceProfile& out, std::vec
   out.samples._maximum = static_cast<std::uint32_t>(storage.size());
   out.samples._buffer = storage.empty() ? nullptr : storage.data();
   out.samples._release = false;
+  put(in.inertia_kg_m2, out.inertia_kg_m2);
+  out.J_torque_N2m2s = in.J_torque_N2m2s;
+  put(in.peak_torque_Nm, out.peak_torque_Nm);
+  out.peak_torque_norm_Nm = in.peak_torque_norm_Nm;
+  put(in.limit_torque_Nm, out.limit_torque_Nm);
+  out.limit_rate_rad_s = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2;
+  out.min_T = in.min_T;
+  put(in.binding_limit, out.binding_limit);
 }
 
 Status from_wire(const poinsot_ReferenceProfile& in, ReferenceProfile& out) {
@@ -161,6 +182,15 @@ Status from_wire(const poinsot_ReferenceProfile& in, ReferenceProfile& out) {
     const poinsot_ProfileSample& s = in.samples._buffer[i];
     out.samples[i] = {s.t_s, get(s.q), get(s.w_rad_s), get(s.eps_rad_s2)};
   }
+  out.inertia_kg_m2 = get(in.inertia_kg_m2);
+  out.J_torque_N2m2s = in.J_torque_N2m2s;
+  out.peak_torque_Nm = get(in.peak_torque_Nm);
+  out.peak_torque_norm_Nm = in.peak_torque_norm_Nm;
+  out.limit_torque_Nm = get(in.limit_torque_Nm);
+  out.limit_rate_rad_s = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2;
+  out.min_T = in.min_T;
+  out.binding_limit = get(in.binding_limit);
   return validate(out);
 }
 
@@ -175,6 +205,7 @@ void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out) {
   put(in.q_ref, out.q_ref);
   put(in.w_ref_rad_s, out.w_ref_rad_s);
   out.attitude_error_rad = in.attitude_error_rad;
+  put(in.torque_cmd_Nm, out.torque_cmd_Nm);
 }
 
 Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out) {
@@ -188,6 +219,7 @@ Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out) {
   out.q_ref = get(in.q_ref);
   out.w_ref_rad_s = get(in.w_ref_rad_s);
   out.attitude_error_rad = in.attitude_error_rad;
+  out.torque_cmd_Nm = get(in.torque_cmd_Nm);
   return validate(out);
 }
 

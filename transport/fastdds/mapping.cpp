@@ -17,6 +17,12 @@ void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out) {
   out.method() = in.method;
   out.epoch_s() = in.epoch_s;
   out.sample_period_s() = in.sample_period_s;
+  out.inertia_kg_m2() = in.inertia_kg_m2;
+  out.limit_torque_Nm() = in.limit_torque_Nm;
+  out.limit_rate_rad_s() = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2() = in.limit_accel_rad_s2;
+  out.min_T() = in.min_T;
+  out.T_max_s() = in.T_max_s;
 }
 
 Status from_wire(const ::poinsot::ManeuverRequest& in, ManeuverRequest& out) {
@@ -32,6 +38,12 @@ Status from_wire(const ::poinsot::ManeuverRequest& in, ManeuverRequest& out) {
   out.method = in.method().to_string();
   out.epoch_s = in.epoch_s();
   out.sample_period_s = in.sample_period_s();
+  out.inertia_kg_m2 = in.inertia_kg_m2();
+  out.limit_torque_Nm = in.limit_torque_Nm();
+  out.limit_rate_rad_s = in.limit_rate_rad_s();
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2();
+  out.min_T = in.min_T();
+  out.T_max_s = in.T_max_s();
   return validate(out);
 }
 
@@ -101,6 +113,15 @@ void to_wire(const ReferenceProfile& in, ::poinsot::ReferenceProfile& out) {
     samples[i].w_rad_s() = in.samples[i].w_rad_s;
     samples[i].eps_rad_s2() = in.samples[i].eps_rad_s2;
   }
+  out.inertia_kg_m2() = in.inertia_kg_m2;
+  out.J_torque_N2m2s() = in.J_torque_N2m2s;
+  out.peak_torque_Nm() = in.peak_torque_Nm;
+  out.peak_torque_norm_Nm() = in.peak_torque_norm_Nm;
+  out.limit_torque_Nm() = in.limit_torque_Nm;
+  out.limit_rate_rad_s() = in.limit_rate_rad_s;
+  out.limit_accel_rad_s2() = in.limit_accel_rad_s2;
+  out.min_T() = in.min_T;
+  out.binding_limit() = in.binding_limit;
 }
 
 Status from_wire(const ::poinsot::ReferenceProfile& in, ReferenceProfile& out) {
@@ -126,6 +147,15 @@ Status from_wire(const ::poinsot::ReferenceProfile& in, ReferenceProfile& out) {
     out.samples[i].w_rad_s = samples[i].w_rad_s();
     out.samples[i].eps_rad_s2 = samples[i].eps_rad_s2();
   }
+  out.inertia_kg_m2 = in.inertia_kg_m2();
+  out.J_torque_N2m2s = in.J_torque_N2m2s();
+  out.peak_torque_Nm = in.peak_torque_Nm();
+  out.peak_torque_norm_Nm = in.peak_torque_norm_Nm();
+  out.limit_torque_Nm = in.limit_torque_Nm();
+  out.limit_rate_rad_s = in.limit_rate_rad_s();
+  out.limit_accel_rad_s2 = in.limit_accel_rad_s2();
+  out.min_T = in.min_T();
+  out.binding_limit = in.binding_limit().to_string();
   return validate(out);
 }
 
@@ -140,6 +170,7 @@ void to_wire(const AttitudeTelemetry& in, ::poinsot::AttitudeTelemetry& out) {
   out.q_ref() = in.q_ref;
   out.w_ref_rad_s() = in.w_ref_rad_s;
   out.attitude_error_rad() = in.attitude_error_rad;
+  out.torque_cmd_Nm() = in.torque_cmd_Nm;
 }
 
 Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out) {
@@ -153,6 +184,7 @@ Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out)
   out.q_ref = in.q_ref();
   out.w_ref_rad_s = in.w_ref_rad_s();
   out.attitude_error_rad = in.attitude_error_rad();
+  out.torque_cmd_Nm = in.torque_cmd_Nm();
   return validate(out);
 }
 

@@ -69,7 +69,8 @@ Status validate(const ManeuverStatus& m) {
 Status validate(const ReferenceProfile& m) {
   Status s = first_error(check_schema(m.schema_version), check_string(m.spacecraft_id, kMaxIdLength, "spacecraft_id"),
                          check_string(m.request_id, kMaxIdLength, "request_id"),
-                         check_string(m.method, kMaxMethodLength, "method"));
+                         check_string(m.method, kMaxMethodLength, "method"),
+                         check_string(m.binding_limit, kMaxLimitNameLength, "binding_limit"));
   if (!s) return s;
   if (m.samples.size() > kMaxProfileSamples) {
     return Error(ErrorCode::bound_exceeded, "samples has " + std::to_string(m.samples.size()) + " elements, bound is " +
@@ -79,7 +80,7 @@ Status validate(const ReferenceProfile& m) {
     return Error(ErrorCode::invalid_value, "law_parameter_count " + std::to_string(m.law_parameter_count) + " > " +
                                                std::to_string(kMaxLawParameters));
   }
-  if (m.law_kind != kLawConical && m.law_kind != kLawExtremal) {
+  if (m.law_kind != kLawConical && m.law_kind != kLawExtremal && m.law_kind != kLawTorque) {
     return Error(ErrorCode::invalid_value, "law_kind " + std::to_string(m.law_kind));
   }
   return {};

@@ -46,6 +46,12 @@ ManeuverRequest make_sample<ManeuverRequest>(int i) {
   m.method = i % 2 == 0 ? "regular_precession" : filled("m", i, kMaxMethodLength);
   m.epoch_s = 1.0e9 + value(i, 15);
   m.sample_period_s = 0.125 * i;
+  for (std::size_t k = 0; k < m.inertia_kg_m2.size(); ++k) m.inertia_kg_m2[k] = value(i, 16 + static_cast<int>(k));
+  m.limit_torque_Nm = vec(i, 25);
+  m.limit_rate_rad_s = value(i, 28);
+  m.limit_accel_rad_s2 = value(i, 29);
+  m.min_T = i % 2 == 1;
+  m.T_max_s = 3600.0 + value(i, 30);
   return m;
 }
 
@@ -74,8 +80,8 @@ ReferenceProfile make_sample<ReferenceProfile>(int i) {
   m.peak_eps_rad_s2 = value(i, 4);
   m.peak_w_rad_s = value(i, 5);
   m.bc_residual = 1e-13 * (1 + i);
-  m.law_kind = static_cast<std::uint8_t>(i % 2);
-  m.law_parameter_count = static_cast<std::uint8_t>(i % 2 == 0 ? 14 : 13);
+  m.law_kind = static_cast<std::uint8_t>(i % 3);  // conical, extremal, torque
+  m.law_parameter_count = static_cast<std::uint8_t>(i % 3 == 0 ? 14 : 13);
   for (std::size_t k = 0; k < kMaxLawParameters; ++k) m.law_parameters[k] = value(i, 10 + static_cast<int>(k));
   const std::size_t n = i == 0 ? kMaxProfileSamples : static_cast<std::size_t>(3 * i);
   m.samples.resize(n);
@@ -83,6 +89,15 @@ ReferenceProfile make_sample<ReferenceProfile>(int i) {
     const int f = static_cast<int>(k);
     m.samples[k] = {0.01 * f, quat(i, f), vec(i, f + 4), vec(i, f + 8)};
   }
+  for (std::size_t k = 0; k < m.inertia_kg_m2.size(); ++k) m.inertia_kg_m2[k] = value(i, 40 + static_cast<int>(k));
+  m.J_torque_N2m2s = value(i, 49);
+  m.peak_torque_Nm = vec(i, 50);
+  m.peak_torque_norm_Nm = value(i, 53);
+  m.limit_torque_Nm = vec(i, 54);
+  m.limit_rate_rad_s = value(i, 57);
+  m.limit_accel_rad_s2 = value(i, 58);
+  m.min_T = i % 2 == 0;
+  m.binding_limit = filled("torque", i, kMaxLimitNameLength);
   return m;
 }
 
@@ -98,6 +113,7 @@ AttitudeTelemetry make_sample<AttitudeTelemetry>(int i) {
   m.q_ref = quat(i, 10);
   m.w_ref_rad_s = vec(i, 14);
   m.attitude_error_rad = value(i, 17);
+  m.torque_cmd_Nm = vec(i, 18);
   return m;
 }
 
@@ -135,7 +151,13 @@ nlohmann::json to_json(const ManeuverRequest& m) {
           {"T_s", m.T_s},
           {"method", m.method},
           {"epoch_s", m.epoch_s},
-          {"sample_period_s", m.sample_period_s}};
+          {"sample_period_s", m.sample_period_s},
+          {"inertia_kg_m2", m.inertia_kg_m2},
+          {"limit_torque_Nm", m.limit_torque_Nm},
+          {"limit_rate_rad_s", m.limit_rate_rad_s},
+          {"limit_accel_rad_s2", m.limit_accel_rad_s2},
+          {"min_T", m.min_T},
+          {"T_max_s", m.T_max_s}};
 }
 
 nlohmann::json to_json(const ManeuverStatus& m) {
@@ -164,7 +186,16 @@ nlohmann::json to_json(const ReferenceProfile& m) {
           {"law_kind", m.law_kind},
           {"law_parameters", m.law_parameters},
           {"law_parameter_count", m.law_parameter_count},
-          {"samples", samples}};
+          {"samples", samples},
+          {"inertia_kg_m2", m.inertia_kg_m2},
+          {"J_torque_N2m2s", m.J_torque_N2m2s},
+          {"peak_torque_Nm", m.peak_torque_Nm},
+          {"peak_torque_norm_Nm", m.peak_torque_norm_Nm},
+          {"limit_torque_Nm", m.limit_torque_Nm},
+          {"limit_rate_rad_s", m.limit_rate_rad_s},
+          {"limit_accel_rad_s2", m.limit_accel_rad_s2},
+          {"min_T", m.min_T},
+          {"binding_limit", m.binding_limit}};
 }
 
 nlohmann::json to_json(const AttitudeTelemetry& m) {
@@ -177,7 +208,8 @@ nlohmann::json to_json(const AttitudeTelemetry& m) {
           {"eps_cmd_rad_s2", m.eps_cmd_rad_s2},
           {"q_ref", m.q_ref},
           {"w_ref_rad_s", m.w_ref_rad_s},
-          {"attitude_error_rad", m.attitude_error_rad}};
+          {"attitude_error_rad", m.attitude_error_rad},
+          {"torque_cmd_Nm", m.torque_cmd_Nm}};
 }
 
 nlohmann::json to_json(const Heartbeat& m) {

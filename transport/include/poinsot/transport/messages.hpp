@@ -22,7 +22,7 @@
 namespace poinsot::transport {
 
 /// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
-inline constexpr std::uint16_t kSchemaVersion = 2;  // 2: Heartbeat solve-time statistics
+inline constexpr std::uint16_t kSchemaVersion = 3;  // 2: Heartbeat solve-time statistics; 3: vehicle, limits, min T
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
 inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
@@ -32,15 +32,19 @@ inline constexpr std::size_t kMaxErrorMessageLength = 192;  ///< ManeuverStatus:
 inline constexpr std::size_t kMaxShortNameLength = 16;      ///< Heartbeat::lifecycle_state, Heartbeat::transport
 inline constexpr std::size_t kMaxLawParameters = 16;        ///< ReferenceProfile::law_parameters
 inline constexpr std::size_t kMaxProfileSamples = 1024;     ///< ReferenceProfile::samples
+inline constexpr std::size_t kMaxLimitNameLength = 16;      ///< ReferenceProfile::binding_limit
 
 using Quaternion = std::array<double, 4>;  ///< scalar-first
 using Vector3 = std::array<double, 3>;
+using Matrix3 = std::array<double, 9>;  ///< row-major 3×3
 
 enum class StatusCode : std::uint8_t { ok = 0, rejected = 1, failed = 2 };
 
 /// ReferenceProfile::law_kind values (poinsot::solver::LawKind).
 inline constexpr std::uint8_t kLawConical = 0;
 inline constexpr std::uint8_t kLawExtremal = 1;
+/// optimal_torque's law: 13 parameters [λ0 (4), ω0 (3), M0 (3), c (3)], the inertia in ReferenceProfile::inertia_kg_m2.
+inline constexpr std::uint8_t kLawTorque = 2;
 
 struct ManeuverRequest {
   std::uint16_t schema_version = kSchemaVersion;
@@ -55,6 +59,13 @@ struct ManeuverRequest {
   std::string method = "auto";
   double epoch_s = 0.0;          ///< start time of the manoeuvre on the mission clock
   double sample_period_s = 0.0;  ///< 0 = no sampled copy in the profile
+  // Vehicle, limits and minimum T: zero means "as before" (no vehicle, no limit, fixed T).
+  Matrix3 inertia_kg_m2{};          ///< body-axes inertia tensor [kg·m²], row-major; all zero = no vehicle
+  Vector3 limit_torque_Nm{};        ///< per body axis [N·m]; 0 = no limit on that axis
+  double limit_rate_rad_s = 0.0;    ///< |ω| bound [rad/s]; 0 = none
+  double limit_accel_rad_s2 = 0.0;  ///< |ε| bound [rad/s²]; 0 = none
+  bool min_T = false;               ///< plan the shortest T meeting the limits (T_s ignored)
+  double T_max_s = 0.0;             ///< longest T the minimum-T search considers [s]; 0 = 3600
   bool operator==(const ManeuverRequest&) const = default;
 };
 
@@ -93,6 +104,16 @@ struct ReferenceProfile {
   std::array<double, kMaxLawParameters> law_parameters{};
   std::uint8_t law_parameter_count = 0;  ///< <= kMaxLawParameters
   std::vector<ProfileSample> samples;    ///< <= kMaxProfileSamples; convenience copy, not a source of truth
+  // Vehicle and limits; all zero when the request named none.
+  Matrix3 inertia_kg_m2{};           ///< the vehicle planned for [kg·m²], row-major; all zero = none
+  double J_torque_N2m2s = 0.0;       ///< ∫|M|² dt over [0, T]
+  Vector3 peak_torque_Nm{};          ///< max |M_i| per body axis
+  double peak_torque_norm_Nm = 0.0;  ///< max |M|
+  Vector3 limit_torque_Nm{};         ///< the limits the profile was checked against; 0 = none
+  double limit_rate_rad_s = 0.0;
+  double limit_accel_rad_s2 = 0.0;
+  bool min_T = false;         ///< T_s chosen by the minimum-T search
+  std::string binding_limit;  ///< min_T: the limit violated just below T_s; <= kMaxLimitNameLength
   bool operator==(const ReferenceProfile&) const = default;
 };
 
@@ -107,6 +128,7 @@ struct AttitudeTelemetry {
   Quaternion q_ref{1.0, 0.0, 0.0, 0.0};
   Vector3 w_ref_rad_s{};
   double attitude_error_rad = 0.0;
+  Vector3 torque_cmd_Nm{};  ///< commanded body torque (rigid-body sim); zero in the kinematic sim
   bool operator==(const AttitudeTelemetry&) const = default;
 };
 
