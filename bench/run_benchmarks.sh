@@ -6,6 +6,7 @@
 #
 #   bench/run_benchmarks.sh                       (≈ 25 min on the 2-core machine; knobs of the parts pass through)
 #   BUILD_DIR=build-bench  MIN_TIME=0.5           solver part (bench/run_solver_bench.sh)
+#                                                 dynamics part (bench/run_dynamics_bench.sh: optimal_torque, min T)
 #   N_SEQ, N_BURST, N_RAW, FLEET_*, FAULT_VENDORS bus part (bench/run_bus_bench.sh, see its header)
 #   RUNS=3                                        fault part (bench/run_fault_bench.sh)
 #   PARTS="solver bus faults"                     which parts to run
@@ -15,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 export BUILD_DIR=${BUILD_DIR:-$ROOT/build-bench}
-PARTS=${PARTS:-solver bus faults}
+PARTS=${PARTS:-solver dynamics bus faults}
 OUT=${OUT:-$ROOT/bench/RESULTS.md}
 export OUT
 
@@ -27,13 +28,15 @@ cmake --build "$BUILD_DIR" -j 2
 
 started=$(date +%s)
 export SOLVER_BENCH_COMMAND="bench/run_benchmarks.sh"
+export DYNAMICS_BENCH_COMMAND="bench/run_benchmarks.sh"
 for part in $PARTS; do
   echo "== $part ==" >&2
   case "$part" in
     solver) bench/run_solver_bench.sh ;;
+    dynamics) MIN_TIME=0.3 bench/run_dynamics_bench.sh ;;
     bus) bench/run_bus_bench.sh ;;
     faults) bench/run_fault_bench.sh ;;
-    *) echo "unknown part '$part' (solver, bus, faults)" >&2; exit 2 ;;
+    *) echo "unknown part '$part' (solver, dynamics, bus, faults)" >&2; exit 2 ;;
   esac
 done
 elapsed=$(($(date +%s) - started))
