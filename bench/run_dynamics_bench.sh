@@ -49,7 +49,7 @@ for b in runs:
     if b.get("aggregate_name") != "median":
         continue
     unit = {"us": 1e-3, "ms": 1.0, "ns": 1e-6}[b["time_unit"]]
-    med[b["run_name"]] = (b["real_time"] * unit, b.get("solves"))
+    med[b["run_name"].split("/repeats:")[0]] = (b["real_time"] * unit, b.get("solves"))
 inertia = ["task 1", "task 2", "task 3", "task 4 (Shuttle-like)", "task 5"]
 print("### optimal_torque's shooting alone (`solve_optimal_torque`)")
 print()

@@ -50,8 +50,9 @@ LimitVerdict judge_limits(const Manoeuvre& m, const std::optional<solver::Vehicl
   if (l.limits.torque_Nm.maxCoeff() > 0.0 && !vehicle) l.ok = false;
   // As flown, at the telemetry samples (a kinematic sim commands no torque: zero).
   const char* torque_names[] = {"torque_Nm[0]", "torque_Nm[1]", "torque_Nm[2]"};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     consider(l, torque_names[k], l.flown_peak_torque_Nm[k], l.limits.torque_Nm[k], kFlownLimitTolerance);
+  }
   consider(l, "rate_rad_s", l.flown_peak_rate_rad_s, l.limits.rate_rad_s, kFlownLimitTolerance);
   consider(l, "accel_rad_s2", l.flown_peak_accel_rad_s2, l.limits.accel_rad_s2, kFlownLimitTolerance);
   return l;

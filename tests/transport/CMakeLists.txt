@@ -24,8 +24,8 @@ target_compile_definitions(poinsot_transport_unit_tests PRIVATE POINSOT_IDL_FILE
 set(_backend_includes $<TARGET_PROPERTY:poinsot_transport_fastdds,INTERFACE_INCLUDE_DIRECTORIES>
     $<TARGET_PROPERTY:poinsot_transport_cyclonedds,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(poinsot_transport_unit_tests SYSTEM PRIVATE ${POINSOT_ROOT}/transport ${_backend_includes})
-target_link_libraries(poinsot_transport_unit_tests PRIVATE poinsot_transport_test_support fastrtps fastcdr
-                      CycloneDDS::ddsc GTest::gtest_main poinsot::warnings)
+target_link_libraries(poinsot_transport_unit_tests PRIVATE poinsot_transport_test_support poinsot::profile_codec fastrtps
+                      fastcdr CycloneDDS::ddsc GTest::gtest_main poinsot::warnings)
 # One ctest per binary: gtest_discover_tests (CMake 3.25) cannot pass a two-label list through.
 add_test(NAME transport.unit COMMAND poinsot_transport_unit_tests)
 set_tests_properties(transport.unit PROPERTIES LABELS "unit;transport" TIMEOUT 60)

@@ -4,11 +4,14 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "cyclonedds/mapping.hpp"
 #include "fastdds/mapping.hpp"
 #include "fastdds_types/poinsotPubSubTypes.h"
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 #include "support/samples.hpp"
 
 namespace pt = poinsot::transport;
@@ -196,4 +199,52 @@ TEST(MappingChecks, StatusCodeEnumValuesAgreeAcrossGenerators) {
   EXPECT_EQ(static_cast<int>(::poinsot::STATUS_REJECTED), static_cast<int>(poinsot_STATUS_REJECTED));
   EXPECT_EQ(static_cast<int>(::poinsot::STATUS_FAILED), static_cast<int>(poinsot_STATUS_FAILED));
   EXPECT_EQ(sizeof(poinsot_StatusCode), 4U);
+}
+
+// optimal_torque's law (19 numbers; law_parameters holds 16) through each vendor's mapping, Fast DDS also through
+// CDR: the decoded law evaluates like the solver's, and nothing was dropped on the way (issue 11).
+TEST(MappingChecks, TorqueLawCrossesBothVendorsWhole) {
+  namespace ps = poinsot::solver;
+  ps::ManeuverSpec spec;
+  spec.qT = ps::Quat(std::cos(0.6), std::sin(0.6) * 0.48, std::sin(0.6) * 0.6, std::sin(0.6) * 0.64);
+  spec.w0_rad_s = {0.002, -0.001, 0.0};
+  spec.T_s = 50.0;
+  ps::Mat3 I;
+  I << 150, 3, -2, 3, 240, 5, -2, 5, 310;
+  spec.vehicle = ps::Vehicle{I};
+  spec.actuator_limits.torque_Nm = {1.0, 1.0, 1.0};
+  const auto solved = ps::solve(spec, ps::SolveOptions{.method = ps::Method::optimal_torque});
+  ASSERT_TRUE(solved.ok()) << solved.error().message();
+  const auto msg = pt::make_reference_profile(solved.value(), "sc-1", "torque", 7.0, 0.0,
+                                              pt::PlanContext{spec.vehicle, spec.actuator_limits, false, {}});
+  ASSERT_TRUE(msg.ok());
+  ASSERT_EQ(msg->law_kind, pt::kLawTorque);
+
+  ::poinsot::ReferenceProfile fast;
+  pt::fastdds::to_wire(*msg, fast);
+  ::poinsot::ReferenceProfilePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&fast)());
+  ASSERT_TRUE(type.serialize(&fast, &payload));
+  ::poinsot::ReferenceProfile fast_decoded;
+  ASSERT_TRUE(type.deserialize(&payload, &fast_decoded));
+  pt::ReferenceProfile via_fast;
+  ASSERT_TRUE(pt::fastdds::from_wire(fast_decoded, via_fast).ok());
+
+  poinsot_ReferenceProfile cyc{};
+  std::vector<poinsot_ProfileSample> storage;
+  pt::cyclonedds::to_wire(*msg, cyc, storage);
+  pt::ReferenceProfile via_cyclone;
+  ASSERT_TRUE(pt::cyclonedds::from_wire(cyc, via_cyclone).ok());
+
+  for (const pt::ReferenceProfile* m : {&via_fast, &via_cyclone}) {
+    EXPECT_EQ(*m, *msg);
+    const auto p = pt::to_solver_profile(*m);
+    ASSERT_TRUE(p.ok()) << p.error().message();
+    for (double t : {0.0, 12.5, 25.0, 49.0, 50.0}) {
+      const ps::KinematicState a = solved->at(t), b = p->at(t);
+      EXPECT_LT(ps::attitude_error_angle_rad(a.q, b.q), 1e-15) << t;
+      EXPECT_LT((a.eps - b.eps).norm(), 1e-18) << t;
+    }
+    EXPECT_NEAR(ps::torque_summary(p.value(), *spec.vehicle).J_torque, m->J_torque_N2m2s, 1e-12 * m->J_torque_N2m2s);
+  }
 }

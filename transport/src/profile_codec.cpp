@@ -33,9 +33,8 @@ std::optional<solver::Vehicle> vehicle_from(const Matrix3& inertia_kg_m2) noexce
   for (double v : inertia_kg_m2) any = any || v != 0.0;
   if (!any) return std::nullopt;
   solver::Vehicle vehicle;
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col)
-      vehicle.inertia_kg_m2(row, col) = inertia_kg_m2[static_cast<std::size_t>(3 * row + col)];
+  for (std::size_t k = 0; k < inertia_kg_m2.size(); ++k) {
+    vehicle.inertia_kg_m2(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = inertia_kg_m2[k];
   }
   return vehicle;
 }
