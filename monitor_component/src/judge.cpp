@@ -41,7 +41,8 @@ LimitVerdict judge_limits(const Manoeuvre& m, const std::optional<solver::Vehicl
     l.flown_peak_rate_rad_s = std::max(l.flown_peak_rate_rad_s, norm3(r.tm.w_rad_s));
     l.flown_peak_accel_rad_s2 = std::max(l.flown_peak_accel_rad_s2, norm3(r.tm.eps_cmd_rad_s2));
   }
-  // The law: the solver's dense check, exact (a torque limit without an inertia cannot hold: check_limits says so).
+  // The law: the solver's dense check. A torque limit without an inertia cannot be judged (check_limits skips it;
+  // the planner rejects such a request): FAIL.
   if (!law.ok()) l.ok = false;
   if (law.worst_ratio > l.worst_ratio) {
     l.worst_ratio = law.worst_ratio;
