@@ -1,4 +1,5 @@
-# poinsot-sim: the kinematic simulator. Profile in, 2Λ' = Λ∘ω, ω' = ε by fixed-step RK4, telemetry out.
+# poinsot-sim: the simulator. Profile in, 2Λ' = Λ∘ω with ω' = ε (kinematic) or Euler's equations driven by the
+# profile's feedforward torque (rigid_body), by fixed-step RK4; telemetry out.
 if(NOT TARGET poinsot::component_kit)
   add_subdirectory(${PROJECT_SOURCE_DIR}/component_kit ${CMAKE_BINARY_DIR}/component_kit)
 endif()
