@@ -30,7 +30,7 @@ constexpr double kArcsecPerRad = 206264.80624709636;
 // (a perfect flight); `flown` may alter each row's flown attitude.
 template <class Alter>
 Manoeuvre followed(const tp::ManeuverRequest& r, Alter flown) {
-  const auto solved = solver::solve(poinsot::tester::spec_of(r));
+  const auto solved = solver::solve(tp::spec_of(r));
   EXPECT_TRUE(solved.ok());
   auto msg = tp::make_reference_profile(solved.value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
   EXPECT_TRUE(msg.ok());

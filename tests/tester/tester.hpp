@@ -52,17 +52,6 @@ inline transport::ManeuverRequest paper_request(const std::string& id, const std
   return r;
 }
 
-/// The solver's input for a request (what the planner's core solves).
-inline solver::ManeuverSpec spec_of(const transport::ManeuverRequest& r) {
-  solver::ManeuverSpec spec;
-  spec.q0 = solver::from_wxyz(r.q0);
-  spec.w0_rad_s = {r.w0_rad_s[0], r.w0_rad_s[1], r.w0_rad_s[2]};
-  spec.qT = solver::from_wxyz(r.qT);
-  spec.wT_rad_s = {r.wT_rad_s[0], r.wT_rad_s[1], r.wT_rad_s[2]};
-  spec.T_s = r.T_s;
-  return spec;
-}
-
 /// Asserts the history's size, with its length in the message.
 #define POINSOT_ASSERT_HISTORY_SIZE(history, n) ASSERT_EQ((history).size(), static_cast<std::size_t>(n))
 
