@@ -18,6 +18,6 @@ sim:
   rate_noise_rad_s: 0.0       # 1-sigma noise on the measured rate (seen by the feedback only)
   disturbance_rad_s2: [0.0, 0.0, 0.0]
   seed: 1
-  exit_after: 0               # exit after N completed manoeuvres; 0 = until SIGINT/SIGTERM
+  exit_after: 0               # exit after N manoeuvres completed or stopped by a command; 0 = until SIGINT/SIGTERM
   afap_publish_pause_us: 200  # afap: pause per telemetry sample so best-effort readers keep up
   final_sample_repeats: 3     # the terminal telemetry sample is sent this often (best effort)

@@ -45,7 +45,8 @@ cleanup() {
 trap cleanup EXIT
 
 echo "demo: transport $TRANSPORT, domain $DOMAIN, simulator at ${SCALE}x real time; logs in $OUT/"
-"$BIN/poinsot-planner" --domain "$DOMAIN" 2>"$OUT/planner.log" &
+# The sim runs faster than real time and publishes its clock (poinsot/clock): the planner plans on it.
+"$BIN/poinsot-planner" --domain "$DOMAIN" --use-sim-time 2>"$OUT/planner.log" &
 PLANNER=$!
 "$BIN/poinsot-sim" --domain "$DOMAIN" --time-mode scaled --time-scale "$SCALE" >"$OUT/sim.jsonl" 2>"$OUT/sim.log" &
 SIM=$!

@@ -11,13 +11,16 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
 #include "json_io.hpp"
 #include "poinsot/client/requester.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::tools {
@@ -43,6 +46,15 @@ Delivery: the first request is a probe, re-sent every 20, 40, 80 ms ... (up to -
   planner's reader is still discovering it). Then a request without a status is re-sent with the same request_id
   when no status at all arrived for --resend-period seconds, or after ten periods regardless; the planner
   answers each id once. --repeat N sends every input request N times under distinct ids (<id>-<k>).
+  The planner's "accepted" status is not an answer: it shows as "accepted_ms" (first send to accepted) when
+  seen; a "cancelled" status after the answer (a cancel or abort) shows as "latest_status".
+epoch_s: seconds on the mission clock (UNIX time, or the simulator's poinsot/clock); 0 (the default) = as soon
+  as possible: the planner picks its answer time plus its lead, and the profile's "epoch_s" says which.
+  --from-telemetry: q0 and w0 come from the spacecraft's latest telemetry, propagated to epoch = telemetry time +
+  --lead (along the profile being flown, or at the constant rate when idle): a re-plan mid-manoeuvre.
+Commands (instead of requests): --cancel ID drops request ID, planned or flying (the sim holds attitude), and
+  waits for the planner's "cancelled" status of ID; --abort stops the spacecraft now (flight and queue).
+  One JSON line: {"command":"cancel"|"abort","command_id","target_request_id","status":"cancelled"|"sent"|"timeout"}.
 Exit status: 0 when every answer is ok, 1 when any is rejected or failed, 3 when any timed out, 2 on a
   command-line, I/O or transport error. A summary JSON line goes to stderr (or --summary FILE).)";
 
@@ -65,6 +77,10 @@ struct RequestArgs {
   std::string security_dir;  ///< DDS Security credentials (docs/security.md); empty = off
   std::string security_identity = "request";
   std::string security_log;
+  std::string cancel_id;        ///< --cancel: the request to cancel
+  bool abort = false;           ///< --abort
+  bool from_telemetry = false;  ///< --from-telemetry
+  double lead_s = 1.0;          ///< --lead: from-telemetry epoch = telemetry time + this
 };
 
 // One input line: a request to send, or a line answered locally. Its implicit members may throw (json, strings):
@@ -185,6 +201,9 @@ json answer_line(const Pending& p, const client::Requester::View& v, bool wait_p
   out["latency_ms"] = latency_ms;
   latencies_ms.push_back(latency_ms);
   out["statuses_received"] = t.statuses;
+  if (t.accepted_at)
+    out["accepted_ms"] = std::chrono::duration<double, std::milli>(*t.accepted_at - t.first_sent).count();
+  if (t.latest && t.latest->code != s.code) out["latest_status"] = std::string(tp::to_string(t.latest->code));
   tally["duplicate_statuses"] = tally["duplicate_statuses"].get<int>() + (t.statuses - 1);
   if (t.profile) {
     out["profile"] = profile_json(*t.profile);
@@ -198,10 +217,142 @@ json answer_line(const Pending& p, const client::Requester::View& v, bool wait_p
   return out;
 }
 
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// --cancel ID / --abort: the command, then (cancel) the planner's cancelled status of ID.
+int run_command(const RequestArgs& a, client::Requester& req, client::Interrupts& interrupts) {
+  tp::ManeuverCommand c;
+  c.spacecraft_id = a.spacecraft;
+  c.requester = a.requester.empty() ? "poinsot-request-" + std::to_string(getpid()) : a.requester;
+  c.command_id = c.requester + (a.abort ? "-abort" : "-cancel");
+  c.kind = a.abort ? tp::CommandKind::abort : tp::CommandKind::cancel;
+  c.target_request_id = a.abort ? std::string() : a.cancel_id;
+  c.issued_s = unix_now_s();
+  json out = {{"command", std::string(tp::to_string(c.kind))},
+              {"command_id", c.command_id},
+              {"spacecraft_id", c.spacecraft_id},
+              {"target_request_id", c.target_request_id}};
+  client::Requester::Handle h = 0;
+  if (!a.abort) {
+    tp::ManeuverRequest target;  // never sent: it registers ID so that its statuses are recorded
+    target.spacecraft_id = a.spacecraft;
+    target.request_id = a.cancel_id;
+    h = req.add(target);
+  }
+  if (tp::Status st = req.send_command(c, seconds(a.wait_planner_s)); !st) {
+    std::cerr << "poinsot request: command not written: " << st.error().message() << "\n";
+    return 2;
+  }
+  if (a.abort) {
+    out["status"] = "sent";
+    std::cout << out.dump() << std::endl;
+    return 0;
+  }
+  const auto deadline = Clock::now() + seconds(a.timeout_s);
+  bool cancelled = false;
+  while (Clock::now() < deadline) {
+    cancelled = req.inspect([&](const client::Requester::View& v) {
+      const client::Tracked& t = v.requests[h];
+      return t.latest && t.latest->code == tp::StatusCode::cancelled;
+    });
+    if (cancelled || interrupts.wait(std::chrono::milliseconds(20))) break;
+  }
+  req.inspect([&](const client::Requester::View& v) {
+    const client::Tracked& t = v.requests[h];
+    out["status"] = cancelled ? "cancelled" : "timeout";
+    if (t.latest) out["error"] = {{"code", t.latest->error_code}, {"message", t.latest->error_message}};
+    return 0;
+  });
+  std::cout << out.dump() << std::endl;
+  return cancelled ? 0 : 3;
+}
+
+// The state to plan from (--from-telemetry): the newest telemetry of the spacecraft, propagated to epoch_s along
+// the profile it is flying (the sim tracks it to 1e-9), or at its constant rate when idle (ε = 0: exact).
+struct PlanFrom {
+  double epoch_s = 0.0;
+  tp::Quaternion q0{};
+  tp::Vector3 w0{};
+  std::string flying;  ///< the request being flown at telemetry time; empty = idle
+};
+
+std::optional<PlanFrom> plan_from_telemetry(const RequestArgs& a, client::Requester& req, std::string& error) {
+  std::mutex m;
+  std::optional<tp::AttitudeTelemetry> latest;
+  std::map<std::string, tp::ReferenceProfile> profiles;  // by request_id (keep-last 1 per spacecraft: the current)
+  auto tr = req.participant().create_reader<tp::AttitudeTelemetry>([&](const tp::AttitudeTelemetry& t) {
+    if (t.spacecraft_id != a.spacecraft) return;
+    std::lock_guard lock(m);
+    if (!latest || t.t_s >= latest->t_s) latest = t;
+  });
+  auto pr = req.participant().create_reader<tp::ReferenceProfile>([&](const tp::ReferenceProfile& p) {
+    if (p.spacecraft_id != a.spacecraft) return;
+    std::lock_guard lock(m);
+    profiles[p.request_id] = p;
+  });
+  if (!tr || !pr) {
+    error = "cannot create the telemetry and profile readers";
+    return std::nullopt;
+  }
+  // Two samples apart: the newest profile (transient-local) has arrived by then, and the sample is current.
+  const auto deadline = Clock::now() + seconds(a.wait_planner_s);
+  int seen = 0;
+  double first_t = 0.0;
+  while (Clock::now() < deadline) {
+    {
+      std::lock_guard lock(m);
+      if (latest && seen == 0) {
+        first_t = latest->t_s;
+        seen = 1;
+      }
+      if (latest && seen == 1 && latest->t_s > first_t) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::lock_guard lock(m);
+  if (!latest) {
+    error = "no telemetry of " + a.spacecraft + " within " + std::to_string(a.wait_planner_s) + " s";
+    return std::nullopt;
+  }
+  PlanFrom out;
+  out.epoch_s = latest->t_s + a.lead_s;
+  out.flying = latest->request_id;
+  solver::Quat q = solver::from_wxyz(latest->q).normalized();
+  solver::Vec3 w(latest->w_rad_s[0], latest->w_rad_s[1], latest->w_rad_s[2]);
+  double coast_from_s = latest->t_s;
+  if (!latest->request_id.empty()) {
+    const auto it = profiles.find(latest->request_id);
+    if (it == profiles.end()) {
+      error = "telemetry flies " + latest->request_id + " but its profile was not received";
+      return std::nullopt;
+    }
+    auto law = tp::to_solver_profile(it->second);
+    if (!law) {
+      error = "profile " + latest->request_id + ": " + std::string(law.error().message());
+      return std::nullopt;
+    }
+    const double end_s = it->second.epoch_s + it->second.T_s;
+    const solver::KinematicState k = law.value().at(std::min(out.epoch_s, end_s) - it->second.epoch_s);
+    q = k.q;
+    w = k.w;
+    coast_from_s = std::min(out.epoch_s, end_s);
+  }
+  // Constant body rate after that: Λ(t + d) = Λ(t)∘exp(ω d / 2).
+  const double d = out.epoch_s - coast_from_s;
+  const double angle = w.norm() * d;
+  if (angle > 0.0) q = (q * solver::Quat(Eigen::AngleAxisd(angle, w.normalized()))).normalized();
+  out.q0 = solver::to_wxyz(q);
+  out.w0 = {w.x(), w.y(), w.z()};
+  return out;
+}
+
 int run_request(const RequestArgs& a) {
   client::Interrupts interrupts;  // before any thread: Ctrl-C must still delete the participant
+  const bool command = a.abort || !a.cancel_id.empty();
   std::vector<std::string> lines;
-  if (!read_inputs(a, lines)) {
+  if (!command && !read_inputs(a, lines)) {
     std::cerr << "poinsot request: cannot open " << a.input << "\n";
     return 2;
   }
@@ -231,6 +382,24 @@ int run_request(const RequestArgs& a) {
     return 2;
   }
   client::Requester& req = **requester;
+  if (command) return run_command(a, req, interrupts);
+  if (a.from_telemetry) {
+    std::string error;
+    const auto from = plan_from_telemetry(a, req, error);
+    if (!from) {
+      std::cerr << "poinsot request: --from-telemetry: " << error << "\n";
+      return 2;
+    }
+    std::cerr << "poinsot request: planning from telemetry" << (from->flying.empty() ? " (idle)" : " (flying ")
+              << from->flying << (from->flying.empty() ? "" : ")") << ", epoch " << std::fixed << from->epoch_s
+              << " s\n";
+    for (Pending& p : pending) {
+      if (!p.request) continue;
+      p.request->q0 = from->q0;
+      p.request->w0_rad_s = from->w0;
+      p.request->epoch_s = from->epoch_s;
+    }
+  }
   for (Pending& p : pending) {
     if (p.request) p.handle = req.add(*p.request);
   }
@@ -328,6 +497,13 @@ void add_request_command(CLI::App& app) {
   cmd->add_option("--security-dir", a->security_dir, "DDS Security credentials directory (default: security off)");
   cmd->add_option("--security-identity", a->security_identity, "identity in --security-dir")->capture_default_str();
   cmd->add_option("--security-log", a->security_log, "Fast DDS security log file (refused handshakes)");
+  cmd->add_option("--cancel", a->cancel_id, "send a cancel command for this request_id (no requests)");
+  cmd->add_flag("--abort", a->abort, "send an abort command: stop the spacecraft now (no requests)");
+  cmd->add_flag("--from-telemetry", a->from_telemetry,
+                "q0, w0 and epoch from the spacecraft's latest telemetry (re-plan; overrides the lines')");
+  cmd->add_option("--lead", a->lead_s, "--from-telemetry: epoch = telemetry time + this [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->final_callback([a]() { throw CLI::RuntimeError(run_request(*a)); });
 }
 

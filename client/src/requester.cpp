@@ -45,6 +45,7 @@ Requester::Requester(RequesterOptions options) : options_(std::move(options)), b
 
 Requester::~Requester() {
   // Endpoints and participant first: their callbacks use the records.
+  command_writer_.reset();
   writer_.reset();
   profile_reader_.reset();
   status_reader_.reset();
@@ -75,9 +76,19 @@ void Requester::on_status(const tp::ManeuverStatus& s) {
   std::lock_guard lock(m_);
   const auto it = index_.find(key_of(s.spacecraft_id, s.request_id));
   if (it == index_.end()) return;  // someone else's request (statuses are transient-local)
+  if (!tp::is_final(s.code)) {
+    ++counters_.accepted_samples;
+    for (Handle h : it->second) {
+      if (!tracked_[h].accepted_at) tracked_[h].accepted_at = now;
+    }
+    return;
+  }
   ++counters_.status_samples;
   for (Handle h : it->second) {
     Tracked& t = tracked_[h];
+    const bool change = t.latest && s.code == tp::StatusCode::cancelled && t.latest->code != s.code;
+    t.latest = s;
+    if (change) continue;  // a command cancelled the answered request: not a second answer
     ++t.statuses;
     if (t.status) continue;
     t.status = s;
@@ -151,7 +162,7 @@ Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point
   for (;;) {
     {
       std::lock_guard lock(m_);
-      if (counters_.status_samples > 0) return Outcome::done;
+      if (counters_.status_samples + counters_.accepted_samples > 0) return Outcome::done;
     }
     const auto now = Clock::now();
     if (now >= deadline) return Outcome::deadline;
@@ -200,6 +211,20 @@ Outcome Requester::collect(const ResendPolicy& policy, Clock::time_point deadlin
     if (now >= deadline) return Outcome::deadline;
     if (pause(interrupts, std::chrono::milliseconds(20))) return Outcome::interrupted;
   }
+}
+
+tp::Status Requester::send_command(const tp::ManeuverCommand& command, Clock::duration match_timeout) {
+  if (!command_writer_) {
+    auto w = participant_->create_writer<tp::ManeuverCommand>();
+    if (!w) return w.error();
+    command_writer_.emplace(std::move(w).value());
+  }
+  (void)command_writer_->wait_for_matched(1, std::chrono::duration_cast<std::chrono::milliseconds>(match_timeout));
+  for (const int pause_ms : {0, 50, 100, 200}) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms));
+    if (tp::Status st = command_writer_->write(command); !st) return st;
+  }
+  return {};
 }
 
 Counters Requester::counters() const {

@@ -61,25 +61,81 @@ Verdict judge(Manoeuvre& m, const JudgeLimits& limits) {
   return v;
 }
 
+Verdict judge_stop(Manoeuvre& m, const JudgeLimits& limits) {
+  Verdict v;
+  if (m.profile && m.profile_msg && !m.rows.empty()) {
+    v = judge(m, limits);
+  } else {
+    v.spacecraft_id = m.spacecraft_id;
+    v.request_id = m.request_id;
+    if (m.profile_msg) {
+      v.method = m.profile_msg->method;
+      v.J_rad2_s3 = m.profile_msg->J_rad2_s3;
+      v.J_nd = m.profile_msg->J_nd;
+      v.T_s = m.profile_msg->T_s;
+      v.peak_eps_rad_s2 = m.profile_msg->peak_eps_rad_s2;
+    }
+    v.flown = false;
+  }
+  const transport::ManeuverCommand& c = *m.stop_command;
+  v.outcome = c.kind == transport::CommandKind::abort ? "aborted" : "cancelled";
+  v.command_id = c.command_id;
+  v.terminal_attitude_error_arcsec = -1.0;
+  v.terminal_rate_error_rad_s = -1.0;
+  v.terminal_error_bound_arcsec = limits.terminal_error_bound_arcsec;
+  v.hold_samples = m.hold_rows.size();
+  if (!m.hold_rows.empty()) {
+    const solver::Quat q0 = solver::from_wxyz(m.hold_rows.front().q);
+    v.hold_q = m.hold_rows.front().q;
+    v.stopped_at_s = m.hold_rows.front().t_s;
+    for (const transport::AttitudeTelemetry& t : m.hold_rows) {
+      v.hold_drift_rad = std::max(v.hold_drift_rad, solver::attitude_error_angle_rad(solver::from_wxyz(t.q), q0));
+      v.hold_rate_rad_s = std::max(v.hold_rate_rad_s, solver::Vec3(t.w_rad_s[0], t.w_rad_s[1], t.w_rad_s[2]).norm());
+      v.hold_eps_rad_s2 = std::max(v.hold_eps_rad_s2,
+                                   solver::Vec3(t.eps_cmd_rad_s2[0], t.eps_cmd_rad_s2[1], t.eps_cmd_rad_s2[2]).norm());
+    }
+  }
+  const bool held = v.hold_drift_rad <= limits.hold_tolerance_rad && v.hold_rate_rad_s <= limits.hold_tolerance_rad &&
+                    v.hold_eps_rad_s2 <= limits.hold_tolerance_rad;
+  // Never flown: nothing to hold (an idle sim may still coast from an earlier manoeuvre); the monitor judges that
+  // only once the sim's clock is past the epoch without a sample of it.
+  v.pass = !v.flown || (!m.hold_rows.empty() && held && v.reference_mismatch_rad <= limits.reference_tolerance_rad);
+  return v;
+}
+
 nlohmann::json to_json(const Verdict& v) {
-  return {{"spacecraft_id", v.spacecraft_id},
-          {"request_id", v.request_id},
-          {"pass", v.pass},
-          {"method", v.method},
-          {"J_rad2_s3", v.J_rad2_s3},
-          {"J_nd", v.J_nd},
-          {"T_s", v.T_s},
-          {"peak_eps_rad_s2", v.peak_eps_rad_s2},
-          {"solve_time_us", v.solve_time_us},
-          {"status_latency_ms", v.status_latency_ms},
-          {"telemetry_samples", v.telemetry_samples},
-          {"telemetry_lost_estimate", v.telemetry_lost_estimate},
-          {"peak_tracking_error_arcsec", v.peak_tracking_error_arcsec},
-          {"reference_mismatch_rad", v.reference_mismatch_rad},
-          {"terminal_attitude_error_arcsec", v.terminal_attitude_error_arcsec},
-          {"terminal_rate_error_rad_s", v.terminal_rate_error_rad_s},
-          {"terminal_error_bound_arcsec", v.terminal_error_bound_arcsec},
-          {"against", v.against_request ? "request" : "profile end"}};
+  nlohmann::json j = {{"spacecraft_id", v.spacecraft_id},
+                      {"request_id", v.request_id},
+                      {"pass", v.pass},
+                      {"method", v.method},
+                      {"J_rad2_s3", v.J_rad2_s3},
+                      {"J_nd", v.J_nd},
+                      {"T_s", v.T_s},
+                      {"peak_eps_rad_s2", v.peak_eps_rad_s2},
+                      {"solve_time_us", v.solve_time_us},
+                      {"status_latency_ms", v.status_latency_ms},
+                      {"telemetry_samples", v.telemetry_samples},
+                      {"telemetry_lost_estimate", v.telemetry_lost_estimate},
+                      {"peak_tracking_error_arcsec", v.peak_tracking_error_arcsec},
+                      {"reference_mismatch_rad", v.reference_mismatch_rad},
+                      {"terminal_attitude_error_arcsec", v.terminal_attitude_error_arcsec},
+                      {"terminal_rate_error_rad_s", v.terminal_rate_error_rad_s},
+                      {"terminal_error_bound_arcsec", v.terminal_error_bound_arcsec},
+                      {"against", v.against_request ? "request" : "profile end"}};
+  if (v.outcome != "completed") {
+    j["outcome"] = v.outcome;
+    j["command_id"] = v.command_id;
+    j["flown"] = v.flown;
+    j["stopped_at_s"] = v.stopped_at_s;
+    j["hold_samples"] = v.hold_samples;
+    j["hold_q"] = v.hold_q;
+    j["hold_drift_rad"] = v.hold_drift_rad;
+    j["hold_rate_rad_s"] = v.hold_rate_rad_s;
+    j["hold_eps_rad_s2"] = v.hold_eps_rad_s2;
+  } else {
+    j["outcome"] = v.outcome;
+  }
+  return j;
 }
 
 }  // namespace poinsot::monitor

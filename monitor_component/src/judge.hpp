@@ -1,5 +1,7 @@
 // The monitor's decision, without DDS, printing or files: given a followed manoeuvre (request, status, profile and
 // the telemetry rows), evaluate the profile's law with poinsot::solver at every row and decide PASS or FAIL.
+// A manoeuvre stopped by a ManeuverCommand (cancel or abort) is judged on its hold instead (judge_stop): after the
+// stop the attitude must stay where it was and the rate and commanded acceleration be zero.
 // The monitor component (monitor.hpp) feeds it and prints and writes what it returns; tests drive it directly
 // (tests/tester, label `tester`).
 //
@@ -35,6 +37,9 @@ struct Manoeuvre {
   std::optional<solver::Profile> profile;
   std::chrono::steady_clock::time_point first_seen{}, request_at{}, status_at{};
   std::vector<Row> rows;
+  std::optional<transport::ManeuverCommand> stop_command;  ///< the cancel or abort that named it
+  std::optional<transport::ManeuverStatus> accepted;       ///< the planner's accepted status, when seen
+  std::vector<transport::AttitudeTelemetry> hold_rows;     ///< idle telemetry after the stop
   bool complete = false, judged = false, missing_flagged = false, progress_printed[4] = {false, false, false, false};
   std::optional<nlohmann::json> verdict;  ///< as the summary file shows it (with the files written)
 };
@@ -42,6 +47,7 @@ struct Manoeuvre {
 struct JudgeLimits {
   double terminal_error_bound_arcsec = 1.0;  ///< PASS bound on the terminal attitude error
   double reference_tolerance_rad = 1e-6;     ///< the sim's q_ref against the monitor's own evaluation of the law
+  double hold_tolerance_rad = 1e-9;          ///< a hold's attitude drift and rate (kinematic sim: exactly still)
 };
 
 struct Verdict {
@@ -60,11 +66,26 @@ struct Verdict {
   double terminal_error_bound_arcsec = 0.0;
   bool against_request = false;            ///< terminal error against the request's qT, ωT (else the profile's end)
   double first_t_s = 0.0, last_t_s = 0.0;  ///< telemetry span
+  // A stopped manoeuvre (outcome "cancelled" or "aborted"; "completed" otherwise, and these stay zero).
+  std::string outcome = "completed";
+  std::string command_id;     ///< the stopping command
+  bool flown = true;          ///< telemetry of it was seen before the stop
+  double stopped_at_s = 0.0;  ///< mission clock of the first hold sample [s]
+  std::size_t hold_samples = 0;
+  transport::Quaternion hold_q{1.0, 0.0, 0.0, 0.0};
+  double hold_drift_rad = 0.0;   ///< largest angle between a hold sample's q and the first
+  double hold_rate_rad_s = 0.0;  ///< largest |ω| while holding
+  double hold_eps_rad_s2 = 0.0;  ///< largest |ε_cmd| while holding
 };
 
 /// Evaluates the law at each row (fills Row::ref, error_rad, ref_mismatch_rad) and decides. Requires m.profile,
 /// m.profile_msg and at least one row.
 [[nodiscard]] Verdict judge(Manoeuvre& m, const JudgeLimits& limits);
+
+/// The verdict of a manoeuvre that m.stop_command stopped: the flown part as judge() sees it (when there is one),
+/// then the hold. PASS when the hold drift and rate are within hold_tolerance_rad (and the flown part's reference
+/// matched), or when it was never flown. The terminal fields are -1 (not applicable).
+[[nodiscard]] Verdict judge_stop(Manoeuvre& m, const JudgeLimits& limits);
 
 /// The verdict as the summary JSON carries it (field names are a public contract: docs/monitor.md).
 [[nodiscard]] nlohmann::json to_json(const Verdict& v);

@@ -44,7 +44,9 @@ bool Monitor::on_configure() {
   profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
   telemetry_reader_ = make_reader<tp::AttitudeTelemetry>([this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
   heartbeat_reader_ = make_reader<tp::Heartbeat>([this](const tp::Heartbeat& h) { on_heartbeat(h); });
-  if (!request_reader_ || !status_reader_ || !profile_reader_ || !telemetry_reader_ || !heartbeat_reader_) {
+  command_reader_ = make_reader<tp::ManeuverCommand>([this](const tp::ManeuverCommand& c) { on_command(c); });
+  if (!command_reader_ || !request_reader_ || !status_reader_ || !profile_reader_ || !telemetry_reader_ ||
+      !heartbeat_reader_) {
     return false;
   }
   if (!config_.output_dir.empty()) {
@@ -64,6 +66,7 @@ int Monitor::run(component::Shutdown& shutdown) {
 }
 
 void Monitor::on_stop_intake() {
+  command_reader_.reset();
   heartbeat_reader_.reset();
   telemetry_reader_.reset();
   profile_reader_.reset();
@@ -107,7 +110,22 @@ void Monitor::on_status(const tp::ManeuverStatus& s) {
   std::lock_guard lock(m_);
   ++n_statuses_;
   Manoeuvre& m = get(s.spacecraft_id, s.request_id);
+  if (s.code == tp::StatusCode::accepted) {  // not an answer: the final one follows
+    ++n_accepted_;
+    if (!m.accepted) m.accepted = s;
+    return;
+  }
+  if (s.code == tp::StatusCode::cancelled && m.status && m.status->code != tp::StatusCode::cancelled) {
+    // A command stopped an answered request: a change of its answer, not a second one.
+    ++n_cancelled_;
+    m.status = s;
+    std::printf("[%s] %s: now cancelled by the planner: %s %s\n", s.spacecraft_id.c_str(), s.request_id.c_str(),
+                s.error_code.c_str(), s.error_message.c_str());
+    std::fflush(stdout);
+    return;
+  }
   if (m.status) return;  // transient-local re-delivery
+  if (s.code == tp::StatusCode::cancelled) ++n_cancelled_;
   m.status = s;
   m.status_at = Clock::now();
   if (m.missing_flagged) {
@@ -140,10 +158,39 @@ void Monitor::on_profile(const tp::ReferenceProfile& p) {
   m.profile = profile.value();
 }
 
+void Monitor::on_command(const tp::ManeuverCommand& c) {
+  std::lock_guard lock(m_);
+  ++n_commands_;
+  std::printf("[%s] command %s from %s: %s%s%s\n", c.spacecraft_id.c_str(), c.command_id.c_str(), c.requester.c_str(),
+              std::string(tp::to_string(c.kind)).c_str(), c.target_request_id.empty() ? "" : " ",
+              c.target_request_id.c_str());
+  std::fflush(stdout);
+  if (c.kind == tp::CommandKind::cancel) {
+    Manoeuvre& m = get(c.spacecraft_id, c.target_request_id);
+    if (!m.stop_command && !m.judged) m.stop_command = c;
+    return;
+  }
+  // Abort: whatever of that spacecraft is flying or still to fly.
+  for (auto& [key, m] : manoeuvres_) {
+    if (m.spacecraft_id == c.spacecraft_id && !m.judged && !m.complete && !m.stop_command && m.profile_msg) {
+      m.stop_command = c;
+    }
+  }
+}
+
 void Monitor::on_telemetry(const tp::AttitudeTelemetry& t) {
   std::lock_guard lock(m_);
   ++n_telemetry_;
-  if (t.request_id.empty()) return;  // idle sim
+  if (t.request_id.empty()) {  // idle sim: holding after a stop, or waiting
+    idle_t_s_[t.spacecraft_id] = t.t_s;
+    for (auto& [key, m] : manoeuvres_) {
+      if (m.spacecraft_id == t.spacecraft_id && m.stop_command && !m.judged && !m.rows.empty() &&
+          t.t_s > m.rows.back().t_s) {
+        m.hold_rows.push_back(t);
+      }
+    }
+    return;
+  }
   Manoeuvre& m = get(t.spacecraft_id, t.request_id);
   if (m.complete) return;
   if (!m.rows.empty() && m.rows.back().t_s == t.t_s) return;  // the repeated terminal sample
@@ -209,6 +256,18 @@ bool Monitor::poll() {
       ++missing_status_;
       alarm("missing answer: no status for request " + m.request_id + " after " +
             std::to_string(config_.status_timeout_s) + " s");
+    }
+    if (m.stop_command && !m.judged) {
+      // Stopped: judged on a few hold samples; never flown: once the sim's clock passed the epoch without it, or
+      // at once when there was no profile at all (cancelled before it was planned).
+      constexpr std::size_t kHoldSamples = 5;
+      const auto idle = idle_t_s_.find(m.spacecraft_id);
+      const bool past_epoch = m.profile_msg && idle != idle_t_s_.end() && idle->second > m.profile_msg->epoch_s + 1.0;
+      const bool unplanned = !m.profile_msg && m.status && m.status->code == tp::StatusCode::cancelled;
+      if ((!m.rows.empty() && m.hold_rows.size() >= kHoldSamples) || (m.rows.empty() && (past_epoch || unplanned))) {
+        judge_stopped(m);
+      }
+      continue;
     }
     if (!m.profile_msg || m.rows.empty() || m.judged) continue;
     const double end_s = m.profile_msg->epoch_s + m.profile_msg->T_s;
@@ -283,6 +342,31 @@ void Monitor::judge(Manoeuvre& m) {
   m.rows.shrink_to_fit();
 }
 
+void Monitor::judge_stopped(Manoeuvre& m) {
+  m.judged = true;
+  const Verdict v =
+      poinsot::monitor::judge_stop(m, {config_.terminal_error_bound_arcsec, config_.reference_tolerance_rad});
+  json out = to_json(v);
+  if (tty_) std::printf("\n");
+  std::printf("=== verdict %s (%s): %s ===\n", v.request_id.c_str(), v.spacecraft_id.c_str(), v.pass ? "PASS" : "FAIL");
+  if (v.flown) {
+    std::printf("  %s by command %s: flown t = %.3f .. %.3f s (%zu samples), peak tracking error %.6g arcsec\n",
+                v.outcome.c_str(), v.command_id.c_str(), v.first_t_s, v.last_t_s, v.telemetry_samples,
+                v.peak_tracking_error_arcsec);
+    std::printf(
+        "  hold from t = %.3f s: q = [%.9f, %.9f, %.9f, %.9f], drift %.3g rad, rate %.3g rad/s, eps %.3g rad/s^2 "
+        "over %zu samples\n",
+        v.stopped_at_s, v.hold_q[0], v.hold_q[1], v.hold_q[2], v.hold_q[3], v.hold_drift_rad, v.hold_rate_rad_s,
+        v.hold_eps_rad_s2, v.hold_samples);
+  } else {
+    std::printf("  %s by command %s before flight: not flown\n", v.outcome.c_str(), v.command_id.c_str());
+  }
+  std::fflush(stdout);
+  m.verdict = std::move(out);
+  ++verdicts_;
+  if (!v.pass) ++failed_verdicts_;
+}
+
 int Monitor::exit_code() const {
   std::lock_guard lock(m_);
   return (failed_verdicts_ == 0 && missing_status_ == 0 && incompatible_qos_ == 0) ? 0 : 1;
@@ -311,7 +395,10 @@ void Monitor::write_summary() const {
                 {"missing_status", missing_status_},
                 {"liveliness_lost", liveliness_lost_},
                 {"deadline_missed", deadline_missed_},
-                {"incompatible_qos", incompatible_qos_}}},
+                {"incompatible_qos", incompatible_qos_},
+                {"commands", n_commands_},
+                {"accepted", n_accepted_},
+                {"cancelled", n_cancelled_}}},
               {"alarms", alarms_},
               {"verdicts", json::array()}};
   for (const std::string& key : order_) {

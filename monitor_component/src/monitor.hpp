@@ -57,14 +57,16 @@ class Monitor final : public component::ComponentBase {
   void on_status(const transport::ManeuverStatus& s);
   void on_profile(const transport::ReferenceProfile& p);
   void on_telemetry(const transport::AttitudeTelemetry& t);
+  void on_command(const transport::ManeuverCommand& c);
   void on_heartbeat(const transport::Heartbeat& h);
   void on_event(const transport::Event& e) override;
   bool on_configure() override;
   void on_stop_intake() override;
   void on_release() override;
   void fill_heartbeat(transport::Heartbeat& hb) const override;
-  void alarm(std::string text);  // under m_
-  void judge(Manoeuvre& m);      // under m_
+  void alarm(std::string text);      // under m_
+  void judge(Manoeuvre& m);          // under m_
+  void judge_stopped(Manoeuvre& m);  // under m_
   /// CSV and SVG of a judged manoeuvre; adds "csv" and "plot" (the files written) to `verdict_json`.
   void write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json& verdict_json) const;
   void write_summary() const;
@@ -78,6 +80,7 @@ class Monitor final : public component::ComponentBase {
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
   std::optional<transport::Reader<transport::AttitudeTelemetry>> telemetry_reader_;
   std::optional<transport::Reader<transport::Heartbeat>> heartbeat_reader_;
+  std::optional<transport::Reader<transport::ManeuverCommand>> command_reader_;
 
   mutable std::mutex m_;
   std::map<std::string, Manoeuvre> manoeuvres_;  ///< by spacecraft_id + '/' + request_id
@@ -89,7 +92,9 @@ class Monitor final : public component::ComponentBase {
   };
   std::map<std::string, Peer> peers_;  ///< by component/instance
   std::vector<std::string> alarms_;
+  std::map<std::string, double> idle_t_s_;  ///< per spacecraft: the newest idle telemetry time [s]
   std::uint64_t n_requests_ = 0, n_statuses_ = 0, n_profiles_ = 0, n_telemetry_ = 0, n_heartbeats_ = 0;
+  std::uint64_t n_commands_ = 0, n_accepted_ = 0, n_cancelled_ = 0;
   std::uint64_t missing_status_ = 0, liveliness_lost_ = 0, deadline_missed_ = 0, incompatible_qos_ = 0;
   int verdicts_ = 0, failed_verdicts_ = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -28,10 +29,26 @@ bool RecentKeys::insert(const std::string& key) {
   return true;
 }
 
-Core::Core(PlannerConfig config)
+namespace {
+constexpr std::size_t kMaxPlanned = 10000;         // profiles not yet ended that cancel/abort can reach
+constexpr std::size_t kMaxPrecancelled = 1024;     // cancels of requests not seen yet
+constexpr std::size_t kCommandsRemembered = 4096;  // command ids (a requester re-sends a command)
+
+double unix_now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::string key_of(const std::string& spacecraft, const std::string& request_id) {
+  return spacecraft + '\x1f' + request_id;
+}
+}  // namespace
+
+Core::Core(PlannerConfig config, ClockFn clock)
     : config_(std::move(config)),
+      clock_(clock ? std::move(clock) : ClockFn(unix_now_s)),
       served_(config_.spacecraft.begin(), config_.spacecraft.end()),
-      seen_(config_.dedup_capacity) {}
+      seen_(config_.dedup_capacity),
+      commands_seen_(kCommandsRemembered) {}
 
 double Core::solve_time_mean_us() const noexcept {
   const auto n = solves_.load();
@@ -44,6 +61,14 @@ std::string_view to_string(PlannerError e) noexcept {
       return "publish_failed";
     case PlannerError::internal_error:
       return "internal_error";
+    case PlannerError::stale_epoch:
+      return "stale_epoch";
+    case PlannerError::bad_epoch:
+      return "bad_epoch";
+    case PlannerError::cancelled:
+      return "cancelled";
+    case PlannerError::aborted:
+      return "aborted";
   }
   return "unknown";
 }
@@ -74,10 +99,55 @@ tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, solver::ErrorCo
 
 tp::ManeuverStatus Core::status_of(const tp::ManeuverRequest& r, PlannerError code, std::string_view message,
                                    double solve_time_us) {
-  return make_status(r, tp::StatusCode::failed, to_string(code), message, solve_time_us);
+  tp::StatusCode status = tp::StatusCode::failed;
+  if (code == PlannerError::stale_epoch || code == PlannerError::bad_epoch) status = tp::StatusCode::rejected;
+  if (code == PlannerError::cancelled || code == PlannerError::aborted) status = tp::StatusCode::cancelled;
+  return make_status(r, status, to_string(code), message, solve_time_us);
 }
 
-Outcome Core::handle(const tp::ManeuverRequest& r) {
+tp::ManeuverStatus Core::cancelled_status(const tp::ManeuverRequest& r, PlannerError why, const tp::ManeuverCommand& c,
+                                          double now_s) {
+  cancelled_.fetch_add(1, std::memory_order_relaxed);
+  return status_of(r, why,
+                   fmt::format("{} {} by {} at t = {:.3f} s", why == PlannerError::aborted ? "aborted" : "cancelled",
+                               c.command_id.substr(0, 64), c.requester.substr(0, 64), now_s),
+                   0.0);
+}
+
+std::vector<tp::ManeuverStatus> Core::command(const tp::ManeuverCommand& c) {
+  std::vector<tp::ManeuverStatus> out;
+  if (!served_.empty() && !served_.contains(c.spacecraft_id)) return out;
+  if (!commands_seen_.insert(key_of(c.spacecraft_id, c.command_id))) return out;  // a re-sent command
+  const double now = clock_();
+  std::erase_if(planned_, [&](const Planned& p) { return p.end_s <= now; });
+  if (c.kind == tp::CommandKind::abort) {
+    for (const Planned& p : planned_) {
+      if (p.request.spacecraft_id == c.spacecraft_id)
+        out.push_back(cancelled_status(p.request, PlannerError::aborted, c, now));
+    }
+    std::erase_if(planned_, [&](const Planned& p) { return p.request.spacecraft_id == c.spacecraft_id; });
+    spdlog::info("abort {} ({}): {} planned request(s) cancelled", c.command_id, c.spacecraft_id, out.size());
+    return out;
+  }
+  const auto it = std::find_if(planned_.begin(), planned_.end(), [&](const Planned& p) {
+    return p.request.spacecraft_id == c.spacecraft_id && p.request.request_id == c.target_request_id;
+  });
+  if (it != planned_.end()) {
+    out.push_back(cancelled_status(it->request, PlannerError::cancelled, c, now));
+    planned_.erase(it);
+  } else if (!seen_.contains(key_of(c.spacecraft_id, c.target_request_id))) {
+    // The cancel overtook its request: answer the request cancelled when it comes.
+    if (precancelled_.size() >= kMaxPrecancelled) precancelled_.erase(precancelled_.begin());
+    precancelled_[key_of(c.spacecraft_id, c.target_request_id)] =
+        fmt::format("cancelled {} by {} before it was planned", c.command_id.substr(0, 64), c.requester.substr(0, 64));
+  } else {
+    spdlog::info("cancel {}: request {} has no profile still to fly (answered, ended or cancelled)", c.command_id,
+                 c.target_request_id);
+  }
+  return out;
+}
+
+Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(const tp::ManeuverStatus&)>& on_accepted) {
   const auto answer = [&](solver::ErrorCode code, std::string_view message, double solve_us) {
     return Outcome{Outcome::Kind::answered, status_of(r, code, message, solve_us), std::nullopt};
   };
@@ -86,7 +156,8 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
     spdlog::debug("request {} for spacecraft {} not served here", r.request_id, r.spacecraft_id);
     return {Outcome::Kind::not_served, {}, std::nullopt};
   }
-  if (!seen_.insert(r.spacecraft_id + '\x1f' + r.request_id)) {
+  const std::string key = key_of(r.spacecraft_id, r.request_id);
+  if (!seen_.insert(key)) {
     duplicates_.fetch_add(1, std::memory_order_relaxed);
     spdlog::debug("duplicate request {} ignored (already answered)", r.request_id);
     return {Outcome::Kind::duplicate, {}, std::nullopt};
@@ -100,6 +171,29 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
   if (!std::isfinite(r.sample_period_s) || r.sample_period_s < 0.0 || !std::isfinite(r.epoch_s)) {
     return answer(solver::ErrorCode::bad_request, "sample_period_s and epoch_s must be finite, period >= 0", 0.0);
   }
+  if (const auto pc = precancelled_.find(key); pc != precancelled_.end()) {
+    Outcome out{Outcome::Kind::answered, status_of(r, PlannerError::cancelled, pc->second, 0.0), std::nullopt};
+    precancelled_.erase(pc);
+    cancelled_.fetch_add(1, std::memory_order_relaxed);
+    return out;
+  }
+  // epoch_s = 0 is "as soon as possible" (set after the solve); any other epoch is checked against the clock.
+  if (r.epoch_s != 0.0) {
+    const double now = clock_();
+    const auto reject = [&](PlannerError e, std::string_view what, double limit_s) {
+      return Outcome{Outcome::Kind::answered,
+                     status_of(r, e,
+                               fmt::format("epoch_s {:.3f} is {:.3f} s {} the mission clock ({:.3f} s; limit {} s)",
+                                           r.epoch_s, std::abs(r.epoch_s - now), what, now, limit_s),
+                               0.0),
+                     std::nullopt};
+    };
+    if (now - r.epoch_s > config_.max_epoch_age_s)
+      return reject(PlannerError::stale_epoch, "behind", config_.max_epoch_age_s);
+    if (r.epoch_s - now > config_.max_epoch_lead_s)
+      return reject(PlannerError::bad_epoch, "ahead of", config_.max_epoch_lead_s);
+  }
+  if (on_accepted) on_accepted(make_status(r, tp::StatusCode::accepted, "", "", 0.0));
 
   solver::ManeuverSpec spec;
   spec.q0 = solver::from_wxyz(r.q0);
@@ -122,8 +216,9 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
   if (!result) {
     return answer(result.error().code(), result.error().message(), solve_us);
   }
-  auto encoded =
-      tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, r.epoch_s, r.sample_period_s);
+  // As soon as possible: the answer time plus the lead, so that the profile reaches the sim before its epoch.
+  const double epoch_s = r.epoch_s == 0.0 ? clock_() + config_.epoch_lead_s : r.epoch_s;
+  auto encoded = tp::make_reference_profile(result.value(), r.spacecraft_id, r.request_id, epoch_s, r.sample_period_s);
   if (!encoded) {
     // Only the sampled copy can fail (too many samples for the IDL bound): the request asked for it.
     return answer(solver::ErrorCode::bad_sample_time, encoded.error().message(), solve_us);
@@ -135,6 +230,8 @@ Outcome Core::handle(const tp::ManeuverRequest& r) {
     out.status.error_message += report.warning(i);
   }
   out.profile = std::move(encoded).value();
+  if (planned_.size() >= kMaxPlanned) planned_.pop_front();
+  planned_.push_back(Planned{r, epoch_s + r.T_s});
   return out;
 }
 

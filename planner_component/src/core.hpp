@@ -3,13 +3,23 @@
 // (request reader, profile and status writers, status retention, heartbeat); tests drive the core directly
 // (tests/tester, label `tester`).
 //
-// Contract: handle() allocates (profile, strings), blocks for the solve (plus config.inject_delay_ms) and is for one
-// thread; the counters are atomics, readable from any thread (the heartbeat).
+// Time: every epoch is on the mission clock (component_kit/mission_clock.hpp), which the core reads through the
+// function it is given (tests give it a fixed one). epoch_s = 0 means "as soon as possible": the core sets the epoch
+// to its answer time plus epoch_lead_s. An epoch more than max_epoch_age_s in the past is rejected stale_epoch (an
+// old command re-sent, or delayed, must not be flown part-way), one more than max_epoch_lead_s ahead bad_epoch.
+// Commands (ManeuverCommand): cancel marks a planned request `cancelled` (or one not seen yet, which is then answered
+// cancelled when it arrives), abort marks every planned request of the spacecraft that has not ended.
+//
+// Contract: handle() and command() allocate (profile, strings), handle() blocks for the solve (plus
+// config.inject_delay_ms); both are for one thread; the counters are atomics, readable from any thread (the
+// heartbeat).
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -32,6 +42,10 @@ struct PlannerConfig {
   /// its own, so without a bound the planner's memory grows with every request it ever answered. Older statuses
   /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all.
   std::size_t status_retention = 10000;
+  double epoch_lead_s = 0.5;          ///< epoch_s = 0: the epoch is the answer time plus this [s]
+  double max_epoch_age_s = 1.0;       ///< an epoch further in the past is rejected stale_epoch [s]
+  double max_epoch_lead_s = 86400.0;  ///< an epoch further ahead is rejected bad_epoch [s]
+  bool use_sim_time = false;          ///< the mission clock is poinsot/clock (the ports read it), else UNIX time
 };
 
 /// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (worker thread only).
@@ -40,6 +54,7 @@ class RecentKeys {
   explicit RecentKeys(std::size_t capacity);
   /// True when `key` was not seen yet (and remembers it).
   bool insert(const std::string& key);
+  [[nodiscard]] bool contains(const std::string& key) const { return set_.contains(key); }
 
  private:
   std::size_t capacity_;
@@ -53,6 +68,10 @@ class RecentKeys {
 enum class PlannerError : std::uint8_t {
   publish_failed,  ///< the profile could not be written
   internal_error,  ///< an unexpected exception while handling the request
+  stale_epoch,     ///< rejected: epoch_s more than max_epoch_age_s in the past
+  bad_epoch,       ///< rejected: epoch_s more than max_epoch_lead_s ahead
+  cancelled,       ///< status cancelled: a cancel command named the request
+  aborted,         ///< status cancelled: an abort command stopped the spacecraft
 };
 [[nodiscard]] std::string_view to_string(PlannerError e) noexcept;
 
@@ -70,10 +89,19 @@ struct Outcome {
 
 class Core {
  public:
-  explicit Core(PlannerConfig config);
+  using ClockFn = std::function<double()>;
+  /// `clock`: seconds on the mission clock; empty = UNIX time.
+  explicit Core(PlannerConfig config, ClockFn clock = {});
 
-  /// Decides what `r` gets. Never throws for bad input (it is answered rejected or failed).
-  [[nodiscard]] Outcome handle(const transport::ManeuverRequest& r);
+  /// Decides what `r` gets. Never throws for bad input (it is answered rejected or failed). `on_accepted` (may be
+  /// empty) is called with the `accepted` status once the request passed validation, before the solve.
+  [[nodiscard]] Outcome handle(const transport::ManeuverRequest& r,
+                               const std::function<void(const transport::ManeuverStatus&)>& on_accepted = {});
+  /// The statuses a command changes (each `cancelled`), to be published; empty for another planner's spacecraft, a
+  /// repeated command_id or nothing to cancel.
+  [[nodiscard]] std::vector<transport::ManeuverStatus> command(const transport::ManeuverCommand& c);
+  /// Seconds on the mission clock.
+  [[nodiscard]] double now_s() const { return clock_(); }
 
   /// The ok status of `r`.
   [[nodiscard]] static transport::ManeuverStatus ok_status(const transport::ManeuverRequest& r, double solve_time_us);
@@ -90,14 +118,27 @@ class Core {
   [[nodiscard]] std::uint64_t duplicates() const noexcept { return duplicates_.load(); }
   [[nodiscard]] std::uint64_t not_served() const noexcept { return not_served_.load(); }
   [[nodiscard]] std::uint64_t solves() const noexcept { return solves_.load(); }
+  [[nodiscard]] std::uint64_t cancelled() const noexcept { return cancelled_.load(); }
   [[nodiscard]] double solve_time_mean_us() const noexcept;
   [[nodiscard]] double solve_time_max_us() const noexcept { return solve_time_max_us_.load(); }
 
  private:
+  /// An ok answer whose profile has not ended yet: what cancel and abort can still stop.
+  struct Planned {
+    transport::ManeuverRequest request;
+    double end_s = 0.0;  ///< epoch + T on the mission clock
+  };
+  [[nodiscard]] transport::ManeuverStatus cancelled_status(const transport::ManeuverRequest& r, PlannerError why,
+                                                           const transport::ManeuverCommand& c, double now_s);
+
   PlannerConfig config_;
+  ClockFn clock_;
   std::set<std::string> served_;
   RecentKeys seen_;
-  std::atomic<std::uint64_t> duplicates_{0}, not_served_{0}, solves_{0};
+  RecentKeys commands_seen_;
+  std::deque<Planned> planned_;                      ///< oldest first; pruned when ended
+  std::map<std::string, std::string> precancelled_;  ///< request key -> why, for cancels that came first (bounded)
+  std::atomic<std::uint64_t> duplicates_{0}, not_served_{0}, solves_{0}, cancelled_{0};
   std::atomic<double> solve_time_sum_us_{0.0}, solve_time_max_us_{0.0};
 };
 

@@ -18,6 +18,14 @@ int run(int argc, char** argv) {
       .add("default_method", "--default-method", c.default_method, "method when a request names none")
       .add("status_retention", "--status-retention", c.status_retention,
            "newest statuses kept for late joiners; older ones are unregistered (0 = keep all)")
+      .add("epoch_lead_s", "--epoch-lead", c.epoch_lead_s,
+           "epoch_s = 0 (as soon as possible): the epoch is the answer time plus this [s]", CLI::Range(0.0, 3600.0))
+      .add("max_epoch_age_s", "--max-epoch-age", c.max_epoch_age_s,
+           "an epoch further in the past is rejected stale_epoch [s]", CLI::Range(0.0, 86400.0))
+      .add("max_epoch_lead_s", "--max-epoch-lead", c.max_epoch_lead_s,
+           "an epoch further ahead is rejected bad_epoch [s]", CLI::Range(0.0, 3.2e7))
+      .add("use_sim_time", "--use-sim-time,!--no-use-sim-time", c.use_sim_time,
+           "mission clock from poinsot/clock (a faster-than-real-time sim) instead of UNIX time")
       .add("inject_delay_ms", "--inject-delay-ms", c.inject_delay_ms,
            "fault injection: sleep this long before each solve (tests of a slow or killed planner)",
            CLI::Range(0, 3'600'000));

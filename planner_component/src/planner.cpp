@@ -9,7 +9,9 @@ namespace poinsot::planner {
 namespace tp = poinsot::transport;
 
 Planner::Planner(component::CommonOptions common, PlannerConfig config)
-    : ComponentBase("planner", std::move(common)), core_(std::move(config)) {}
+    : ComponentBase("planner", std::move(common)),
+      clock_(config.use_sim_time),
+      core_(std::move(config), [this] { return clock_.now_s(); }) {}
 
 Planner::~Planner() {
   shutdown();
@@ -21,11 +23,20 @@ bool Planner::on_configure() {
   if (!status_writer_ || !profile_writer_) return false;
   // The reader comes last: a request can then always be answered. Requests that arrive before activate() wait in
   // the queue.
+  if (clock_.use_sim_time()) {
+    clock_reader_ = make_reader<tp::ClockTick>([this](const tp::ClockTick& t) { clock_.on_tick(t); });
+    if (!clock_reader_) return false;
+  }
+  command_reader_ = make_reader<tp::ManeuverCommand>([this](const tp::ManeuverCommand& c) { on_command(c); });
   request_reader_ = make_reader<tp::ManeuverRequest>([this](const tp::ManeuverRequest& r) { on_request(r); });
-  if (!request_reader_) return false;
-  spdlog::info("configured: transport {}, domain {}, instance {}, serving {}", common().transport, common().domain_id,
-               common().instance,
-               core_.served_count() == 0 ? std::string("every spacecraft") : fmt::format("{}", core_.served_count()));
+  if (!request_reader_ || !command_reader_) return false;
+  spdlog::info(
+      "configured: transport {}, domain {}, instance {}, serving {}, clock {}, epoch lead {} s, max age {} s, max "
+      "lead {} s",
+      common().transport, common().domain_id, common().instance,
+      core_.served_count() == 0 ? std::string("every spacecraft") : fmt::format("{}", core_.served_count()),
+      clock_.use_sim_time() ? "poinsot/clock (use_sim_time)" : "UNIX time", core_.config().epoch_lead_s,
+      core_.config().max_epoch_age_s, core_.config().max_epoch_lead_s);
   return true;
 }
 
@@ -39,6 +50,8 @@ bool Planner::on_activate() {
 // (requesters re-send until they get a status, see docs/planner.md).
 void Planner::on_stop_intake() {
   request_reader_.reset();
+  command_reader_.reset();
+  clock_reader_.reset();
   {
     std::lock_guard lock(queue_m_);
     stopping_ = true;
@@ -69,12 +82,23 @@ void Planner::on_request(const tp::ManeuverRequest& r) {
   queue_cv_.notify_one();
 }
 
+void Planner::on_command(const tp::ManeuverCommand& c) {
+  std::lock_guard lock(queue_m_);
+  if (commands_.size() >= core_.config().queue_capacity) {
+    spdlog::warn("command queue full ({}): command {} dropped", commands_.size(), c.command_id);
+    return;
+  }
+  commands_.push_back(c);
+  queue_cv_.notify_one();
+}
+
 void Planner::worker() {
   for (;;) {
     tp::ManeuverRequest r;
+    std::optional<tp::ManeuverCommand> c;
     {
       std::unique_lock lock(queue_m_);
-      const auto ready = [this] { return stopping_ || !queue_.empty(); };
+      const auto ready = [this] { return stopping_ || !queue_.empty() || !commands_.empty(); };
       const std::size_t retention = core_.config().status_retention;
       if (retention > 0 && retained_statuses_.size() > retention) {
         // Statuses wait for their acknowledgement to be retired: look again when idle, not only on the next answer.
@@ -87,11 +111,35 @@ void Planner::worker() {
         queue_cv_.wait(lock, ready);
       }
       if (stopping_) return;
-      r = std::move(queue_.front());
-      queue_.pop_front();
+      if (!commands_.empty()) {
+        c = std::move(commands_.front());
+        commands_.pop_front();
+      } else {
+        r = std::move(queue_.front());
+        queue_.pop_front();
+      }
+    }
+    if (c) {
+      try {
+        // Not answers: each replaces the request's earlier answer (same instance), already counted and retained.
+        for (const tp::ManeuverStatus& s : core_.command(*c)) {
+          spdlog::info("request {} ({}): cancelled: {}", s.request_id, s.spacecraft_id, s.error_message);
+          if (auto st = status_writer_->write(s); !st) {
+            spdlog::error("status for {} not written: {}", s.request_id, st.error().message());
+          }
+        }
+      } catch (const std::exception& e) {
+        spdlog::error("command {}: unexpected exception: {}", c->command_id, e.what());
+      }
+      continue;
     }
     try {
-      publish(r, core_.handle(r));
+      // The accepted status goes out before the solve; the final answer replaces it (same instance).
+      publish(r, core_.handle(r, [this](const tp::ManeuverStatus& s) {
+        if (auto st = status_writer_->write(s); !st) {
+          spdlog::warn("accepted status for {} not written: {}", s.request_id, st.error().message());
+        }
+      }));
     } catch (const std::exception& e) {
       // Bad input must never stop the planner: whatever went wrong, answer and carry on.
       spdlog::error("request {}: unexpected exception: {}", r.request_id, e.what());

@@ -21,6 +21,7 @@
 
 #include "core.hpp"
 #include "poinsot/component/lifecycle.hpp"
+#include "poinsot/component/mission_clock.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::planner {
@@ -38,19 +39,24 @@ class Planner final : public component::ComponentBase {
   void fill_heartbeat(transport::Heartbeat& hb) const override;
 
   void on_request(const transport::ManeuverRequest& r);
+  void on_command(const transport::ManeuverCommand& c);
   void worker();
   void publish(const transport::ManeuverRequest& r, Outcome outcome);
   void answer(const transport::ManeuverStatus& s);
   void retire_acknowledged_statuses();
 
+  component::MissionClock clock_;  // before core_, which reads it
   Core core_;
   std::optional<transport::Writer<transport::ManeuverStatus>> status_writer_;
   std::optional<transport::Writer<transport::ReferenceProfile>> profile_writer_;
   std::optional<transport::Reader<transport::ManeuverRequest>> request_reader_;
+  std::optional<transport::Reader<transport::ManeuverCommand>> command_reader_;
+  std::optional<transport::Reader<transport::ClockTick>> clock_reader_;  ///< use_sim_time only
 
   std::mutex queue_m_;
   std::condition_variable queue_cv_;
   std::deque<transport::ManeuverRequest> queue_;
+  std::deque<transport::ManeuverCommand> commands_;  ///< served before queued requests (a cancel must not wait)
   bool stopping_ = false;
   std::thread worker_;
   std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker

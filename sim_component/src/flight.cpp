@@ -19,43 +19,67 @@ std::array<double, 3> arr(const Vec3& v) {
 }
 }  // namespace
 
-Stepper::Stepper(const SimConfig& config)
+Stepper::Stepper(const SimConfig& config, double t0_s)
     : config_(config),
       h_nominal_s_(1.0 / config.integration_rate_hz),
       telemetry_period_s_(1.0 / config.telemetry_rate_hz),
+      t_s_(t0_s),
+      next_telemetry_s_(t0_s),
       rng_(config.seed) {
   if (config_.disturbance_rad_s2.size() == 3) {
     disturbance_ = {config_.disturbance_rad_s2[0], config_.disturbance_rad_s2[1], config_.disturbance_rad_s2[2]};
   }
 }
 
-bool Stepper::offer(Flight f) {
-  if (!active_) {
-    start(std::move(f), true);
-    next_telemetry_s_ = t_s_;
-    return true;
+void Stepper::remember(const std::string& request_id) {
+  constexpr std::size_t kRemembered = 1024;
+  if (!done_.insert(request_id).second) return;
+  done_order_.push_back(request_id);
+  if (done_order_.size() > kRemembered) {
+    done_.erase(done_order_.front());
+    done_order_.pop_front();
   }
-  if (f.msg.epoch_s <= t_s_ + kTimeEps_s) {
-    start(std::move(f), false);
-  } else {
-    next_ = std::move(f);
-  }
-  return false;
 }
 
-void Stepper::start(Flight f, bool idle) {
-  if (idle) {
-    // An idle simulator may set its clock: the manoeuvre starts at its epoch from the request's initial state
-    // (or the profile's, identical to 1e-9 by the planner's verification when the request was not seen).
-    t_s_ = f.msg.epoch_s;
-    if (f.initial) {
-      s_ = *f.initial;
-    } else {
-      const solver::KinematicState k = f.profile.at(0.0);
-      s_ = State{k.q, k.w};
-    }
-  } else {
+bool Stepper::offer(Flight f) {
+  const std::string& id = f.msg.request_id;
+  if (done_.contains(id) || (active_ && active_->msg.request_id == id) ||
+      std::any_of(queue_.begin(), queue_.end(), [&](const Flight& q) { return q.msg.request_id == id; })) {
+    spdlog::debug("profile {} refused: already flown, cancelled or queued", id);
+    return false;
+  }
+  if (f.msg.epoch_s + f.msg.T_s <= t_s_ + kTimeEps_s) {
+    spdlog::warn("profile {} refused: it ended at t = {:.3f} s, the clock is at {:.3f} s", id,
+                 f.msg.epoch_s + f.msg.T_s, t_s_);
+    remember(id);
+    return false;
+  }
+  const auto at = std::upper_bound(queue_.begin(), queue_.end(), f.msg.epoch_s,
+                                   [](double e, const Flight& q) { return e < q.msg.epoch_s; });
+  spdlog::info("profile {} queued for t = {:.3f} s ({:.3f} s from now, {} queued before it)", id, f.msg.epoch_s,
+               f.msg.epoch_s - t_s_, at - queue_.begin());
+  queue_.insert(at, std::move(f));
+  return true;
+}
+
+void Stepper::start(Flight f) {
+  const double into_s = t_s_ - f.msg.epoch_s;  // > 0: started late, part-way in
+  if (active_) {
+    // A re-plan: the new profile takes over from the state the spacecraft is in.
     spdlog::info("profile {} replaces {} at t = {:.3f} s", f.msg.request_id, active_->msg.request_id, t_s_);
+    remember(active_->msg.request_id);
+  } else if (into_s > kTimeEps_s) {
+    // Idle and late (a sim that started after the epoch): from the reference where the profile is now.
+    const solver::KinematicState k = f.profile.at(into_s);
+    s_ = State{k.q, k.w};
+    spdlog::warn("profile {} starts {:.3f} s late, part-way in, from its reference state", f.msg.request_id, into_s);
+  } else if (f.initial) {
+    // Idle: from the request's initial state (or the profile's, identical to 1e-9 by the planner's verification
+    // when the request was not seen).
+    s_ = *f.initial;
+  } else {
+    const solver::KinematicState k = f.profile.at(0.0);
+    s_ = State{k.q, k.w};
   }
   if (!f.qT) f.qT = f.profile.at(f.profile.T_s()).q;
   if (!f.wT) f.wT = f.profile.at(f.profile.T_s()).w;
@@ -65,6 +89,39 @@ void Stepper::start(Flight f, bool idle) {
   spdlog::info("flying {} ({}, T = {} s, J = {:.6g} rad^2/s^3) from t = {:.3f} s", f.msg.request_id, f.msg.method,
                f.msg.T_s, f.msg.J_rad2_s3, t_s_);
   active_ = std::move(f);
+}
+
+ManeuverReport Stepper::stop(const char* by) {
+  ManeuverReport r = finish();
+  r.stopped_by = by;
+  r.hold_q = s_.q;
+  // Hold: a kinematic sim can stop the rotation at once; ε = 0 from here on (idle), so the attitude stays.
+  s_.w_rad_s = Vec3::Zero();
+  spdlog::info("{} {} at t = {:.3f} s: holding q = [{:.9f}, {:.9f}, {:.9f}, {:.9f}]", by, r.request_id, t_s_, s_.q.w(),
+               s_.q.x(), s_.q.y(), s_.q.z());
+  return r;
+}
+
+std::optional<ManeuverReport> Stepper::cancel(const std::string& request_id) {
+  remember(request_id);
+  if (active_ && active_->msg.request_id == request_id) return stop("cancel");
+  const auto n = std::erase_if(queue_, [&](const Flight& q) { return q.msg.request_id == request_id; });
+  if (n > 0) spdlog::info("cancel {}: dropped from the queue before its epoch", request_id);
+  return std::nullopt;
+}
+
+void Stepper::advance_idle_to(double t_s) {
+  if (active_ || t_s <= t_s_) return;
+  t_s_ = t_s;
+  next_telemetry_s_ = std::max(next_telemetry_s_, t_s_);
+}
+
+std::optional<ManeuverReport> Stepper::abort() {
+  for (const Flight& q : queue_) remember(q.msg.request_id);
+  if (!queue_.empty()) spdlog::info("abort: {} queued profile(s) dropped", queue_.size());
+  queue_.clear();
+  if (active_) return stop("abort");
+  return std::nullopt;
 }
 
 Vec3 Stepper::command(double t_s) {
@@ -105,21 +162,33 @@ ManeuverReport Stepper::finish() {
   report_.terminal_attitude_error_arcsec = solver::attitude_error_angle_rad(s_.q, *f.qT) * kArcsecPerRad;
   report_.terminal_rate_error_rad_s = (s_.w_rad_s - *f.wT).norm();
   report_.wall_s = std::chrono::duration<double>(Clock::now() - flight_wall_start_).count();
+  report_.t_end_s = t_s_;
+  remember(f.msg.request_id);
   active_.reset();
   return report_;
 }
 
 StepOutput Stepper::step() {
   StepOutput out;
-  if (next_ && t_s_ + kTimeEps_s >= next_->msg.epoch_s) {
-    start(std::move(*next_), !active_);
-    next_.reset();
+  // Every due profile in epoch order; a later due one takes over from an earlier (only the newest plan flies).
+  while (!queue_.empty() && t_s_ + kTimeEps_s >= queue_.front().msg.epoch_s) {
+    Flight f = std::move(queue_.front());
+    queue_.pop_front();
+    if (f.msg.epoch_s + f.msg.T_s <= t_s_ + kTimeEps_s) {
+      spdlog::warn("profile {} dropped: it ended at t = {:.3f} s, before it could be flown", f.msg.request_id,
+                   f.msg.epoch_s + f.msg.T_s);
+      remember(f.msg.request_id);
+      continue;
+    }
+    start(std::move(f));
+    out.started = true;
   }
-  // The last step lands exactly on the end of the manoeuvre (and on a scheduled take-over), so the terminal
+  if (out.started) next_telemetry_s_ = std::min(next_telemetry_s_, t_s_);
+  // The last step lands exactly on the end of the manoeuvre (and on the next queued epoch), so the terminal
   // error is measured at t = T, not one step later.
   double h_s = h_nominal_s_;
   if (active_) h_s = std::min(h_s, active_->msg.epoch_s + active_->msg.T_s - t_s_);
-  if (next_) h_s = std::min(h_s, next_->msg.epoch_s - t_s_);
+  if (!queue_.empty()) h_s = std::min(h_s, queue_.front().msg.epoch_s - t_s_);
   h_s = std::max(h_s, 0.0);
   const Vec3 feedback = command(t_s_);
   const auto eps = [&](double t) -> Vec3 {

@@ -1,17 +1,26 @@
-// The simulator's flight, without DDS or wall clock: a stepper that flies the current profile from its epoch on
-// the sim's own mission clock (fixed-step RK4 of 2Λ' = Λ∘ω, ω' = ε; ε from the profile, optionally plus feedback on
-// noisy rates and a constant disturbance), schedules a take-over profile at its epoch, and says what the ports must
-// publish after each step (telemetry samples, the completed manoeuvre's report). The component (sim.hpp) adds the
-// readers, the telemetry writer and the pacing against the wall clock; tests drive the stepper directly
-// (tests/tester, label `tester`).
+// The simulator's flight, without DDS or wall clock: a stepper that flies profiles from their epochs on the sim's
+// own mission clock (fixed-step RK4 of 2Λ' = Λ∘ω, ω' = ε; ε from the profile, optionally plus feedback on noisy
+// rates and a constant disturbance), and says what the ports must publish after each step (telemetry samples, the
+// completed manoeuvre's report).
+//
+// Time and sequencing: the clock only moves forward (it starts where the ports say, UNIX time in the sim). Offered
+// profiles wait in a queue ordered by epoch; each starts at its epoch, taking over from the current state when
+// another is still flying (a re-plan), from the request's initial state when idle. So several manoeuvres fly back
+// to back. A profile whose epoch has passed starts at once, part-way in (idle: from its reference state there); one
+// that has already ended is dropped. cancel(id) drops a queued profile or stops the flight; abort() stops the flight
+// and empties the queue. A stopped flight holds: ω = 0 at once (kinematic sim) and ε = 0, attitude constant. The
+// component (sim.hpp) adds the readers, the telemetry writer and the pacing against the wall clock; tests drive the
+// stepper directly (tests/tester, label `tester`).
 //
 // Contract: one thread; offer() and step() allocate only when a flight starts (the Flight is moved in).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,6 +55,9 @@ struct ManeuverReport {
   std::uint64_t steps = 0;
   std::uint64_t telemetry_samples = 0;
   double wall_s = 0.0;
+  std::string stopped_by;  ///< empty: completed; "cancel" or "abort": stopped mid-flight, then held
+  double t_end_s = 0.0;    ///< mission clock when it completed or was stopped [s]
+  solver::Quat hold_q = solver::Quat::Identity();  ///< stopped: the attitude held
 };
 
 /// One profile to fly, with the request's end state when the sim saw the request.
@@ -67,25 +79,37 @@ struct StepOutput {
   std::optional<Telemetry> sample;        ///< the state at the start of the step, when telemetry is due
   std::optional<Telemetry> final_sample;  ///< the terminal state, when the manoeuvre ended in this step
   std::optional<ManeuverReport> completed;
+  bool started = false;  ///< a flight started in this step (the ports restart their pacing)
 };
 
 class Stepper {
  public:
-  explicit Stepper(const SimConfig& config);
+  /// `t0_s`: where the clock starts (the sim passes UNIX time).
+  explicit Stepper(const SimConfig& config, double t0_s = 0.0);
 
-  /// A new profile. Idle: flown at once from its epoch (the clock is set to it; returns true: restart pacing).
-  /// Flying: takes over now when its epoch is past, else at its epoch.
+  /// A new profile, queued by epoch (it starts in the next step when its epoch is due). False when it is refused:
+  /// already ended, already flown, cancelled or queued (a re-delivered sample).
   bool offer(Flight f);
-  /// One integration step (shortened to land on the manoeuvre's end and on a scheduled take-over).
+  /// Drops `request_id` from the queue, or stops it when it is flying (returns its report, the spacecraft then
+  /// holds). Remembered, so a re-delivered profile of it is refused.
+  std::optional<ManeuverReport> cancel(const std::string& request_id);
+  /// Stops the flight (returns its report) and empties the queue; the spacecraft holds.
+  std::optional<ManeuverReport> abort();
+  /// Moves an idle clock forward to `t_s` (never back; a no-op when flying): the sim's start-up time.
+  void advance_idle_to(double t_s);
+  /// One integration step (shortened to land on the manoeuvre's end and on the next queued epoch).
   StepOutput step();
 
   [[nodiscard]] double t_s() const noexcept { return t_s_; }
   [[nodiscard]] bool flying() const noexcept { return active_.has_value(); }
+  [[nodiscard]] std::size_t queued() const noexcept { return queue_.size(); }
   [[nodiscard]] const State& state() const noexcept { return s_; }
 
  private:
-  void start(Flight f, bool idle);
+  void start(Flight f);
   [[nodiscard]] ManeuverReport finish();
+  [[nodiscard]] ManeuverReport stop(const char* by);
+  void remember(const std::string& request_id);
   [[nodiscard]] Telemetry telemetry(double t_s, const solver::Vec3& eps_cmd, int repeats);
   [[nodiscard]] solver::Vec3 command(double t_s);
 
@@ -96,7 +120,9 @@ class Stepper {
   double t_s_ = 0.0;
   double next_telemetry_s_ = 0.0;
   std::optional<Flight> active_;
-  std::optional<Flight> next_;  ///< takes over at its epoch
+  std::deque<Flight> queue_;    ///< by epoch, earliest first
+  std::set<std::string> done_;  ///< flown, stopped or cancelled request ids (bounded by done_order_)
+  std::deque<std::string> done_order_;
   ManeuverReport report_;
   std::chrono::steady_clock::time_point flight_wall_start_{};
   solver::Vec3 disturbance_{0.0, 0.0, 0.0};

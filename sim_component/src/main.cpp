@@ -25,8 +25,8 @@ int run(int argc, char** argv) {
       .add("disturbance_rad_s2", "--disturbance", c.disturbance_rad_s2, "constant disturbance [rad/s^2] x y z",
            std::nullopt, 3)
       .add("seed", "--seed", c.seed, "noise seed")
-      .add("exit_after", "--exit-after", c.exit_after, "exit after N completed manoeuvres (0 = until a signal)",
-           CLI::NonNegativeNumber)
+      .add("exit_after", "--exit-after", c.exit_after,
+           "exit after N manoeuvres completed or stopped by a command (0 = until a signal)", CLI::NonNegativeNumber)
       .add("afap_publish_pause_us", "", c.afap_publish_pause_us,
            "afap: pause per telemetry sample so best-effort readers keep up [us]", CLI::NonNegativeNumber)
       .add("final_sample_repeats", "", c.final_sample_repeats,

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "poinsot/component/mission_clock.hpp"
 #include "poinsot/transport/profile_codec.hpp"
 
 namespace poinsot::sim {
@@ -23,7 +24,9 @@ Vec3 vec(const std::array<double, 3>& a) {
 }  // namespace
 
 Sim::Sim(component::CommonOptions common, SimConfig config)
-    : ComponentBase("sim", std::move(common)), config_(std::move(config)), stepper_(config_) {
+    : ComponentBase("sim", std::move(common)),
+      config_(std::move(config)),
+      stepper_(config_, component::MissionClock::unix_now_s()) {
   if (config_.time_mode == "scaled") mode_ = TimeMode::scaled;
   if (config_.time_mode == "afap") mode_ = TimeMode::afap;
 }
@@ -44,24 +47,32 @@ bool Sim::on_configure() {
   }
   telemetry_writer_ = make_writer<tp::AttitudeTelemetry>();
   if (!telemetry_writer_) return false;
+  if (mode_ != TimeMode::realtime) {
+    clock_writer_ = make_writer<tp::ClockTick>();
+    if (!clock_writer_) return false;
+  }
   request_reader_ = make_reader<tp::ManeuverRequest>([this](const tp::ManeuverRequest& r) { on_request(r); });
+  command_reader_ = make_reader<tp::ManeuverCommand>([this](const tp::ManeuverCommand& c) { on_command(c); });
   profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
-  if (!request_reader_ || !profile_reader_) return false;
+  if (!request_reader_ || !profile_reader_ || !command_reader_) return false;
   spdlog::info(
       "configured: spacecraft {}, {} time (x{}), RK4 {} Hz, telemetry {} Hz, feedback {}, transport {}, "
-      "domain {}",
+      "domain {}, clock t = {:.3f} s{}",
       config_.spacecraft, config_.time_mode, config_.time_scale, config_.integration_rate_hz, config_.telemetry_rate_hz,
-      config_.feedback ? "on" : "off", common().transport, common().domain_id);
+      config_.feedback ? "on" : "off", common().transport, common().domain_id, stepper_.t_s(),
+      clock_writer_ ? " (published on poinsot/clock)" : "");
   return true;
 }
 
 void Sim::on_stop_intake() {
   profile_reader_.reset();
   request_reader_.reset();
+  command_reader_.reset();
 }
 
 void Sim::on_release() {
   telemetry_writer_.reset();
+  clock_writer_.reset();
   spdlog::info("shutdown: profiles received {}, manoeuvres completed {}", profiles_received_.load(), completed_.load());
 }
 
@@ -89,7 +100,36 @@ void Sim::on_profile(const tp::ReferenceProfile& m) {
     f.qT = solver::from_wxyz(r.qT).normalized();
     f.wT = vec(r.wT_rad_s);
   }
-  inbox_ = std::move(f);
+  inbox_.push_back(std::move(f));
+}
+
+void Sim::on_command(const tp::ManeuverCommand& c) {
+  if (c.spacecraft_id != config_.spacecraft) return;
+  std::lock_guard lock(inbox_m_);
+  if (command_ids_.size() >= kMaxCachedRequests) command_ids_.clear();
+  if (!command_ids_.insert(c.command_id).second) return;  // a re-sent command
+  commands_.push_back(c);
+}
+
+// A tick at most every 50 ms of wall time, and at once when a flight starts or ends (the rate changes then).
+void Sim::publish_clock(bool now) {
+  if (!clock_writer_) return;
+  const auto wall = Clock::now();
+  const bool flying = stepper_.flying();
+  if (!now && flying == last_tick_flying_ && wall - last_tick_wall_ < std::chrono::milliseconds(50)) return;
+  tp::ClockTick tick;
+  tick.source = common().instance;
+  tick.t_s = stepper_.t_s();
+  tick.rate = 1.0;
+  if (flying && mode_ == TimeMode::scaled) tick.rate = config_.time_scale;
+  if (flying && mode_ == TimeMode::afap) {
+    const double wall_s = std::chrono::duration<double>(wall - last_tick_wall_).count();
+    tick.rate = (last_tick_flying_ && wall_s > 0.0) ? std::max(1.0, (tick.t_s - last_tick_t_s_) / wall_s) : 1.0;
+  }
+  last_tick_t_s_ = tick.t_s;
+  last_tick_wall_ = wall;
+  last_tick_flying_ = flying;
+  if (auto s = clock_writer_->write(tick); !s) spdlog::warn("clock tick not written: {}", s.error().message());
 }
 
 void Sim::publish(const Telemetry& t) {
@@ -102,6 +142,18 @@ void Sim::publish(const Telemetry& t) {
 }
 
 void Sim::report(const ManeuverReport& r) {
+  if (!r.stopped_by.empty()) {
+    spdlog::info("{} stopped by {} at t = {:.3f} s after {} steps; holding", r.request_id, r.stopped_by, r.t_end_s,
+                 r.steps);
+    std::printf(
+        "{\"request_id\":\"%s\",\"stopped_by\":\"%s\",\"t_end_s\":%.6f,\"hold_q\":[%.12f,%.12f,%.12f,%.12f],"
+        "\"steps\":%llu,\"telemetry_samples\":%llu,\"wall_s\":%.6f}\n",
+        r.request_id.c_str(), r.stopped_by.c_str(), r.t_end_s, r.hold_q.w(), r.hold_q.x(), r.hold_q.y(), r.hold_q.z(),
+        static_cast<unsigned long long>(r.steps), static_cast<unsigned long long>(r.telemetry_samples), r.wall_s);
+    std::fflush(stdout);
+    completed_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   spdlog::info(
       "{} complete at t = {:.3f} s: terminal attitude error: {:.6g} arcsec, rate error {:.3g} rad/s, peak "
       "tracking error {:.6g} arcsec, {} steps in {:.3f} s wall",
@@ -110,14 +162,17 @@ void Sim::report(const ManeuverReport& r) {
   // One JSON line per manoeuvre on stdout: the machine-readable report test harnesses read.
   std::printf(
       "{\"request_id\":\"%s\",\"terminal_attitude_error_arcsec\":%.9g,\"terminal_rate_error_rad_s\":%.9g,"
-      "\"peak_tracking_error_arcsec\":%.9g,\"steps\":%llu,\"telemetry_samples\":%llu,\"wall_s\":%.6f}\n",
+      "\"peak_tracking_error_arcsec\":%.9g,\"steps\":%llu,\"telemetry_samples\":%llu,\"wall_s\":%.6f,"
+      "\"t_end_s\":%.6f}\n",
       r.request_id.c_str(), r.terminal_attitude_error_arcsec, r.terminal_rate_error_rad_s, r.peak_tracking_error_arcsec,
-      static_cast<unsigned long long>(r.steps), static_cast<unsigned long long>(r.telemetry_samples), r.wall_s);
+      static_cast<unsigned long long>(r.steps), static_cast<unsigned long long>(r.telemetry_samples), r.wall_s,
+      r.t_end_s);
   std::fflush(stdout);
   completed_.fetch_add(1, std::memory_order_relaxed);
 }
 
 int Sim::run(component::Shutdown& shutdown) {
+  stepper_.advance_idle_to(component::MissionClock::unix_now_s());  // configure and activate took a while
   auto pace_wall = Clock::now();
   double pace_t_s = stepper_.t_s();
   const auto restart_pacing = [&] {
@@ -125,22 +180,46 @@ int Sim::run(component::Shutdown& shutdown) {
     pace_t_s = stepper_.t_s();
   };
   int completed = 0;
+  publish_clock(true);
   while (!shutdown.requested()) {
-    std::optional<Flight> incoming;
+    std::deque<Flight> incoming;
+    std::deque<tp::ManeuverCommand> commands;
     {
       std::lock_guard lock(inbox_m_);
       incoming.swap(inbox_);
+      commands.swap(commands_);
     }
-    if (incoming && stepper_.offer(std::move(*incoming))) restart_pacing();
+    for (Flight& f : incoming) (void)stepper_.offer(std::move(f));
+    bool stopped = false;
+    for (const tp::ManeuverCommand& c : commands) {
+      spdlog::info("command {} from {}: {} {}", c.command_id, c.requester, tp::to_string(c.kind), c.target_request_id);
+      const auto r = c.kind == tp::CommandKind::abort ? stepper_.abort() : stepper_.cancel(c.target_request_id);
+      if (r) {
+        report(*r);
+        stopped = true;
+        ++completed;
+      }
+    }
+    if (stopped) {
+      restart_pacing();
+      publish_clock(true);
+      if (config_.exit_after > 0 && completed >= config_.exit_after) break;
+    }
     const StepOutput out = stepper_.step();
+    if (out.started) {
+      restart_pacing();
+      publish_clock(true);
+    }
     if (out.sample) publish(*out.sample);
     if (out.final_sample) publish(*out.final_sample);
     if (out.completed) {
       report(*out.completed);
       restart_pacing();
+      publish_clock(true);
       if (config_.exit_after > 0 && ++completed >= config_.exit_after) break;
       continue;
     }
+    publish_clock(false);
     // An idle sim always runs in real time: only flights are accelerated.
     if (!stepper_.flying() || mode_ != TimeMode::afap) {
       const double scale = (stepper_.flying() && mode_ == TimeMode::scaled) ? config_.time_scale : 1.0;

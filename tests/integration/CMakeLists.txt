@@ -54,3 +54,24 @@ poinsot_fault_test(PlannerRetiresUnderBurstCyclonedds "integration")
 # telemetry of the flight tests running beside it.
 set_tests_properties(integration.PlannerRetiresUnderBurstFastdds integration.PlannerRetiresUnderBurstCyclonedds
                      PROPERTIES RUN_SERIAL TRUE)
+
+# Operations (issue 13: mission clock, stale-epoch refusal, cancel / abort, sequencing), against real processes
+# (domains 109..118; 105..108 are the operations topics' wire tests in tests/transport). The test process reads
+# telemetry itself (poinsot::transport), hence the transport link.
+add_executable(test_operations test_operations.cpp process.cpp)
+target_link_libraries(test_operations PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                      poinsot::transport poinsot::warnings)
+target_compile_definitions(test_operations PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+add_dependencies(test_operations poinsot poinsot-planner poinsot-sim poinsot-monitor)
+function(poinsot_operations_test name labels)
+  add_test(NAME operations.${name} COMMAND test_operations --gtest_filter=Operations.${name})
+  set_tests_properties(operations.${name} PROPERTIES LABELS "${labels}" TIMEOUT 180)
+endfunction()
+foreach(_vendor Fastdds Cyclonedds)
+  poinsot_operations_test(StaleEpochRejected${_vendor} "operations")
+  poinsot_operations_test(AsapEpochPlannedAtNowPlusLead${_vendor} "operations")
+  poinsot_operations_test(CancelBeforeFlightAndAbortMidFlight${_vendor} "operations")
+  poinsot_operations_test(SequencedManoeuvresBackToBack${_vendor} "operations")
+endforeach()
+poinsot_operations_test(ReplanFromTelemetryMidManoeuvre "operations;interop")

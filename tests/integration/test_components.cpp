@@ -277,7 +277,8 @@ TEST_F(Components, BurstOfThousandRequests) {
 TEST_F(Components, LateStartingSimFliesCurrentProfile) {
   const std::string dir = test_dir("LateStartingSimFliesCurrentProfile");
   const int domain = 188;
-  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {}), dir, on("fastdds"));
+  // A 3 s lead (epoch = answer + 3 s, UNIX time): the late sim is up before the epoch and flies all of it.
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--epoch-lead", "3"}), dir, on("fastdds"));
   {
     Process request("request", bin("poinsot"), with_domain(domain, {"request", "--json", kPaperRequest}), dir,
                     on("fastdds"));

@@ -6,8 +6,9 @@
 //  - BadInputMatrixOverTheBus: this test process is itself a DDS requester (poinsot::transport, Cyclone), so that it
 //    can publish what `poinsot request` refuses locally (unknown method, empty id, non-finite epoch) and observe the
 //    writer's own refusal of over-long strings (bound_exceeded: nothing is sent). Expected codes: docs/planner.md.
-//  - SimKilledMidManeuverFliesProfileAgain: docs/sim.md (transient-local profile, idle sim restarts the clock at
-//    the profile's epoch) and docs/monitor.md (lost liveliness / alive again, deadline missed).
+//  - SimKilledMidManeuverFliesProfileAgain: docs/sim.md (transient-local profile; a sim that starts after the
+//    epoch flies the rest of the profile from its reference state) and docs/monitor.md (lost liveliness / alive again,
+//    deadline missed).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -66,6 +67,7 @@ struct Requester {
     if (!p) throw std::runtime_error(p.error().message());
     participant = std::move(*p);
     auto sr = participant->create_reader<tp::ManeuverStatus>([this](const tp::ManeuverStatus& s) {
+      if (!tp::is_final(s.code)) return;  // `accepted` precedes the answer; the tests count answers
       std::lock_guard lock(m);
       statuses[s.request_id].push_back(s);
     });
@@ -449,9 +451,10 @@ double since_s(Clock::time_point t0) {
 }
 
 // The sim is SIGKILLed a quarter into the paper manoeuvre (scaled time, 4x: 60 s in 15 s wall) and started again:
-// the new sim gets the current profile (transient-local), flies it to completion (from its epoch: an idle sim sets
-// its clock there, docs/sim.md) and reports the terminal error; the monitor raises "lost liveliness" for the dead
-// sim, "alive again" for the new one, counts the deadline misses, and still passes the flight.
+// the new sim gets the current profile (transient-local), flies the rest of it to completion (its clock starts at
+// UNIX time, past the epoch: it joins part-way, from the profile's reference state, docs/sim.md) and reports the
+// terminal error; the monitor raises "lost liveliness" for the dead sim, "alive again" for the new one, counts the
+// deadline misses, and still passes the flight.
 TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   const std::string dir = test_dir("SimKilledMidManeuverFliesProfileAgain");
   const int domain = 191;
@@ -502,7 +505,10 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
   EXPECT_EQ(reports[0]["request_id"], "paper-6.6-6.7");
   EXPECT_LT(reports[0]["terminal_attitude_error_arcsec"].get<double>(), kTerminalBoundArcsec);
   EXPECT_LT(reports[0]["terminal_rate_error_rad_s"].get<double>(), 1e-9);
-  EXPECT_EQ(reports[0]["steps"].get<int>(), 6000);  // the whole 60 s at 100 Hz, from the epoch
+  // The rest of the 60 s at 100 Hz: sim B's clock is UNIX time, some seconds past the epoch (the mission clock never
+  // goes back to it), so fewer steps than the whole manoeuvre, but most of it.
+  EXPECT_GT(reports[0]["steps"].get<int>(), 3000);
+  EXPECT_LT(reports[0]["steps"].get<int>(), 6000);
 
   const auto mon_exit = monitor.wait(60s);
   ASSERT_TRUE(mon_exit && mon_exit->exited) << monitor.stdout_text();

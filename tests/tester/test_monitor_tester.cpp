@@ -149,3 +149,58 @@ TEST(MonitorTester, WithoutTheRequestTheProfileEndIsTheTarget) {
   EXPECT_DOUBLE_EQ(t.verdicts.last().status_latency_ms, -1.0);  // not measured
   EXPECT_EQ(poinsot::monitor::to_json(t.verdicts.last())["against"], "profile end");
 }
+
+// Issue 13: a manoeuvre stopped by a command is judged on its hold, not on a terminal error it never reached.
+TEST(MonitorTester, StoppedManoeuvreIsJudgedOnItsHold) {
+  Manoeuvre m = followed(paper_request("stopped"), [](int, tp::AttitudeTelemetry&) {});
+  m.rows.resize(201);  // flown 10 .. 30 s, then aborted
+  tp::ManeuverCommand c;
+  c.spacecraft_id = "sc-1";
+  c.command_id = "abort-1";
+  c.kind = tp::CommandKind::abort;
+  m.stop_command = c;
+  const tp::AttitudeTelemetry at_stop = m.rows.back().tm;
+  for (int k = 1; k <= 10; ++k) {
+    tp::AttitudeTelemetry h = at_stop;
+    h.t_s = 30.0 + 0.1 * k;
+    h.request_id.clear();
+    h.w_rad_s = {0.0, 0.0, 0.0};
+    h.eps_cmd_rad_s2 = {0.0, 0.0, 0.0};
+    m.hold_rows.push_back(h);
+  }
+  Manoeuvre drifting = m;
+  const Verdict v = poinsot::monitor::judge_stop(m, JudgeLimits{});
+  EXPECT_TRUE(v.pass);
+  EXPECT_EQ(v.outcome, "aborted");
+  EXPECT_EQ(v.command_id, "abort-1");
+  EXPECT_TRUE(v.flown);
+  EXPECT_EQ(v.hold_samples, 10U);
+  EXPECT_NEAR(v.stopped_at_s, 30.1, 1e-12);
+  EXPECT_EQ(v.hold_q, at_stop.q);
+  EXPECT_EQ(v.hold_drift_rad, 0.0);
+  EXPECT_EQ(v.terminal_attitude_error_arcsec, -1.0);  // not applicable
+  EXPECT_LT(v.peak_tracking_error_arcsec, 1e-6);
+  EXPECT_EQ(poinsot::monitor::to_json(v)["outcome"], "aborted");
+
+  // A "hold" that still turns at 1e-3 rad/s: FAIL, with the drift it made.
+  for (std::size_t i = 0; i < drifting.hold_rows.size(); ++i) {
+    const double a = 1e-3 * 0.1 * static_cast<double>(i);
+    const solver::Quat q = solver::from_wxyz(at_stop.q) * solver::Quat(Eigen::AngleAxisd(a, solver::Vec3::UnitX()));
+    drifting.hold_rows[i].q = solver::to_wxyz(q);
+    drifting.hold_rows[i].w_rad_s = {1e-3, 0.0, 0.0};
+  }
+  const Verdict d = poinsot::monitor::judge_stop(drifting, JudgeLimits{});
+  EXPECT_FALSE(d.pass);
+  EXPECT_NEAR(d.hold_drift_rad, 9e-4, 1e-12);
+  EXPECT_NEAR(d.hold_rate_rad_s, 1e-3, 1e-15);
+
+  // Cancelled before flight: nothing flown, nothing to hold: PASS.
+  Manoeuvre unflown = m;
+  unflown.rows.clear();
+  unflown.hold_rows.clear();
+  unflown.stop_command->kind = tp::CommandKind::cancel;
+  const Verdict u = poinsot::monitor::judge_stop(unflown, JudgeLimits{});
+  EXPECT_TRUE(u.pass);
+  EXPECT_FALSE(u.flown);
+  EXPECT_EQ(u.outcome, "cancelled");
+}

@@ -21,11 +21,19 @@ using poinsot::tester::paper_request;
 namespace {
 
 // One output port per topic the planner writes, plus the heartbeat counters after each input.
+// The mission clock is the tester's: `now_s`, moved by the test (1000 s unless set).
 struct PlannerTester {
-  explicit PlannerTester(PlannerConfig config = {}) : core(std::move(config)) {}
+  explicit PlannerTester(PlannerConfig config = {}) : core(std::move(config), [this] { return now_s; }) {}
+
+  void command(const tp::ManeuverCommand& c) {
+    for (const tp::ManeuverStatus& s : core.command(c)) {
+      statuses.push(s);
+      order.push("status:" + s.request_id);
+    }
+  }
 
   void send(const tp::ManeuverRequest& r) {
-    Outcome out = core.handle(r);
+    Outcome out = core.handle(r, [this](const tp::ManeuverStatus& s) { accepted.push(s); });
     if (out.kind == Outcome::Kind::answered) {
       if (out.profile) {
         profiles.push(*out.profile);
@@ -41,7 +49,9 @@ struct PlannerTester {
     heartbeats.push(hb);
   }
 
+  double now_s = 1000.0;
   Core core;
+  History<tp::ManeuverStatus> accepted;  ///< the accepted statuses, sent before the solve
   History<tp::ManeuverStatus> statuses;
   History<tp::ReferenceProfile> profiles;
   History<tp::Heartbeat> heartbeats;
@@ -161,11 +171,11 @@ TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
   PlannerTester t;
   tp::ManeuverRequest r = paper_request("sampled");
   r.sample_period_s = 1.0;
-  r.epoch_s = 100.0;
+  r.epoch_s = 1010.0;
   t.send(r);
   POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 1);
   const tp::ReferenceProfile& p = t.profiles.at(0);
-  EXPECT_DOUBLE_EQ(p.epoch_s, 100.0);
+  EXPECT_DOUBLE_EQ(p.epoch_s, 1010.0);
   ASSERT_EQ(p.samples.size(), 61U);  // t = 0, 1, ..., 60 s
   EXPECT_DOUBLE_EQ(p.samples.back().t_s, 60.0);
   // The law meets the request's end state (verified profile): the last sample's attitude is qT.
@@ -174,4 +184,110 @@ TEST(PlannerTester, SampledCopyFollowsTheRequestedPeriod) {
     dot += p.samples.back().q[static_cast<std::size_t>(k)] * r.qT[static_cast<std::size_t>(k)];
   }
   EXPECT_NEAR(std::abs(dot), 1.0, 1e-9);
+}
+
+// Mission clock (issue 13): epoch_s against the clock. now = 1000 s; max_epoch_age_s 1 s, max_epoch_lead_s 1 day.
+TEST(PlannerTester, EpochsAreCheckedAgainstTheMissionClock) {
+  PlannerTester t;
+  tp::ManeuverRequest stale = paper_request("stale");
+  stale.epoch_s = 998.9;  // 1.1 s in the past
+  tp::ManeuverRequest recent = paper_request("recent");
+  recent.epoch_s = 999.1;  // 0.9 s in the past: accepted, flown (part-way) by the sim
+  tp::ManeuverRequest far = paper_request("far");
+  far.epoch_s = 1000.0 + 86400.0 + 1.0;
+  tp::ManeuverRequest negative = paper_request("negative");
+  negative.epoch_s = -5.0;
+  for (const auto& r : {stale, recent, far, negative}) t.send(r);
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 4);
+  EXPECT_EQ(t.statuses.at(0).code, tp::StatusCode::rejected);
+  EXPECT_EQ(t.statuses.at(0).error_code, "stale_epoch");
+  EXPECT_NE(t.statuses.at(0).error_message.find("1.100 s behind"), std::string::npos) << t.statuses.at(0).error_message;
+  EXPECT_EQ(t.statuses.at(1).code, tp::StatusCode::ok);
+  EXPECT_EQ(t.statuses.at(2).code, tp::StatusCode::rejected);
+  EXPECT_EQ(t.statuses.at(2).error_code, "bad_epoch");
+  EXPECT_EQ(t.statuses.at(3).error_code, "stale_epoch");
+  // Only the request that passed validation was accepted, and it was never solved before that.
+  POINSOT_ASSERT_HISTORY_SIZE(t.accepted, 1);
+  EXPECT_EQ(t.accepted.at(0).request_id, "recent");
+  EXPECT_EQ(t.accepted.at(0).code, tp::StatusCode::accepted);
+  EXPECT_FALSE(tp::is_final(t.accepted.at(0).code));
+  EXPECT_EQ(t.core.solves(), 1U);
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 1);
+  EXPECT_DOUBLE_EQ(t.profiles.at(0).epoch_s, 999.1);
+}
+
+TEST(PlannerTester, EpochZeroIsTheAnswerTimePlusTheLead) {
+  PlannerConfig c;
+  c.epoch_lead_s = 2.5;
+  PlannerTester t(c);
+  t.now_s = 1.7e9;
+  t.send(paper_request("asap"));  // epoch_s = 0
+  POINSOT_ASSERT_HISTORY_SIZE(t.profiles, 1);
+  EXPECT_DOUBLE_EQ(t.profiles.at(0).epoch_s, 1.7e9 + 2.5);
+  EXPECT_EQ(t.statuses.at(0).code, tp::StatusCode::ok);
+  POINSOT_ASSERT_HISTORY_SIZE(t.accepted, 1);
+}
+
+namespace {
+tp::ManeuverCommand command(const std::string& id, tp::CommandKind kind, const std::string& target,
+                            const std::string& spacecraft = "sc-1") {
+  tp::ManeuverCommand c;
+  c.spacecraft_id = spacecraft;
+  c.command_id = id;
+  c.requester = "operator";
+  c.kind = kind;
+  c.target_request_id = target;
+  return c;
+}
+}  // namespace
+
+TEST(PlannerTester, CancelMarksAPlannedRequestCancelledOnce) {
+  PlannerTester t;
+  t.send(paper_request("r1"));  // epoch 1000.5, ends 1060.5
+  t.now_s = 1030.0;             // flying
+  t.command(command("c1", tp::CommandKind::cancel, "r1"));
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 2);
+  EXPECT_EQ(t.statuses.at(0).code, tp::StatusCode::ok);
+  EXPECT_EQ(t.statuses.at(1).request_id, "r1");
+  EXPECT_EQ(t.statuses.at(1).code, tp::StatusCode::cancelled);
+  EXPECT_EQ(t.statuses.at(1).error_code, "cancelled");
+  EXPECT_NE(t.statuses.at(1).error_message.find("c1 by operator at t = 1030.000 s"), std::string::npos)
+      << t.statuses.at(1).error_message;
+  t.command(command("c1", tp::CommandKind::cancel, "r1"));  // the re-sent command
+  t.command(command("c2", tp::CommandKind::cancel, "r1"));  // nothing left to cancel
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 2);
+  EXPECT_EQ(t.core.cancelled(), 1U);
+  // Another planner's spacecraft: nothing.
+  PlannerConfig c;
+  c.spacecraft = {"sc-9"};
+  PlannerTester other(c);
+  other.command(command("c3", tp::CommandKind::cancel, "r1"));
+  EXPECT_TRUE(other.statuses.empty());
+}
+
+TEST(PlannerTester, CancelThatOvertakesItsRequestAnswersItCancelledUnsolved) {
+  PlannerTester t;
+  t.command(command("c1", tp::CommandKind::cancel, "r2"));
+  EXPECT_TRUE(t.statuses.empty());
+  t.send(paper_request("r2"));
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 1);
+  EXPECT_EQ(t.statuses.at(0).code, tp::StatusCode::cancelled);
+  EXPECT_TRUE(t.profiles.empty());
+  EXPECT_TRUE(t.accepted.empty());
+  EXPECT_EQ(t.core.solves(), 0U);
+}
+
+TEST(PlannerTester, AbortCancelsEveryPlannedRequestThatHasNotEnded) {
+  PlannerTester t;
+  t.send(paper_request("r1"));  // 1000.5 .. 1060.5
+  tp::ManeuverRequest r2 = paper_request("r2");
+  r2.epoch_s = 1061.0;  // 1061 .. 1121
+  t.send(r2);
+  t.send(paper_request("r3", "sc-2"));
+  t.now_s = 1070.0;  // r1 has ended
+  t.command(command("a1", tp::CommandKind::abort, ""));
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 4);
+  EXPECT_EQ(t.statuses.at(3).request_id, "r2");
+  EXPECT_EQ(t.statuses.at(3).code, tp::StatusCode::cancelled);
+  EXPECT_EQ(t.statuses.at(3).error_code, "aborted");
 }

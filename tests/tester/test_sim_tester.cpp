@@ -42,7 +42,7 @@ Flight flight_for(const tp::ManeuverRequest& r) {
 }
 
 struct SimTester {
-  explicit SimTester(const SimConfig& c) : stepper(c) {}
+  explicit SimTester(const SimConfig& c, double t0_s = 0.0) : stepper(c, t0_s) {}
   /// Steps until `n` manoeuvres completed (bounded: at most max_steps).
   void fly(int n, int max_steps = 100000) {
     for (int i = 0; i < max_steps && static_cast<int>(reports.size()) < n; ++i) record(stepper.step());
@@ -60,8 +60,8 @@ struct SimTester {
 }  // namespace
 
 TEST(SimTester, OpenLoopFlightMeetsTheRequestedEndState) {
-  SimTester t(SimConfig{});
-  EXPECT_TRUE(t.stepper.offer(flight_for(paper_request("r1", 100.0))));  // idle: starts now, clock set to epoch
+  SimTester t(SimConfig{}, 100.0);
+  EXPECT_TRUE(t.stepper.offer(flight_for(paper_request("r1", 100.0))));  // due: starts with the next step
   EXPECT_DOUBLE_EQ(t.stepper.t_s(), 100.0);
   t.fly(1);
   POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
@@ -110,8 +110,9 @@ TEST(SimTester, ConstantDisturbanceAddsExactlyDTimesTToTheTerminalRate) {
 TEST(SimTester, LaterProfileTakesOverAtItsEpoch) {
   SimTester t(SimConfig{});
   t.stepper.offer(flight_for(paper_request("first", 0.0)));
-  for (int i = 0; i < 1000; ++i) t.record(t.stepper.step());                 // 10 s flown
-  EXPECT_FALSE(t.stepper.offer(flight_for(paper_request("second", 30.0))));  // flying: scheduled, not started
+  for (int i = 0; i < 1000; ++i) t.record(t.stepper.step());                // 10 s flown
+  EXPECT_TRUE(t.stepper.offer(flight_for(paper_request("second", 30.0))));  // queued for its epoch
+  EXPECT_EQ(t.stepper.queued(), 1U);
   t.fly(1);
   // The first never completes: the second replaced it at t = 30 s, and completes at 30 + 60 s.
   POINSOT_ASSERT_HISTORY_SIZE(t.reports, 1);
@@ -136,4 +137,99 @@ TEST(SimTester, IdleStepperPublishesItsRestingState) {
   EXPECT_TRUE(t.reports.empty());
   EXPECT_TRUE(t.telemetry.last().msg.request_id.empty());
   EXPECT_EQ(t.telemetry.last().msg.q, t.telemetry.last().msg.q_ref);
+}
+
+// Issue 13: sequencing by epoch, cancel / abort and hold, a clock that never goes back.
+namespace {
+// The paper's manoeuvre flown back: from its end state to its start state.
+tp::ManeuverRequest reverse_request(const std::string& id, double epoch_s) {
+  tp::ManeuverRequest r = paper_request(id, epoch_s);
+  std::swap(r.q0, r.qT);
+  std::swap(r.w0_rad_s, r.wT_rad_s);
+  return r;
+}
+bool non_decreasing(const History<Telemetry>& h) {
+  for (std::size_t i = 1; i < h.size(); ++i) {
+    if (h.at(i).msg.t_s < h.at(i - 1).msg.t_s) return false;
+  }
+  return true;
+}
+}  // namespace
+
+TEST(SimTester, TwoManoeuvresQueuedByEpochFlyBackToBack) {
+  SimTester t(SimConfig{}, 95.0);
+  // Offered out of order: the queue is by epoch.
+  EXPECT_TRUE(t.stepper.offer(flight_for(reverse_request("second", 160.0))));
+  EXPECT_TRUE(t.stepper.offer(flight_for(paper_request("first", 100.0))));
+  EXPECT_EQ(t.stepper.queued(), 2U);
+  EXPECT_FALSE(t.stepper.offer(flight_for(paper_request("first", 100.0))));  // a re-delivered sample
+  t.fly(2, 200000);
+  POINSOT_ASSERT_HISTORY_SIZE(t.reports, 2);
+  EXPECT_EQ(t.reports.at(0).request_id, "first");
+  EXPECT_EQ(t.reports.at(1).request_id, "second");
+  EXPECT_NEAR(t.reports.at(0).t_end_s, 160.0, 1e-9);
+  EXPECT_NEAR(t.reports.at(1).t_end_s, 220.0, 1e-9);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(t.reports.at(i).steps, 6000U);
+    EXPECT_LT(t.reports.at(i).terminal_attitude_error_arcsec, 1e-6);
+    EXPECT_LT(t.reports.at(i).terminal_rate_error_rad_s, 1e-12);
+  }
+  // Idle 95..100 s (50 samples), then both flights; time never goes back.
+  EXPECT_TRUE(non_decreasing(t.telemetry));
+  EXPECT_DOUBLE_EQ(t.telemetry.at(0).msg.t_s, 95.0);
+  EXPECT_TRUE(t.telemetry.at(49).msg.request_id.empty());
+  EXPECT_EQ(t.telemetry.at(50).msg.request_id, "first");
+  EXPECT_NEAR(t.telemetry.at(50).msg.t_s, 100.0, 1e-9);
+  std::size_t second_at = 0;
+  while (t.telemetry.at(second_at).msg.request_id != "second") ++second_at;
+  EXPECT_NEAR(t.telemetry.at(second_at).msg.t_s, 160.0, 1e-9);
+  EXPECT_FALSE(t.stepper.flying());
+  EXPECT_NEAR(t.stepper.t_s(), 220.0, 1e-9);
+}
+
+TEST(SimTester, CancelDropsAQueuedProfileAndAbortStopsTheFlightThenHolds) {
+  SimTester t(SimConfig{});
+  t.stepper.offer(flight_for(paper_request("flying", 0.0)));
+  t.stepper.offer(flight_for(reverse_request("queued", 60.0)));
+  for (int i = 0; i < 2000; ++i) t.record(t.stepper.step());  // 20 s flown
+  EXPECT_FALSE(t.stepper.cancel("queued").has_value());       // not flying: dropped from the queue
+  EXPECT_EQ(t.stepper.queued(), 0U);
+  EXPECT_FALSE(t.stepper.offer(flight_for(reverse_request("queued", 60.0))));  // cancelled: never again
+  const auto stopped = t.stepper.abort();
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_EQ(stopped->request_id, "flying");
+  EXPECT_EQ(stopped->stopped_by, "abort");
+  EXPECT_NEAR(stopped->t_end_s, 20.0, 1e-9);
+  EXPECT_EQ(stopped->steps, 2000U);
+  EXPECT_FALSE(t.stepper.flying());
+  const std::size_t before = t.telemetry.size();
+  for (int i = 0; i < 10000; ++i) t.record(t.stepper.step());  // 100 s of hold
+  EXPECT_TRUE(t.reports.empty());                              // neither completes
+  POINSOT_ASSERT_HISTORY_SIZE(t.telemetry, before + 1000);
+  const solver::Quat hold = stopped->hold_q;
+  for (std::size_t i = before; i < t.telemetry.size(); ++i) {
+    const tp::AttitudeTelemetry& m = t.telemetry.at(i).msg;
+    EXPECT_TRUE(m.request_id.empty());
+    EXPECT_LT(solver::attitude_error_angle_rad(solver::from_wxyz(m.q), hold), 1e-12);
+    EXPECT_EQ(vec(m.w_rad_s).norm(), 0.0);
+    EXPECT_EQ(vec(m.eps_cmd_rad_s2).norm(), 0.0);
+  }
+  // The hold is where the flight was at t = 20 s: the profile's attitude there (open loop, to RK4 accuracy).
+  const Flight f = flight_for(paper_request("flying", 0.0));
+  EXPECT_LT(solver::attitude_error_angle_rad(hold, f.profile.at(20.0).q) * 206264.8, 1e-6);
+  EXPECT_TRUE(non_decreasing(t.telemetry));
+}
+
+TEST(SimTester, LateProfileStartsPartWayAndAnEndedOneIsRefused) {
+  SimTester late(SimConfig{}, 30.0);
+  EXPECT_TRUE(late.stepper.offer(flight_for(paper_request("late", 0.0))));
+  late.fly(1);
+  POINSOT_ASSERT_HISTORY_SIZE(late.reports, 1);
+  EXPECT_EQ(late.reports.at(0).steps, 3000U);  // the remaining 30 s
+  EXPECT_LT(late.reports.at(0).terminal_attitude_error_arcsec, 1e-6);
+  EXPECT_DOUBLE_EQ(late.telemetry.at(0).msg.t_s, 30.0);
+
+  SimTester ended(SimConfig{}, 60.0);
+  EXPECT_FALSE(ended.stepper.offer(flight_for(paper_request("ended", 0.0))));
+  EXPECT_EQ(ended.stepper.queued(), 0U);
 }

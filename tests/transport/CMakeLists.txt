@@ -74,6 +74,20 @@ foreach(pair IN LISTS _pairs)
   poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
   poinsot_wire_test(burst ${pair} maneuver_request 1000)
 endforeach()
+if(_domain GREATER 104)
+  message(FATAL_ERROR "transport tests ran out of their domain ids (60..104)")
+endif()
+# The operations topics (issue 13) take their wire tests from the operations domain ids (105..108): the two
+# mixed-vendor pairs, where a mapping mistake would show.
+set(_domain 105)
+foreach(pair fastdds:cyclonedds cyclonedds:fastdds)
+  foreach(topic maneuver_command clock)
+    poinsot_wire_test(cross ${pair} ${topic} 3)
+  endforeach()
+endforeach()
+if(_domain GREATER 109)
+  message(FATAL_ERROR "operations wire tests ran out of their domain ids (105..108)")
+endif()
 # After every DDS test of the run: no Fast DDS file that the run created may be left in /dev/shm (the setup
 # snapshot tells the run's files from older ones).
 set(_shm_snapshot ${CMAKE_CURRENT_BINARY_DIR}/shm_before_dds_tests.txt)
@@ -84,9 +98,6 @@ add_test(NAME transport.no_shm_leftovers
 set_tests_properties(transport.no_shm_leftovers PROPERTIES LABELS "transport;interop" FIXTURES_CLEANUP transport_dds)
 set_tests_properties(transport.fastdds_profiles_match_table PROPERTIES FIXTURES_REQUIRED transport_dds)
 
-if(_domain GREATER 104)
-  message(FATAL_ERROR "transport tests ran out of their domain ids (60..104)")
-endif()
 
 # ReferenceProfile <-> solver::Profile (needs the solver).
 add_executable(poinsot_profile_codec_tests test_profile_codec.cpp)

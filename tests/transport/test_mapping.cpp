@@ -69,10 +69,23 @@ struct Types<pt::Heartbeat> {
   using Cyc = poinsot_Heartbeat;
 };
 
+template <>
+struct Types<pt::ManeuverCommand> {
+  using Fast = ::poinsot::ManeuverCommand;
+  using FastPubSub = ::poinsot::ManeuverCommandPubSubType;
+  using Cyc = poinsot_ManeuverCommand;
+};
+template <>
+struct Types<pt::ClockTick> {
+  using Fast = ::poinsot::ClockTick;
+  using FastPubSub = ::poinsot::ClockTickPubSubType;
+  using Cyc = poinsot_ClockTick;
+};
+
 template <class T>
 class Mapping : public ::testing::Test {};
 using MessageTypes = ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile,
-                                      pt::AttitudeTelemetry, pt::Heartbeat>;
+                                      pt::AttitudeTelemetry, pt::Heartbeat, pt::ManeuverCommand, pt::ClockTick>;
 TYPED_TEST_SUITE(Mapping, MessageTypes);
 
 template <class T>

@@ -79,6 +79,12 @@ void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out) {
     case StatusCode::failed:
       out.code = poinsot_STATUS_FAILED;
       break;
+    case StatusCode::accepted:
+      out.code = poinsot_STATUS_ACCEPTED;
+      break;
+    case StatusCode::cancelled:
+      out.code = poinsot_STATUS_CANCELLED;
+      break;
   }
   put(in.error_code, out.error_code);
   put(in.error_message, out.error_message);
@@ -103,6 +109,12 @@ Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out) {
       break;
     case static_cast<std::uint32_t>(poinsot_STATUS_FAILED):
       out.code = StatusCode::failed;
+      break;
+    case static_cast<std::uint32_t>(poinsot_STATUS_ACCEPTED):
+      out.code = StatusCode::accepted;
+      break;
+    case static_cast<std::uint32_t>(poinsot_STATUS_CANCELLED):
+      out.code = StatusCode::cancelled;
       break;
     default:
       return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(raw_code));
@@ -229,6 +241,55 @@ Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out) {
   out.solve_time_max_us = in.solve_time_max_us;
   out.transport = get(in.transport);
   out.security_enabled = in.security_enabled;
+  return validate(out);
+}
+
+void to_wire(const ManeuverCommand& in, poinsot_ManeuverCommand& out) {
+  out.schema_version = in.schema_version;
+  put(in.spacecraft_id, out.spacecraft_id);
+  put(in.command_id, out.command_id);
+  put(in.requester, out.requester);
+  out.kind = in.kind == CommandKind::abort ? poinsot_COMMAND_ABORT : poinsot_COMMAND_CANCEL;
+  put(in.target_request_id, out.target_request_id);
+  out.issued_s = in.issued_s;
+}
+
+Status from_wire(const poinsot_ManeuverCommand& in, ManeuverCommand& out) {
+  out.schema_version = in.schema_version;
+  out.spacecraft_id = get(in.spacecraft_id);
+  out.command_id = get(in.command_id);
+  out.requester = get(in.requester);
+  // Raw bits, not the C enum: a value outside its range is undefined behaviour to load (as for StatusCode).
+  static_assert(sizeof(in.kind) == sizeof(std::uint32_t));
+  std::uint32_t raw_kind = 0;
+  std::memcpy(&raw_kind, &in.kind, sizeof raw_kind);
+  switch (raw_kind) {
+    case static_cast<std::uint32_t>(poinsot_COMMAND_CANCEL):
+      out.kind = CommandKind::cancel;
+      break;
+    case static_cast<std::uint32_t>(poinsot_COMMAND_ABORT):
+      out.kind = CommandKind::abort;
+      break;
+    default:
+      return Error(ErrorCode::invalid_value, "unknown CommandKind " + std::to_string(raw_kind));
+  }
+  out.target_request_id = get(in.target_request_id);
+  out.issued_s = in.issued_s;
+  return validate(out);
+}
+
+void to_wire(const ClockTick& in, poinsot_ClockTick& out) {
+  out.schema_version = in.schema_version;
+  put(in.source, out.source);
+  out.t_s = in.t_s;
+  out.rate = in.rate;
+}
+
+Status from_wire(const poinsot_ClockTick& in, ClockTick& out) {
+  out.schema_version = in.schema_version;
+  out.source = get(in.source);
+  out.t_s = in.t_s;
+  out.rate = in.rate;
   return validate(out);
 }
 

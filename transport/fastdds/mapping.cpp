@@ -49,6 +49,12 @@ void to_wire(const ManeuverStatus& in, ::poinsot::ManeuverStatus& out) {
     case StatusCode::failed:
       out.code() = ::poinsot::STATUS_FAILED;
       break;
+    case StatusCode::accepted:
+      out.code() = ::poinsot::STATUS_ACCEPTED;
+      break;
+    case StatusCode::cancelled:
+      out.code() = ::poinsot::STATUS_CANCELLED;
+      break;
   }
   out.error_code() = in.error_code;
   out.error_message() = in.error_message;
@@ -68,6 +74,12 @@ Status from_wire(const ::poinsot::ManeuverStatus& in, ManeuverStatus& out) {
       break;
     case ::poinsot::STATUS_FAILED:
       out.code = StatusCode::failed;
+      break;
+    case ::poinsot::STATUS_ACCEPTED:
+      out.code = StatusCode::accepted;
+      break;
+    case ::poinsot::STATUS_CANCELLED:
+      out.code = StatusCode::cancelled;
       break;
     default:
       return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(static_cast<unsigned>(in.code())));
@@ -194,6 +206,51 @@ Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out) {
   out.solve_time_max_us = in.solve_time_max_us();
   out.transport = in.transport().to_string();
   out.security_enabled = in.security_enabled();
+  return validate(out);
+}
+
+void to_wire(const ManeuverCommand& in, ::poinsot::ManeuverCommand& out) {
+  out.schema_version() = in.schema_version;
+  out.spacecraft_id() = in.spacecraft_id;
+  out.command_id() = in.command_id;
+  out.requester() = in.requester;
+  out.kind() = in.kind == CommandKind::abort ? ::poinsot::COMMAND_ABORT : ::poinsot::COMMAND_CANCEL;
+  out.target_request_id() = in.target_request_id;
+  out.issued_s() = in.issued_s;
+}
+
+Status from_wire(const ::poinsot::ManeuverCommand& in, ManeuverCommand& out) {
+  out.schema_version = in.schema_version();
+  out.spacecraft_id = in.spacecraft_id().to_string();
+  out.command_id = in.command_id().to_string();
+  out.requester = in.requester().to_string();
+  switch (in.kind()) {
+    case ::poinsot::COMMAND_CANCEL:
+      out.kind = CommandKind::cancel;
+      break;
+    case ::poinsot::COMMAND_ABORT:
+      out.kind = CommandKind::abort;
+      break;
+    default:
+      return Error(ErrorCode::invalid_value, "unknown CommandKind " + std::to_string(static_cast<unsigned>(in.kind())));
+  }
+  out.target_request_id = in.target_request_id().to_string();
+  out.issued_s = in.issued_s();
+  return validate(out);
+}
+
+void to_wire(const ClockTick& in, ::poinsot::ClockTick& out) {
+  out.schema_version() = in.schema_version;
+  out.source() = in.source;
+  out.t_s() = in.t_s;
+  out.rate() = in.rate;
+}
+
+Status from_wire(const ::poinsot::ClockTick& in, ClockTick& out) {
+  out.schema_version = in.schema_version();
+  out.source = in.source().to_string();
+  out.t_s = in.t_s();
+  out.rate = in.rate();
   return validate(out);
 }
 

@@ -44,6 +44,20 @@ std::string_view to_string(StatusCode code) noexcept {
       return "rejected";
     case StatusCode::failed:
       return "failed";
+    case StatusCode::accepted:
+      return "accepted";
+    case StatusCode::cancelled:
+      return "cancelled";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(CommandKind kind) noexcept {
+  switch (kind) {
+    case CommandKind::cancel:
+      return "cancel";
+    case CommandKind::abort:
+      return "abort";
   }
   return "unknown";
 }
@@ -60,7 +74,7 @@ Status validate(const ManeuverStatus& m) {
                          check_string(m.request_id, kMaxIdLength, "request_id"),
                          check_string(m.error_code, kMaxErrorCodeLength, "error_code"),
                          check_string(m.error_message, kMaxErrorMessageLength, "error_message"));
-  if (s && static_cast<unsigned>(m.code) > static_cast<unsigned>(StatusCode::failed)) {
+  if (s && static_cast<unsigned>(m.code) > static_cast<unsigned>(StatusCode::cancelled)) {
     return Error(ErrorCode::invalid_value, "code " + std::to_string(static_cast<unsigned>(m.code)));
   }
   return s;
@@ -95,6 +109,21 @@ Status validate(const Heartbeat& m) {
                      check_string(m.instance_name, kMaxIdLength, "instance_name"),
                      check_string(m.lifecycle_state, kMaxShortNameLength, "lifecycle_state"),
                      check_string(m.transport, kMaxShortNameLength, "transport"));
+}
+
+Status validate(const ManeuverCommand& m) {
+  Status s = first_error(check_schema(m.schema_version), check_string(m.spacecraft_id, kMaxIdLength, "spacecraft_id"),
+                         check_string(m.command_id, kMaxIdLength, "command_id"),
+                         check_string(m.requester, kMaxIdLength, "requester"),
+                         check_string(m.target_request_id, kMaxIdLength, "target_request_id"));
+  if (s && static_cast<unsigned>(m.kind) > static_cast<unsigned>(CommandKind::abort)) {
+    return Error(ErrorCode::invalid_value, "kind " + std::to_string(static_cast<unsigned>(m.kind)));
+  }
+  return s;
+}
+
+Status validate(const ClockTick& m) {
+  return first_error(check_schema(m.schema_version), check_string(m.source, kMaxIdLength, "source"));
 }
 
 }  // namespace poinsot::transport

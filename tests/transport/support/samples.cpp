@@ -54,7 +54,7 @@ ManeuverStatus make_sample<ManeuverStatus>(int i) {
   ManeuverStatus m;
   m.spacecraft_id = filled("sc", i % 2, kMaxIdLength);
   m.request_id = filled("req", i, kMaxIdLength);
-  m.code = static_cast<StatusCode>(i % 3);
+  m.code = static_cast<StatusCode>(i % 5);
   m.error_code = filled("no_root", i, kMaxErrorCodeLength);
   m.error_message = filled("message", i, kMaxErrorMessageLength);
   m.solve_time_us = 1234.5 + value(i, 1);
@@ -121,6 +121,41 @@ Heartbeat make_sample<Heartbeat>(int i) {
   m.transport = filled("cyclonedds", i, kMaxShortNameLength);
   m.security_enabled = i % 2 == 1;
   return m;
+}
+
+template <>
+ManeuverCommand make_sample<ManeuverCommand>(int i) {
+  ManeuverCommand m;
+  m.spacecraft_id = filled("sc", i % 2, kMaxIdLength);
+  m.command_id = filled("cmd", i, kMaxIdLength);
+  m.requester = filled("operator", i, 17);
+  m.kind = static_cast<CommandKind>(i % 2);
+  m.target_request_id = i % 2 == 0 ? filled("req", i, kMaxIdLength) : std::string();
+  m.issued_s = 1.0e9 + value(i, 0);
+  return m;
+}
+
+template <>
+ClockTick make_sample<ClockTick>(int i) {
+  ClockTick m;
+  m.source = filled("sim", i, kMaxIdLength);
+  m.t_s = 1.7e9 + value(i, 0);
+  m.rate = 20.0 + value(i, 1);
+  return m;
+}
+
+nlohmann::json to_json(const ManeuverCommand& m) {
+  return {{"schema_version", m.schema_version},
+          {"spacecraft_id", m.spacecraft_id},
+          {"command_id", m.command_id},
+          {"requester", m.requester},
+          {"kind", std::string(to_string(m.kind))},
+          {"target_request_id", m.target_request_id},
+          {"issued_s", m.issued_s}};
+}
+
+nlohmann::json to_json(const ClockTick& m) {
+  return {{"schema_version", m.schema_version}, {"source", m.source}, {"t_s", m.t_s}, {"rate", m.rate}};
 }
 
 nlohmann::json to_json(const ManeuverRequest& m) {

@@ -9,8 +9,11 @@
 //    to the re-send period, same id) until any status of ours arrives;
 //  - re-sends every request that has no status yet, with the same request_id (resend_due, ResendPolicy); the
 //    planner answers each id once (it de-duplicates), also after a restart;
-//  - collects one answer per request: the first status (later ones are counted as duplicates) and the newest
-//    profile, keyed by (spacecraft_id, request_id), ignoring everyone else's (statuses are transient-local).
+//  - collects one answer per request: the first final status (later ones are counted as duplicates) and the newest
+//    profile, keyed by (spacecraft_id, request_id), ignoring everyone else's (statuses are transient-local). The
+//    planner's `accepted` status is not an answer (it is recorded apart, and ends a probe); a `cancelled` status
+//    after the answer (a ManeuverCommand) is a change of it, recorded in `latest`, not a second answer;
+//  - sends commands (send_command: cancel, abort) on a writer created on first use.
 //
 // Threading: the reader callbacks run on middleware threads and update the records under a mutex; add, send,
 // probe, resend_due and collect are for one thread (the requester's loop); inspect() and counters() are
@@ -64,18 +67,21 @@ struct Tracked {
   int sends = 0;          ///< 1 + re-sends; 0 = not sent yet
   Clock::time_point first_sent{};
   Clock::time_point last_sent{};
-  std::optional<transport::ManeuverStatus> status;  ///< the first status received
+  std::optional<transport::ManeuverStatus> status;  ///< the first final status received (the answer)
+  std::optional<transport::ManeuverStatus> latest;  ///< the newest final status (cancelled after ok, ...)
+  std::optional<Clock::time_point> accepted_at;     ///< when the planner's accepted status arrived
   Clock::time_point status_at{};
-  double status_unix_s = 0.0;                          ///< system clock when the first status arrived
-  int statuses = 0;                                    ///< status samples received for it (more than one: duplicates)
+  double status_unix_s = 0.0;  ///< system clock when the first status arrived
+  int statuses = 0;  ///< final status samples received for it (more than one: duplicates; a cancellation excluded)
   std::optional<transport::ReferenceProfile> profile;  ///< the newest received
   int profiles = 0;
 };
 
 struct Counters {
-  std::uint64_t status_samples = 0;   ///< of our requests
-  std::uint64_t profile_samples = 0;  ///< of our requests
-  std::uint64_t resends = 0;          ///< writes of a request already sent (probe re-sends included)
+  std::uint64_t status_samples = 0;    ///< of our requests, final ones
+  std::uint64_t accepted_samples = 0;  ///< of our requests, `accepted`
+  std::uint64_t profile_samples = 0;   ///< of our requests
+  std::uint64_t resends = 0;           ///< writes of a request already sent (probe re-sends included)
   std::uint64_t write_errors = 0;
 };
 
@@ -130,6 +136,14 @@ class Requester {
   }
   [[nodiscard]] Counters counters() const;
 
+  /// Writes `command` (a writer is created on first use; it waits up to `match_timeout` for a reader), then the
+  /// same command again after 50, 150 and 350 ms: a fresh writer's first samples can be lost (as for requests), and
+  /// receivers act on a command_id once. Blocks about 0.35 s. Error: the writer's (bound_exceeded, ...).
+  [[nodiscard]] transport::Status send_command(const transport::ManeuverCommand& command,
+                                               Clock::duration match_timeout);
+  /// The participant, for a tool's own extra readers (telemetry for --from-telemetry).
+  [[nodiscard]] transport::Participant& participant() noexcept { return *participant_; }
+
  private:
   explicit Requester(RequesterOptions options);
   void on_status(const transport::ManeuverStatus& s);
@@ -152,6 +166,7 @@ class Requester {
   std::optional<transport::Reader<transport::ManeuverStatus>> status_reader_;
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
   std::optional<transport::Writer<transport::ManeuverRequest>> writer_;
+  std::optional<transport::Writer<transport::ManeuverCommand>> command_writer_;
 };
 
 /// Percentile q (0..1, nearest rank) of `v`; 0 for an empty vector. For the requesters' latency figures.

@@ -22,7 +22,7 @@
 namespace poinsot::transport {
 
 /// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
-inline constexpr std::uint16_t kSchemaVersion = 2;  // 2: Heartbeat solve-time statistics
+inline constexpr std::uint16_t kSchemaVersion = 3;  // 3: ManeuverCommand, ClockTick, accepted/cancelled
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
 inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
@@ -36,7 +36,14 @@ inline constexpr std::size_t kMaxProfileSamples = 1024;     ///< ReferenceProfil
 using Quaternion = std::array<double, 4>;  ///< scalar-first
 using Vector3 = std::array<double, 3>;
 
-enum class StatusCode : std::uint8_t { ok = 0, rejected = 1, failed = 2 };
+/// accepted is never a final answer (it precedes one); cancelled replaces an ok answer after a ManeuverCommand.
+enum class StatusCode : std::uint8_t { ok = 0, rejected = 1, failed = 2, accepted = 3, cancelled = 4 };
+/// True for the codes that answer a request (everything but accepted).
+[[nodiscard]] constexpr bool is_final(StatusCode c) noexcept {
+  return c != StatusCode::accepted;
+}
+
+enum class CommandKind : std::uint8_t { cancel = 0, abort = 1 };
 
 /// ReferenceProfile::law_kind values (poinsot::solver::LawKind).
 inline constexpr std::uint8_t kLawConical = 0;
@@ -131,13 +138,35 @@ struct Heartbeat {
   bool operator==(const Heartbeat&) const = default;
 };
 
+struct ManeuverCommand {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string spacecraft_id;  ///< key
+  std::string command_id;     ///< key
+  std::string requester;
+  CommandKind kind = CommandKind::cancel;
+  std::string target_request_id;  ///< cancel: the request to drop; abort: empty
+  double issued_s = 0.0;          ///< sender's mission clock [s]; 0 = unknown
+  bool operator==(const ManeuverCommand&) const = default;
+};
+
+struct ClockTick {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string source;  ///< key: the publishing simulator's instance
+  double t_s = 0.0;    ///< mission clock [s]
+  double rate = 1.0;   ///< sim seconds per wall second (for extrapolation between ticks)
+  bool operator==(const ClockTick&) const = default;
+};
+
 /// Checks every bound and enumerated value; an over-long field is an error (bound_exceeded), never truncated.
 [[nodiscard]] Status validate(const ManeuverRequest& m);
 [[nodiscard]] Status validate(const ManeuverStatus& m);
 [[nodiscard]] Status validate(const ReferenceProfile& m);
 [[nodiscard]] Status validate(const AttitudeTelemetry& m);
 [[nodiscard]] Status validate(const Heartbeat& m);
+[[nodiscard]] Status validate(const ManeuverCommand& m);
+[[nodiscard]] Status validate(const ClockTick& m);
 
 [[nodiscard]] std::string_view to_string(StatusCode code) noexcept;
+[[nodiscard]] std::string_view to_string(CommandKind kind) noexcept;
 
 }  // namespace poinsot::transport

@@ -18,6 +18,10 @@
 //  - profiles: transient-local keep-last 1 per spacecraft: a late joiner gets the current plan, never an old one.
 //  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
 //  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
+//  - commands: like requests (each command its own instance, volatile: a late planner or sim must not act on an
+//    old cancel or abort).
+//  - clock: reliable keep-last 1, volatile: only the newest tick matters, and a late joiner waits for the next one
+//    (ticks come at least every 50 ms of wall time).
 //
 // Contract: constant data; all functions are thread-safe, non-blocking and allocation-free (instance_key allocates).
 #pragma once
@@ -42,7 +46,9 @@ enum class TopicId : std::uint8_t {
   maneuver_status,
   reference_profile,
   attitude_telemetry,
-  heartbeat
+  heartbeat,
+  maneuver_command,
+  clock
 };
 
 enum class Reliability : std::uint8_t { best_effort, reliable };
@@ -84,6 +90,8 @@ inline constexpr QosSpec kStream{
 inline constexpr QosSpec kHeartbeat{
     Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000}, milliseconds{3000},
     milliseconds{100}};
+inline constexpr QosSpec kClock{Reliability::reliable, Durability::volatile_durability, 1, std::nullopt, std::nullopt,
+                                milliseconds{100}};
 }  // namespace qos_detail
 
 template <>
@@ -122,10 +130,25 @@ struct TopicTraits<Heartbeat> {
   static constexpr auto key = std::tuple{&Heartbeat::component_name, &Heartbeat::instance_name};
 };
 
+template <>
+struct TopicTraits<ManeuverCommand> {
+  static constexpr TopicSpec spec{TopicId::maneuver_command,  "maneuver_command",         "poinsot/maneuver_command",
+                                  "poinsot::ManeuverCommand", "poinsot.maneuver_command", "spacecraft_id, command_id",
+                                  qos_detail::kCommand};
+  static constexpr auto key = std::tuple{&ManeuverCommand::spacecraft_id, &ManeuverCommand::command_id};
+};
+template <>
+struct TopicTraits<ClockTick> {
+  static constexpr TopicSpec spec{TopicId::clock,  "clock",  "poinsot/clock",   "poinsot::ClockTick",
+                                  "poinsot.clock", "source", qos_detail::kClock};
+  static constexpr auto key = std::tuple{&ClockTick::source};
+};
+
 template <class... Ts>
 struct TypeList {};
 /// Every topic's message type, in TopicId order: what the backends instantiate their generic code for.
-using TopicTypes = TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat>;
+using TopicTypes = TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat,
+                            ManeuverCommand, ClockTick>;
 
 namespace detail {
 template <class... Ts>
