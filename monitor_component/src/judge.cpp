@@ -14,7 +14,7 @@ Verdict judge(Manoeuvre& m, const JudgeLimits& limits) {
   const transport::ReferenceProfile& pm = *m.profile_msg;
   double peak_rad = 0.0, mismatch_rad = 0.0;
   for (Row& r : m.rows) {
-    r.ref = profile.at(r.t_s - pm.epoch_s);
+    r.ref = profile.at(flight_time(r.tm, pm));
     const solver::Quat q = solver::from_wxyz(r.tm.q);
     r.error_rad = solver::attitude_error_angle_rad(q, r.ref.q);
     r.ref_mismatch_rad = solver::attitude_error_angle_rad(solver::from_wxyz(r.tm.q_ref), r.ref.q);

@@ -29,6 +29,12 @@ struct Row {
   double ref_mismatch_rad = 0.0;  ///< angle between the sim's q_ref and the monitor's
 };
 
+/// A row's time since the profile's epoch: the sim's exact flight_t_s (t_s, ~1.8e9 s of UNIX time, resolves only
+/// 0.24 us, which at 0.01 rad/s is ~1e-9 rad of reference), or t_s - epoch for a row without a request id.
+[[nodiscard]] inline double flight_time(const transport::AttitudeTelemetry& tm, const transport::ReferenceProfile& p) {
+  return tm.request_id.empty() ? tm.t_s - p.epoch_s : tm.flight_t_s;
+}
+
 struct Manoeuvre {
   std::string spacecraft_id, request_id;
   std::optional<transport::ManeuverRequest> request;

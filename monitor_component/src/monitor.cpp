@@ -195,7 +195,7 @@ void Monitor::on_telemetry(const tp::AttitudeTelemetry& t) {
   if (m.complete) return;
   if (!m.rows.empty() && m.rows.back().t_s == t.t_s) return;  // the repeated terminal sample
   m.rows.push_back(Row{t.t_s, t, {}, 0.0, 0.0});
-  if (m.profile_msg && t.t_s + 1e-9 >= m.profile_msg->epoch_s + m.profile_msg->T_s) m.complete = true;
+  if (m.profile_msg && flight_time(t, *m.profile_msg) + 1e-9 >= m.profile_msg->T_s) m.complete = true;
 }
 
 void Monitor::on_heartbeat(const tp::Heartbeat& h) {
@@ -270,24 +270,24 @@ bool Monitor::poll() {
       continue;
     }
     if (!m.profile_msg || m.rows.empty() || m.judged) continue;
-    const double end_s = m.profile_msg->epoch_s + m.profile_msg->T_s;
-    if (!m.complete && m.rows.back().t_s + 1e-9 >= end_s) m.complete = true;
+    const double flown_s = flight_time(m.rows.back().tm, *m.profile_msg);
+    if (!m.complete && flown_s + 1e-9 >= m.profile_msg->T_s) m.complete = true;
     if (m.complete) {
       judge(m);
       continue;
     }
-    const double frac = (m.rows.back().t_s - m.profile_msg->epoch_s) / m.profile_msg->T_s;
+    const double frac = flown_s / m.profile_msg->T_s;
     const double err_arcsec = m.rows.back().tm.attitude_error_rad * kArcsecPerRad;
     if (tty_) {
       std::printf("\r[%s] %s flying: t = %7.2f / %.2f s, tracking error %.3g arcsec   ", m.spacecraft_id.c_str(),
-                  m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s, err_arcsec);
+                  m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
       std::fflush(stdout);
     } else {
       for (int q = 0; q < 4; ++q) {
         if (!m.progress_printed[q] && frac >= 0.25 * q) {
           m.progress_printed[q] = true;
           std::printf("[%s] %s flying: t = %.2f / %.2f s, tracking error %.3g arcsec\n", m.spacecraft_id.c_str(),
-                      m.request_id.c_str(), m.rows.back().t_s - m.profile_msg->epoch_s, m.profile_msg->T_s, err_arcsec);
+                      m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
           std::fflush(stdout);
         }
       }

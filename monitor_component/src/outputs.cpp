@@ -26,7 +26,7 @@ std::string file_stem(const std::string& request_id) {
 
 void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json& verdict) const {
   if (config_.output_dir.empty() || m.rows.empty()) return;
-  const double epoch_s = m.profile_msg->epoch_s;
+  const transport::ReferenceProfile& pm = *m.profile_msg;
   const std::filesystem::path base = std::filesystem::path(config_.output_dir) / file_stem(m.request_id);
   const std::string csv = base.string() + ".csv";
   {
@@ -44,7 +44,7 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
       std::snprintf(line, sizeof line,
                     "%.9g,%.17g,%.17g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.12g,"
                     "%.12g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.3g\n",
-                    r.t_s - epoch_s, t.q[0], t.q[1], t.q[2], t.q[3], t.w_rad_s[0], t.w_rad_s[1], t.w_rad_s[2],
+                    flight_time(t, pm), t.q[0], t.q[1], t.q[2], t.q[3], t.w_rad_s[0], t.w_rad_s[1], t.w_rad_s[2],
                     t.eps_cmd_rad_s2[0], t.eps_cmd_rad_s2[1], t.eps_cmd_rad_s2[2], r.ref.q.w(), r.ref.q.x(),
                     r.ref.q.y(), r.ref.q.z(), r.ref.w.x(), r.ref.w.y(), r.ref.w.z(), r.ref.eps.x(), r.ref.eps.y(),
                     r.ref.eps.z(), r.error_rad * kArcsecPerRad, t.attitude_error_rad * kArcsecPerRad,
@@ -68,7 +68,7 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
   for (int k = 0; k < 3; ++k) panels[2].series.push_back({std::string("eps_") + xn[k], colors[k], {}, {}});
   panels[3].series.push_back({"error", colors[0], {}, {}});
   for (const Row& r : m.rows) {
-    const double t = r.t_s - epoch_s;
+    const double t = flight_time(r.tm, pm);
     for (std::size_t k = 0; k < 4; ++k) {
       panels[0].series[k].x.push_back(t);
       panels[0].series[k].y.push_back(r.tm.q[k]);

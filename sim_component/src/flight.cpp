@@ -23,8 +23,7 @@ Stepper::Stepper(const SimConfig& config, double t0_s)
     : config_(config),
       h_nominal_s_(1.0 / config.integration_rate_hz),
       telemetry_period_s_(1.0 / config.telemetry_rate_hz),
-      t_s_(t0_s),
-      next_telemetry_s_(t0_s),
+      base_s_(t0_s),
       rng_(config.seed) {
   if (config_.disturbance_rad_s2.size() == 3) {
     disturbance_ = {config_.disturbance_rad_s2[0], config_.disturbance_rad_s2[1], config_.disturbance_rad_s2[2]};
@@ -48,25 +47,30 @@ bool Stepper::offer(Flight f) {
     spdlog::debug("profile {} refused: already flown, cancelled or queued", id);
     return false;
   }
-  if (f.msg.epoch_s + f.msg.T_s <= t_s_ + kTimeEps_s) {
+  if (rel(f.msg.epoch_s) + f.msg.T_s <= off_s_ + kTimeEps_s) {
     spdlog::warn("profile {} refused: it ended at t = {:.3f} s, the clock is at {:.3f} s", id,
-                 f.msg.epoch_s + f.msg.T_s, t_s_);
+                 f.msg.epoch_s + f.msg.T_s, t_s());
     remember(id);
     return false;
   }
   const auto at = std::upper_bound(queue_.begin(), queue_.end(), f.msg.epoch_s,
                                    [](double e, const Flight& q) { return e < q.msg.epoch_s; });
   spdlog::info("profile {} queued for t = {:.3f} s ({:.3f} s from now, {} queued before it)", id, f.msg.epoch_s,
-               f.msg.epoch_s - t_s_, at - queue_.begin());
+               rel(f.msg.epoch_s) - off_s_, at - queue_.begin());
   queue_.insert(at, std::move(f));
   return true;
 }
 
 void Stepper::start(Flight f) {
-  const double into_s = t_s_ - f.msg.epoch_s;  // > 0: started late, part-way in
+  const double into_s = off_s_ - rel(f.msg.epoch_s);  // > 0: started late, part-way in
+  // Re-based on the epoch: from here the clock's offset is the profile's own time, exactly (t_s() ~ 1.8e9 s of
+  // UNIX time resolves only 0.24 us, and 6000 steps added to it drifted by 57 us).
+  next_telemetry_s_ -= rel(f.msg.epoch_s);
+  base_s_ = f.msg.epoch_s;
+  off_s_ = std::max(into_s, 0.0);
   if (active_) {
     // A re-plan: the new profile takes over from the state the spacecraft is in.
-    spdlog::info("profile {} replaces {} at t = {:.3f} s", f.msg.request_id, active_->msg.request_id, t_s_);
+    spdlog::info("profile {} replaces {} at t = {:.3f} s", f.msg.request_id, active_->msg.request_id, t_s());
     remember(active_->msg.request_id);
   } else if (into_s > kTimeEps_s) {
     // Idle and late (a sim that started after the epoch): from the reference where the profile is now.
@@ -87,7 +91,7 @@ void Stepper::start(Flight f) {
   report_.request_id = f.msg.request_id;
   flight_wall_start_ = Clock::now();
   spdlog::info("flying {} ({}, T = {} s, J = {:.6g} rad^2/s^3) from t = {:.3f} s", f.msg.request_id, f.msg.method,
-               f.msg.T_s, f.msg.J_rad2_s3, t_s_);
+               f.msg.T_s, f.msg.J_rad2_s3, t_s());
   active_ = std::move(f);
 }
 
@@ -97,7 +101,7 @@ ManeuverReport Stepper::stop(const char* by) {
   r.hold_q = s_.q;
   // Hold: a kinematic sim can stop the rotation at once; ε = 0 from here on (idle), so the attitude stays.
   s_.w_rad_s = Vec3::Zero();
-  spdlog::info("{} {} at t = {:.3f} s: holding q = [{:.9f}, {:.9f}, {:.9f}, {:.9f}]", by, r.request_id, t_s_, s_.q.w(),
+  spdlog::info("{} {} at t = {:.3f} s: holding q = [{:.9f}, {:.9f}, {:.9f}, {:.9f}]", by, r.request_id, t_s(), s_.q.w(),
                s_.q.x(), s_.q.y(), s_.q.z());
   return r;
 }
@@ -110,10 +114,11 @@ std::optional<ManeuverReport> Stepper::cancel(const std::string& request_id) {
   return std::nullopt;
 }
 
-void Stepper::advance_idle_to(double t_s) {
-  if (active_ || t_s <= t_s_) return;
-  t_s_ = t_s;
-  next_telemetry_s_ = std::max(next_telemetry_s_, t_s_);
+void Stepper::advance_idle_to(double to_s) {
+  if (active_ || to_s <= t_s()) return;
+  base_s_ = to_s;
+  off_s_ = 0.0;
+  next_telemetry_s_ = 0.0;
 }
 
 std::optional<ManeuverReport> Stepper::abort() {
@@ -126,7 +131,7 @@ std::optional<ManeuverReport> Stepper::abort() {
 
 Vec3 Stepper::command(double t_s) {
   if (!active_ || !config_.feedback) return Vec3::Zero();
-  const solver::KinematicState ref = active_->profile.at(t_s - active_->msg.epoch_s);
+  const solver::KinematicState ref = active_->profile.at(t_s);
   Vec3 w_meas = s_.w_rad_s;
   if (config_.rate_noise_rad_s > 0.0) {
     w_meas += config_.rate_noise_rad_s * Vec3(noise_(rng_), noise_(rng_), noise_(rng_));
@@ -139,13 +144,14 @@ Telemetry Stepper::telemetry(double t_s, const Vec3& eps_cmd, int repeats) {
   out.repeats = repeats;
   tp::AttitudeTelemetry& m = out.msg;
   m.spacecraft_id = config_.spacecraft;
-  m.t_s = t_s;
+  m.t_s = base_s_ + t_s;
   m.q = solver::to_wxyz(s_.q);
   m.w_rad_s = arr(s_.w_rad_s);
   m.eps_cmd_rad_s2 = arr(eps_cmd);
   if (active_) {
-    const solver::KinematicState ref = active_->profile.at(t_s - active_->msg.epoch_s);
+    const solver::KinematicState ref = active_->profile.at(t_s);
     m.request_id = active_->msg.request_id;
+    m.flight_t_s = t_s;
     m.q_ref = solver::to_wxyz(ref.q);
     m.w_ref_rad_s = arr(ref.w);
     m.attitude_error_rad = solver::attitude_error_angle_rad(s_.q, ref.q);
@@ -162,7 +168,7 @@ ManeuverReport Stepper::finish() {
   report_.terminal_attitude_error_arcsec = solver::attitude_error_angle_rad(s_.q, *f.qT) * kArcsecPerRad;
   report_.terminal_rate_error_rad_s = (s_.w_rad_s - *f.wT).norm();
   report_.wall_s = std::chrono::duration<double>(Clock::now() - flight_wall_start_).count();
-  report_.t_end_s = t_s_;
+  report_.t_end_s = t_s();
   remember(f.msg.request_id);
   active_.reset();
   return report_;
@@ -171,10 +177,10 @@ ManeuverReport Stepper::finish() {
 StepOutput Stepper::step() {
   StepOutput out;
   // Every due profile in epoch order; a later due one takes over from an earlier (only the newest plan flies).
-  while (!queue_.empty() && t_s_ + kTimeEps_s >= queue_.front().msg.epoch_s) {
+  while (!queue_.empty() && off_s_ + kTimeEps_s >= rel(queue_.front().msg.epoch_s)) {
     Flight f = std::move(queue_.front());
     queue_.pop_front();
-    if (f.msg.epoch_s + f.msg.T_s <= t_s_ + kTimeEps_s) {
+    if (rel(f.msg.epoch_s) + f.msg.T_s <= off_s_ + kTimeEps_s) {
       spdlog::warn("profile {} dropped: it ended at t = {:.3f} s, before it could be flown", f.msg.request_id,
                    f.msg.epoch_s + f.msg.T_s);
       remember(f.msg.request_id);
@@ -183,35 +189,35 @@ StepOutput Stepper::step() {
     start(std::move(f));
     out.started = true;
   }
-  if (out.started) next_telemetry_s_ = std::min(next_telemetry_s_, t_s_);
+  if (out.started) next_telemetry_s_ = std::min(next_telemetry_s_, off_s_);
   // The last step lands exactly on the end of the manoeuvre (and on the next queued epoch), so the terminal
   // error is measured at t = T, not one step later.
   double h_s = h_nominal_s_;
-  if (active_) h_s = std::min(h_s, active_->msg.epoch_s + active_->msg.T_s - t_s_);
-  if (!queue_.empty()) h_s = std::min(h_s, queue_.front().msg.epoch_s - t_s_);
+  if (active_) h_s = std::min(h_s, active_->msg.T_s - off_s_);  // flying: the offset is the profile's time
+  if (!queue_.empty()) h_s = std::min(h_s, rel(queue_.front().msg.epoch_s) - off_s_);
   h_s = std::max(h_s, 0.0);
-  const Vec3 feedback = command(t_s_);
+  const Vec3 feedback = command(off_s_);
   const auto eps = [&](double t) -> Vec3 {
     if (!active_) return Vec3::Zero();
-    return active_->profile.at(t - active_->msg.epoch_s).eps + feedback + disturbance_;
+    return active_->profile.at(t).eps + feedback + disturbance_;
   };
   // Telemetry shows the state at the start of the step, so a flight's first sample is its initial state.
-  if (t_s_ + kTimeEps_s >= next_telemetry_s_) {
-    out.sample = telemetry(t_s_, eps(t_s_), 1);
-    while (next_telemetry_s_ <= t_s_ + kTimeEps_s) next_telemetry_s_ += telemetry_period_s_;
+  if (off_s_ + kTimeEps_s >= next_telemetry_s_) {
+    out.sample = telemetry(off_s_, eps(off_s_), 1);
+    while (next_telemetry_s_ <= off_s_ + kTimeEps_s) next_telemetry_s_ += telemetry_period_s_;
   }
   if (h_s > 0.0) {
-    s_ = rk4_step(s_, t_s_, h_s, eps);
-    t_s_ += h_s;
+    s_ = rk4_step(s_, off_s_, h_s, eps);
+    off_s_ += h_s;
   }
   if (active_) {
     ++report_.steps;
-    const double err = solver::attitude_error_angle_rad(s_.q, active_->profile.at(t_s_ - active_->msg.epoch_s).q);
+    const double err = solver::attitude_error_angle_rad(s_.q, active_->profile.at(off_s_).q);
     report_.peak_tracking_error_arcsec = std::max(report_.peak_tracking_error_arcsec, err * kArcsecPerRad);
-    if (t_s_ + kTimeEps_s >= active_->msg.epoch_s + active_->msg.T_s) {
-      out.final_sample = telemetry(t_s_, eps(t_s_), config_.final_sample_repeats);
+    if (off_s_ + kTimeEps_s >= active_->msg.T_s) {
+      out.final_sample = telemetry(off_s_, eps(off_s_), config_.final_sample_repeats);
       out.completed = finish();
-      next_telemetry_s_ = t_s_ + telemetry_period_s_;
+      next_telemetry_s_ = off_s_ + telemetry_period_s_;
     }
   }
   return out;

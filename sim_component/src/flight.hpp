@@ -96,11 +96,11 @@ class Stepper {
   /// Stops the flight (returns its report) and empties the queue; the spacecraft holds.
   std::optional<ManeuverReport> abort();
   /// Moves an idle clock forward to `t_s` (never back; a no-op when flying): the sim's start-up time.
-  void advance_idle_to(double t_s);
+  void advance_idle_to(double to_s);
   /// One integration step (shortened to land on the manoeuvre's end and on the next queued epoch).
   StepOutput step();
 
-  [[nodiscard]] double t_s() const noexcept { return t_s_; }
+  [[nodiscard]] double t_s() const noexcept { return base_s_ + off_s_; }
   [[nodiscard]] bool flying() const noexcept { return active_.has_value(); }
   [[nodiscard]] std::size_t queued() const noexcept { return queue_.size(); }
   [[nodiscard]] const State& state() const noexcept { return s_; }
@@ -110,15 +110,21 @@ class Stepper {
   [[nodiscard]] ManeuverReport finish();
   [[nodiscard]] ManeuverReport stop(const char* by);
   void remember(const std::string& request_id);
+  /// `t_s`: the clock's offset (flying: the profile's time).
   [[nodiscard]] Telemetry telemetry(double t_s, const solver::Vec3& eps_cmd, int repeats);
   [[nodiscard]] solver::Vec3 command(double t_s);
+  /// An absolute time as an offset from base_s_ (exact for nearby times: Sterbenz).
+  [[nodiscard]] double rel(double abs_s) const noexcept { return abs_s - base_s_; }
 
   SimConfig config_;
   double h_nominal_s_;
   double telemetry_period_s_;
   State s_;
-  double t_s_ = 0.0;
-  double next_telemetry_s_ = 0.0;
+  // The clock is base_s_ + off_s_: the base is the current flight's epoch (or the start / idle time), the offset
+  // accumulates the steps, so a flight's time is exact however large the UNIX time is.
+  double base_s_ = 0.0;
+  double off_s_ = 0.0;
+  double next_telemetry_s_ = 0.0;  ///< offset
   std::optional<Flight> active_;
   std::deque<Flight> queue_;    ///< by epoch, earliest first
   std::set<std::string> done_;  ///< flown, stopped or cancelled request ids (bounded by done_order_)

@@ -160,8 +160,8 @@ void cancel_and_abort(const std::string& test, int domain, const std::string& ba
                   with_domain(domain, {"--exit-after", "2", "--timeout", "120", "--output-dir", dir, "--summary",
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on(backend));
-  // The sim's clock is UNIX time while idle (it starts there): 4 s ahead is still in the future when cancelled.
-  const double later = unix_now_s() + 4.0;
+  // The sim's clock is UNIX time while idle (it starts there): 8 s ahead is still in the future when cancelled.
+  const double later = unix_now_s() + 8.0;
   auto a = request(dir, "request-later", domain, backend, {"--json", paper("later", later).dump()});
   ASSERT_EQ(a.size(), 1U);
   ASSERT_EQ(a[0]["status"], "ok") << a[0].dump();

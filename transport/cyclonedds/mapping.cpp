@@ -187,6 +187,7 @@ void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out) {
   put(in.q_ref, out.q_ref);
   put(in.w_ref_rad_s, out.w_ref_rad_s);
   out.attitude_error_rad = in.attitude_error_rad;
+  out.flight_t_s = in.flight_t_s;
 }
 
 Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out) {
@@ -200,6 +201,7 @@ Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out) {
   out.q_ref = get(in.q_ref);
   out.w_ref_rad_s = get(in.w_ref_rad_s);
   out.attitude_error_rad = in.attitude_error_rad;
+  out.flight_t_s = in.flight_t_s;
   return validate(out);
 }
 

@@ -152,6 +152,7 @@ void to_wire(const AttitudeTelemetry& in, ::poinsot::AttitudeTelemetry& out) {
   out.q_ref() = in.q_ref;
   out.w_ref_rad_s() = in.w_ref_rad_s;
   out.attitude_error_rad() = in.attitude_error_rad;
+  out.flight_t_s() = in.flight_t_s;
 }
 
 Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out) {
@@ -165,6 +166,7 @@ Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out)
   out.q_ref = in.q_ref();
   out.w_ref_rad_s = in.w_ref_rad_s();
   out.attitude_error_rad = in.attitude_error_rad();
+  out.flight_t_s = in.flight_t_s();
   return validate(out);
 }
 

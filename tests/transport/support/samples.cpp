@@ -98,6 +98,7 @@ AttitudeTelemetry make_sample<AttitudeTelemetry>(int i) {
   m.q_ref = quat(i, 10);
   m.w_ref_rad_s = vec(i, 14);
   m.attitude_error_rad = value(i, 17);
+  m.flight_t_s = 30.0 + value(i, 18);
   return m;
 }
 
@@ -212,7 +213,8 @@ nlohmann::json to_json(const AttitudeTelemetry& m) {
           {"eps_cmd_rad_s2", m.eps_cmd_rad_s2},
           {"q_ref", m.q_ref},
           {"w_ref_rad_s", m.w_ref_rad_s},
-          {"attitude_error_rad", m.attitude_error_rad}};
+          {"attitude_error_rad", m.attitude_error_rad},
+          {"flight_t_s", m.flight_t_s}};
 }
 
 nlohmann::json to_json(const Heartbeat& m) {

@@ -22,7 +22,8 @@
 namespace poinsot::transport {
 
 /// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
-inline constexpr std::uint16_t kSchemaVersion = 3;  // 3: ManeuverCommand, ClockTick, accepted/cancelled
+inline constexpr std::uint16_t kSchemaVersion =
+    3;  // 3: ManeuverCommand, ClockTick, accepted/cancelled, AttitudeTelemetry::flight_t_s
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
 inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
@@ -114,6 +115,7 @@ struct AttitudeTelemetry {
   Quaternion q_ref{1.0, 0.0, 0.0, 0.0};
   Vector3 w_ref_rad_s{};
   double attitude_error_rad = 0.0;
+  double flight_t_s = 0.0;  ///< since the flown profile's epoch (exact; t_s resolves 0.24 us); 0 when idle
   bool operator==(const AttitudeTelemetry&) const = default;
 };
 
