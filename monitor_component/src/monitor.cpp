@@ -108,13 +108,13 @@ void Monitor::on_request(const tp::ManeuverRequest& r) {
 
 void Monitor::on_status(const tp::ManeuverStatus& s) {
   std::lock_guard lock(m_);
-  ++n_statuses_;
   Manoeuvre& m = get(s.spacecraft_id, s.request_id);
   if (s.code == tp::StatusCode::accepted) {  // not an answer: the final one follows
     ++n_accepted_;
     if (!m.accepted) m.accepted = s;
     return;
   }
+  ++n_statuses_;  // final ones: "statuses" kept its meaning
   if (s.code == tp::StatusCode::cancelled && m.status && m.status->code != tp::StatusCode::cancelled) {
     // A command stopped an answered request: a change of its answer, not a second one.
     ++n_cancelled_;
