@@ -37,7 +37,7 @@ Input: the JSON Lines of `poinsot solve` (from --json, --input FILE or stdin), p
   "spacecraft_id", "request_id" (default: the "id" if it is a string, else <requester>-<pid>-<n>),
   "epoch_s", "sample_period_s".
 Answer line:
-  {"id":..., "request_id":..., "status":"ok"|"rejected"|"failed"|"timeout", "error":{"code","message"},
+  {"id":..., "request_id":..., "status":"ok"|"rejected"|"failed"|"cancelled"|"timeout", "error":{"code","message"},
    "solve_time_us":..., "latency_ms":<first send to status>, "sends":<1 + re-sends>, "statuses_received":<n>,
    "profile":{"method","J","J_nd","peak_eps_rad_s2","peak_w_rad_s","bc_residual","epoch_s","T_s"} | "superseded" | null}
   Lines that do not parse are answered locally ("status":"rejected", "local":true) and never sent.
@@ -226,7 +226,10 @@ int run_command(const RequestArgs& a, client::Requester& req, client::Interrupts
   tp::ManeuverCommand c;
   c.spacecraft_id = a.spacecraft;
   c.requester = a.requester.empty() ? "poinsot-request-" + std::to_string(getpid()) : a.requester;
-  c.command_id = c.requester + (a.abort ? "-abort" : "-cancel");
+  // Unique per command (receivers act on a command_id once): process and time, the requester's name cut to fit.
+  const std::string suffix = std::string(a.abort ? "-abort-" : "-cancel-") + std::to_string(getpid()) + "-" +
+                             std::to_string(static_cast<long long>(unix_now_s() * 1000.0));
+  c.command_id = c.requester.substr(0, tp::kMaxIdLength - std::min(suffix.size(), tp::kMaxIdLength)) + suffix;
   c.kind = a.abort ? tp::CommandKind::abort : tp::CommandKind::cancel;
   c.target_request_id = a.abort ? std::string() : a.cancel_id;
   c.issued_s = unix_now_s();
@@ -252,12 +255,17 @@ int run_command(const RequestArgs& a, client::Requester& req, client::Interrupts
   }
   const auto deadline = Clock::now() + seconds(a.timeout_s);
   bool cancelled = false;
+  auto next_send = Clock::now() + std::chrono::seconds(1);
   while (Clock::now() < deadline) {
     cancelled = req.inspect([&](const client::Requester::View& v) {
       const client::Tracked& t = v.requests[h];
       return t.latest && t.latest->code == tp::StatusCode::cancelled;
     });
     if (cancelled || interrupts.wait(std::chrono::milliseconds(20))) break;
+    if (Clock::now() >= next_send) {  // no acknowledgement yet: the same command again (acted on once)
+      if (tp::Status st = req.send_command(c, seconds(a.wait_planner_s)); !st) break;
+      next_send = Clock::now() + std::chrono::seconds(1);
+    }
   }
   req.inspect([&](const client::Requester::View& v) {
     const client::Tracked& t = v.requests[h];

@@ -219,8 +219,21 @@ tp::Status Requester::send_command(const tp::ManeuverCommand& command, Clock::du
     if (!w) return w.error();
     command_writer_.emplace(std::move(w).value());
   }
+  // Planner, sim and monitor each match in their own time: wait for the first, then until no new one came for
+  // 300 ms. Samples written before a reader has matched the writer back are lost to it (volatile), so the command
+  // is written again over 1.5 s; a receiver acts on a command_id once.
+  const auto end = Clock::now() + match_timeout;
   (void)command_writer_->wait_for_matched(1, std::chrono::duration_cast<std::chrono::milliseconds>(match_timeout));
-  for (const int pause_ms : {0, 50, 100, 200}) {
+  auto matched = command_writer_->matched_count();
+  auto stable_since = Clock::now();
+  while (Clock::now() < end && Clock::now() - stable_since < std::chrono::milliseconds(300)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (const auto n = command_writer_->matched_count(); n != matched) {
+      matched = n;
+      stable_since = Clock::now();
+    }
+  }
+  for (const int pause_ms : {0, 100, 200, 400, 800}) {
     std::this_thread::sleep_for(std::chrono::milliseconds(pause_ms));
     if (tp::Status st = command_writer_->write(command); !st) return st;
   }

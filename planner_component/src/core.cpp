@@ -122,8 +122,9 @@ std::vector<tp::ManeuverStatus> Core::command(const tp::ManeuverCommand& c) {
   std::erase_if(planned_, [&](const Planned& p) { return p.end_s <= now; });
   if (c.kind == tp::CommandKind::abort) {
     for (const Planned& p : planned_) {
-      if (p.request.spacecraft_id == c.spacecraft_id)
+      if (p.request.spacecraft_id == c.spacecraft_id) {
         out.push_back(cancelled_status(p.request, PlannerError::aborted, c, now));
+      }
     }
     std::erase_if(planned_, [&](const Planned& p) { return p.request.spacecraft_id == c.spacecraft_id; });
     spdlog::info("abort {} ({}): {} planned request(s) cancelled", c.command_id, c.spacecraft_id, out.size());
@@ -188,10 +189,12 @@ Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(cons
                                0.0),
                      std::nullopt};
     };
-    if (now - r.epoch_s > config_.max_epoch_age_s)
+    if (now - r.epoch_s > config_.max_epoch_age_s) {
       return reject(PlannerError::stale_epoch, "behind", config_.max_epoch_age_s);
-    if (r.epoch_s - now > config_.max_epoch_lead_s)
+    }
+    if (r.epoch_s - now > config_.max_epoch_lead_s) {
       return reject(PlannerError::bad_epoch, "ahead of", config_.max_epoch_lead_s);
+    }
   }
   if (on_accepted) on_accepted(make_status(r, tp::StatusCode::accepted, "", "", 0.0));
 

@@ -150,18 +150,20 @@ TEST_F(Operations, AsapEpochPlannedAtNowPlusLeadCyclonedds) {
 }
 
 // 3. A manoeuvre cancelled before its epoch is never flown; one aborted mid-flight stops, the spacecraft holds, the
-// planner marks both cancelled and the monitor's verdicts say so. Sim at 4x real time; the planner on its clock.
+// planner marks both cancelled and the monitor's verdicts say so. Sim at 2x real time (the abort, a fresh DDS
+// participant, must reach the sim within the remaining 22 s of wall time on a loaded machine); the planner on its
+// clock.
 void cancel_and_abort(const std::string& test, int domain, const std::string& backend) {
   const std::string dir = test_dir(test);
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--use-sim-time"}), dir, on(backend));
-  Process sim("sim", bin("poinsot-sim"), with_domain(domain, {"--time-mode", "scaled", "--time-scale", "4"}), dir,
+  Process sim("sim", bin("poinsot-sim"), with_domain(domain, {"--time-mode", "scaled", "--time-scale", "2"}), dir,
               on(backend));
   Process monitor("monitor", bin("poinsot-monitor"),
                   with_domain(domain, {"--exit-after", "2", "--timeout", "120", "--output-dir", dir, "--summary",
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on(backend));
-  // The sim's clock is UNIX time while idle (it starts there): 8 s ahead is still in the future when cancelled.
-  const double later = unix_now_s() + 8.0;
+  // The sim's clock is UNIX time while idle (it starts there): 20 s ahead is still in the future when cancelled.
+  const double later = unix_now_s() + 20.0;
   auto a = request(dir, "request-later", domain, backend, {"--json", paper("later", later).dump()});
   ASSERT_EQ(a.size(), 1U);
   ASSERT_EQ(a[0]["status"], "ok") << a[0].dump();
@@ -174,7 +176,7 @@ void cancel_and_abort(const std::string& test, int domain, const std::string& ba
   ASSERT_EQ(a.size(), 1U);
   ASSERT_EQ(a[0]["status"], "ok") << a[0].dump();
   const double epoch = a[0]["profile"]["epoch_s"].get<double>();
-  // A quarter in (the monitor's 25 % progress line: 15 s of 60, ~4 s wall), abort.
+  // A quarter in (the monitor's 25 % progress line: 15 s of 60, 7.5 s wall), abort.
   ASSERT_TRUE(wait_for_count(monitor, "flown flying: t =", 2, 60s)) << monitor.stdout_text() << sim.stderr_text();
   a = request(dir, "abort", domain, backend, {"--abort"});
   ASSERT_EQ(a.size(), 1U);

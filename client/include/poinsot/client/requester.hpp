@@ -136,9 +136,10 @@ class Requester {
   }
   [[nodiscard]] Counters counters() const;
 
-  /// Writes `command` (a writer is created on first use; it waits up to `match_timeout` for a reader), then the
-  /// same command again after 50, 150 and 350 ms: a fresh writer's first samples can be lost (as for requests), and
-  /// receivers act on a command_id once. Blocks about 0.35 s. Error: the writer's (bound_exceeded, ...).
+  /// Writes `command` (a writer is created on first use; it waits up to `match_timeout` for a first reader and
+  /// then until the matches settle, 300 ms without a new one), then the same command again after 0.1, 0.3, 0.7 and
+  /// 1.5 s: a fresh writer's first samples can be lost (as for requests), and receivers act on a command_id once.
+  /// Blocks about 2 s. Error: the writer's (bound_exceeded, ...).
   [[nodiscard]] transport::Status send_command(const transport::ManeuverCommand& command,
                                                Clock::duration match_timeout);
   /// The participant, for a tool's own extra readers (telemetry for --from-telemetry).
