@@ -376,7 +376,12 @@ TEST_F(Faults, PlannerRetiresOldStatuses) {
 
   // A retired instance leaves the writer's history once every matched reader has acknowledged its unregister (a
   // late joiner that comes before that still gets it, followed by the unregister). So: late joiners, one after the
-  // other, until one sees exactly the newest two; none may ever see the first, retired long before.
+  // other, until one sees exactly the newest two; none may ever see the first, retired long before. "Long before":
+  // retire-0 is unregistered when retire-2 is answered, tens of ms before the first late joiner. Since every request
+  // is two status samples (accepted, then the answer), a late joiner that came at once got retire-0 in 2 of 4 runs
+  // (Cyclone; probably the unregistration not yet acknowledged by the first reader, which can take a reliable
+  // heartbeat period of 100 ms; not proven). With three heartbeat periods first: 8 of 8 runs passed.
+  std::this_thread::sleep_for(300ms);
   const std::set<std::string> late =
       late_joiner_statuses(domain, tp::Backend::cyclonedds, {"retire-3", "retire-4"}, "retire-0");
   EXPECT_EQ(late, (std::set<std::string>{"retire-3", "retire-4"}));
