@@ -201,8 +201,9 @@ json answer_line(const Pending& p, const client::Requester::View& v, bool wait_p
   out["latency_ms"] = latency_ms;
   latencies_ms.push_back(latency_ms);
   out["statuses_received"] = t.statuses;
-  if (t.accepted_at)
+  if (t.accepted_at) {
     out["accepted_ms"] = std::chrono::duration<double, std::milli>(*t.accepted_at - t.first_sent).count();
+  }
   if (t.latest && t.latest->code != s.code) out["latest_status"] = std::string(tp::to_string(t.latest->code));
   tally["duplicate_statuses"] = tally["duplicate_statuses"].get<int>() + (t.statuses - 1);
   if (t.profile) {
