@@ -69,7 +69,7 @@ Verdict judge(Manoeuvre& m, const JudgeLimits& limits) {
   const transport::ReferenceProfile& pm = *m.profile_msg;
   double peak_rad = 0.0, mismatch_rad = 0.0;
   for (Row& r : m.rows) {
-    r.ref = profile.at(r.t_s - pm.epoch_s);
+    r.ref = profile.at(flight_time(r.tm, pm));
     const solver::Quat q = solver::from_wxyz(r.tm.q);
     r.error_rad = solver::attitude_error_angle_rad(q, r.ref.q);
     r.ref_mismatch_rad = solver::attitude_error_angle_rad(solver::from_wxyz(r.tm.q_ref), r.ref.q);
@@ -122,6 +122,48 @@ Verdict judge(Manoeuvre& m, const JudgeLimits& limits) {
   return v;
 }
 
+Verdict judge_stop(Manoeuvre& m, const JudgeLimits& limits) {
+  Verdict v;
+  if (m.profile && m.profile_msg && !m.rows.empty()) {
+    v = judge(m, limits);
+  } else {
+    v.spacecraft_id = m.spacecraft_id;
+    v.request_id = m.request_id;
+    if (m.profile_msg) {
+      v.method = m.profile_msg->method;
+      v.J_rad2_s3 = m.profile_msg->J_rad2_s3;
+      v.J_nd = m.profile_msg->J_nd;
+      v.T_s = m.profile_msg->T_s;
+      v.peak_eps_rad_s2 = m.profile_msg->peak_eps_rad_s2;
+    }
+    v.flown = false;
+  }
+  const transport::ManeuverCommand& c = *m.stop_command;
+  v.outcome = c.kind == transport::CommandKind::abort ? "aborted" : "cancelled";
+  v.command_id = c.command_id;
+  v.terminal_attitude_error_arcsec = -1.0;
+  v.terminal_rate_error_rad_s = -1.0;
+  v.terminal_error_bound_arcsec = limits.terminal_error_bound_arcsec;
+  v.hold_samples = m.hold_rows.size();
+  if (!m.hold_rows.empty()) {
+    const solver::Quat q0 = solver::from_wxyz(m.hold_rows.front().q);
+    v.hold_q = m.hold_rows.front().q;
+    v.stopped_at_s = m.hold_rows.front().t_s;
+    for (const transport::AttitudeTelemetry& t : m.hold_rows) {
+      v.hold_drift_rad = std::max(v.hold_drift_rad, solver::attitude_error_angle_rad(solver::from_wxyz(t.q), q0));
+      v.hold_rate_rad_s = std::max(v.hold_rate_rad_s, solver::Vec3(t.w_rad_s[0], t.w_rad_s[1], t.w_rad_s[2]).norm());
+      v.hold_eps_rad_s2 = std::max(v.hold_eps_rad_s2,
+                                   solver::Vec3(t.eps_cmd_rad_s2[0], t.eps_cmd_rad_s2[1], t.eps_cmd_rad_s2[2]).norm());
+    }
+  }
+  const bool held = v.hold_drift_rad <= limits.hold_tolerance_rad && v.hold_rate_rad_s <= limits.hold_tolerance_rad &&
+                    v.hold_eps_rad_s2 <= limits.hold_tolerance_rad;
+  // Never flown: nothing to hold (an idle sim may still coast from an earlier manoeuvre); the monitor judges that
+  // only once the sim's clock is past the epoch without a sample of it.
+  v.pass = !v.flown || (!m.hold_rows.empty() && held && v.reference_mismatch_rad <= limits.reference_tolerance_rad);
+  return v;
+}
+
 nlohmann::json to_json(const Verdict& v) {
   nlohmann::json out = {{"spacecraft_id", v.spacecraft_id},
                         {"request_id", v.request_id},
@@ -162,6 +204,19 @@ nlohmann::json to_json(const Verdict& v) {
                      {"flown_peak_rate_rad_s", l.flown_peak_rate_rad_s},
                      {"law_peak_accel_rad_s2", l.law_peak_accel_rad_s2},
                      {"flown_peak_accel_rad_s2", l.flown_peak_accel_rad_s2}};
+  }
+  if (v.outcome != "completed") {
+    out["outcome"] = v.outcome;
+    out["command_id"] = v.command_id;
+    out["flown"] = v.flown;
+    out["stopped_at_s"] = v.stopped_at_s;
+    out["hold_samples"] = v.hold_samples;
+    out["hold_q"] = v.hold_q;
+    out["hold_drift_rad"] = v.hold_drift_rad;
+    out["hold_rate_rad_s"] = v.hold_rate_rad_s;
+    out["hold_eps_rad_s2"] = v.hold_eps_rad_s2;
+  } else {
+    out["outcome"] = v.outcome;
   }
   return out;
 }
