@@ -88,11 +88,11 @@ void Monitor::write_outputs(const Manoeuvre& m, const Verdict& v, nlohmann::json
   if (v.vehicle || torque_limit.maxCoeff() > 0.0) {
     Panel torque{"commanded torque M against its limits (+-limit per axis)", "N m", {}};
     const char* light[] = {"#9ecae1", "#f4a6a6", "#a1d99b"};
-    const double t0 = m.rows.front().t_s - epoch_s, t1 = m.rows.back().t_s - epoch_s;
+    const double t0 = flight_time(m.rows.front().tm, pm), t1 = flight_time(m.rows.back().tm, pm);
     for (std::size_t k = 0; k < 3; ++k) {
       Series flown{std::string("M_") + xn[k], colors[k], {}, {}};
       for (const Row& r : m.rows) {
-        flown.x.push_back(r.t_s - epoch_s);
+        flown.x.push_back(flight_time(r.tm, pm));
         flown.y.push_back(r.tm.torque_cmd_Nm[k]);
       }
       torque.series.push_back(std::move(flown));

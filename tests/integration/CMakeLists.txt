@@ -80,3 +80,8 @@ foreach(_vendor Fastdds Cyclonedds)
   poinsot_operations_test(SequencedManoeuvresBackToBack${_vendor} "operations")
 endforeach()
 poinsot_operations_test(ReplanFromTelemetryMidManoeuvre "operations;interop")
+# The flights at 2x and 10x real time must see their commands and telemetry in time: alone, so that a parallel
+# test's load cannot delay an abort past the flight's end (seen at ctest -j 2 on a loaded machine).
+set_tests_properties(operations.CancelBeforeFlightAndAbortMidFlightFastdds operations.CancelBeforeFlightAndAbortMidFlightCyclonedds
+                     operations.SequencedManoeuvresBackToBackFastdds operations.SequencedManoeuvresBackToBackCyclonedds
+                     operations.ReplanFromTelemetryMidManoeuvre PROPERTIES RUN_SERIAL TRUE)
