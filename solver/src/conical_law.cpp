@@ -13,19 +13,6 @@ constexpr std::array<double, 5> kGaussWeights{0.118463442528095, 0.2393143352496
 
 }  // namespace
 
-ConicalAngles conical_angles(const std::array<double, 8>& c, double t) noexcept {
-  const double t2 = t * t;
-  const double t3 = t2 * t;
-  ConicalAngles a{};
-  a.B = -c[0] * t3 / 12.0 + c[2] * t2 / 4.0 + c[4] * t + c[5];
-  a.B1 = -c[0] * t2 / 4.0 + c[2] * t / 2.0 + c[4];
-  a.u1 = (-c[0] * t + c[2]) / 2.0;
-  a.G = -c[1] * t3 / 12.0 + c[3] * t2 / 4.0 + c[6] * t + c[7];
-  a.G1 = -c[1] * t2 / 4.0 + c[3] * t / 2.0 + c[6];
-  a.u2 = (-c[1] * t + c[3]) / 2.0;
-  return a;
-}
-
 std::array<double, 8> conical_coefficients(double B_end, double B1_0, double B1_end, double G_0, double G_end,
                                            double G1_0, double G1_end) noexcept {
   // Cubic through (0, v0, s0) and (1, v1, s1) written as −k1 t³/12 + k3 t²/4 + s0 t + v0:

@@ -214,23 +214,49 @@ inline VarState<D> evaluate(const VarSeries<D>& v, int order, double h) noexcept
   return r;
 }
 
-/// As step(), carrying the variations along: the step and order are chosen on the trajectory alone (the
-/// variations share its radius of convergence); the variations' series is only needed to the order used.
+/// Largest |value| over every component and direction of a variation coefficient.
 template <int D>
-inline StepResult step_with_variations(State<double>& x, VarState<D>& dx, double h_want, double tol,
+inline double max_abs(const VarState<D>& v) noexcept {
+  double m = 0.0;
+  for (const Directions<D>& d : v) {
+    for (double e : d) m = std::max(m, std::abs(e));
+  }
+  return m;
+}
+
+/// As step(), carrying the variations along: the step and order are chosen on the trajectory alone (the
+/// variations share its radius of convergence). Their series is cut on its own rule, at var_tol relative to the
+/// variations' size: they only feed Newton's Jacobian, where 1e-10 costs no iteration, and the terms from there
+/// to the trajectory's order (rounding level) are about half the Cauchy products of a step.
+template <int D>
+inline StepResult step_with_variations(State<double>& x, VarState<D>& dx, double h_want, double tol, double var_tol,
                                        Series<double>& series, VarSeries<D>& vseries) noexcept {
   const StepResult r = step<double, false>(x, h_want, tol, series);
   if (r.h == 0.0) return r;
   vseries[0] = dx;
-  for (int k = 0; k < r.order; ++k) next_variation<D>(series, vseries, k);
-  dx = evaluate<D>(vseries, r.order, r.h);
+  const double limit = var_tol * std::max(1.0, max_abs<D>(dx));
+  const double a = std::abs(r.h);
+  double prev_term = std::numeric_limits<double>::infinity();
+  double hpow = 1.0;
+  int order = r.order;
+  for (int k = 0; k < r.order; ++k) {
+    next_variation<D>(series, vseries, k);
+    hpow *= a;
+    const double term = max_abs<D>(vseries[static_cast<std::size_t>(k + 1)]) * hpow;
+    if (k + 1 >= kMinOrder && prev_term + term <= limit) {
+      order = k + 1;
+      break;
+    }
+    prev_term = term;
+  }
+  dx = evaluate<D>(vseries, order, r.h);
   return r;
 }
 
 /// integrate() with variations; `steps_taken` (if given) receives the number of steps, also on failure.
 template <int D>
-inline bool integrate_with_variations(State<double>& x, VarState<D>& dx, double span, double tol, int max_steps,
-                                      Series<double>& series, VarSeries<D>& vseries,
+inline bool integrate_with_variations(State<double>& x, VarState<D>& dx, double span, double tol, double var_tol,
+                                      int max_steps, Series<double>& series, VarSeries<D>& vseries,
                                       int* steps_taken = nullptr) noexcept {
   double done = 0.0;
   int steps = 0;
@@ -241,7 +267,7 @@ inline bool integrate_with_variations(State<double>& x, VarState<D>& dx, double 
       break;
     }
     const double remaining = span - done;
-    const StepResult r = step_with_variations<D>(x, dx, remaining, tol, series, vseries);
+    const StepResult r = step_with_variations<D>(x, dx, remaining, tol, var_tol, series, vseries);
     if (r.h == 0.0) {
       ok = false;
       break;

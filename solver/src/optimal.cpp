@@ -18,10 +18,11 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kShootTolerance = 1e-16;  // series cut at rounding level: residuals exact to ~1e-15
-constexpr int kMaxShootSteps = 4000;       // far above what any validated manoeuvre needs (a few dozen)
-constexpr double kDivergence = 1e8;        // |unknowns| beyond this: the seed has run away
-constexpr int kMaxHalvings = 12;           // line search
+constexpr double kShootTolerance = 1e-16;     // series cut at rounding level: residuals exact to ~1e-15
+constexpr double kJacobianTolerance = 1e-10;  // the variations' series: Newton's Jacobian, not its residual
+constexpr int kMaxShootSteps = 4000;          // far above what any validated manoeuvre needs (a few dozen)
+constexpr double kDivergence = 1e8;           // |unknowns| beyond this: the seed has run away
+constexpr int kMaxHalvings = 12;              // line search
 
 // The work done so far, in Taylor steps of the shooting integrator: the deterministic stopping rule. The wall
 // clock is only a last-resort guard (OptimalOptions::time_budget_s).
@@ -68,7 +69,8 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget 
   Evaluation e;
   int steps = 0;
   const int max_steps = budget ? budget->max_shoot_steps : kMaxShootSteps;
-  e.ok = integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, max_steps, series, vseries, &steps);
+  e.ok =
+      integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kJacobianTolerance, max_steps, series, vseries, &steps);
   if (budget) budget->spend(steps);
   // vect(Λ(1) ∘ Λ̃T) = a0 b + b0 a + a × b with a = Λ(1), b = vect(Λ̃T) = −vect(ΛT), b0 = scal(ΛT): linear in Λ(1),
   // so its Jacobian is the same map applied to δΛ(1).
@@ -269,7 +271,8 @@ bool integrate_segment(const Vec13& start, double span, int max_steps, Budget& b
   Series<double> series;
   VarSeries<D> vseries;
   int steps = 0;
-  const bool ok = integrate_with_variations<D>(x, dx, span, kShootTolerance, max_steps, series, vseries, &steps);
+  const bool ok = integrate_with_variations<D>(x, dx, span, kShootTolerance, kJacobianTolerance, max_steps, series,
+                                               vseries, &steps);
   budget.spend(steps);
   if (!ok) return false;
   for (int i = 0; i < 13; ++i) {

@@ -94,7 +94,8 @@ EndPhases end_phases(const Eigen::Vector4d& n) noexcept {
 // The chart's tangent directions turn the frame rigidly: at x = 0, moving along u gives dk = u, du = −k, dv = 0,
 // and along v gives dk = v, du = 0, dv = −k. So each projected vector c = (c1, c2, c3) = (u·w, v·w, k·w) has
 // dc/dx0 = (−c3, 0, c1) and dc/dx1 = (0, −c3, c2), and the Jacobian costs no extra square root or division.
-ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
+// It is filled by add_jacobian() only for the states Newton keeps: a rejected line-search trial needs r alone.
+ConeState evaluate_residual(const Problem& p, const Axis& ax) noexcept {
   ConeState s;
   s.a = {ax.u.dot(p.w0), ax.v.dot(p.w0), ax.k.dot(p.w0)};
   s.b = {ax.u.dot(p.wT), ax.v.dot(p.wT), ax.k.dot(p.wT)};
@@ -109,7 +110,6 @@ ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
     const EndPhases e = end_phases(s.n);
     s.r = {use0 ? (s.a.x() * e.cos_g0 - s.a.y() * e.sin_g0) * p.inv_scale : 0.0,
            use1 ? (s.b.x() * e.cos_g1 - s.b.y() * e.sin_g1) * p.inv_scale : 0.0};
-    s.J.setZero();
     return s;
   }
   // cos Γ0, sin Γ0, cos Γ1, sin Γ1 are P0/D, S0/D, P1/D, S1/D (see end_phases).
@@ -120,9 +120,26 @@ ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
   const double r1 = (s.a.x() * P0 - s.a.y() * S0) * inv_D;
   const double r2 = (s.b.x() * P1 - s.b.y() * S1) * inv_D;
   s.r = {use0 ? r1 * p.inv_scale : 0.0, use1 ? r2 * p.inv_scale : 0.0};
+  return s;
+}
+
+void add_jacobian(const Problem& p, ConeState& s) noexcept {
+  const double n0 = s.n[0], n1 = s.n[1], n2 = s.n[2], n3 = s.n[3];
+  const double cb2 = n0 * n0 + n3 * n3;
+  const double sb2 = n1 * n1 + n2 * n2;
+  const double prod = cb2 * sb2;
+  s.J.setZero();
+  if (!(prod > 0.0)) return;
+  const bool use0 = p.mode == Mode::both || p.mode == Mode::start_only;
+  const bool use1 = p.mode == Mode::both || p.mode == Mode::end_only;
+  const double inv_D = 1.0 / std::sqrt(prod);
+  const double P0 = n2 * n0 + n1 * n3, S0 = n1 * n0 - n2 * n3;
+  const double P1 = n2 * n0 - n1 * n3, S1 = n1 * n0 + n2 * n3;
+  const Vec3& a = s.a;
+  const Vec3& b = s.b;
+  const double r1 = (a.x() * P0 - a.y() * S0) * inv_D;
+  const double r2 = (b.x() * P1 - b.y() * S1) * inv_D;
   for (int i = 0; i < 2; ++i) {
-    const Vec3& a = s.a;
-    const Vec3& b = s.b;
     const double da1 = i == 0 ? -a.z() : 0.0, da2 = i == 0 ? 0.0 : -a.z();
     const double db1 = i == 0 ? -b.z() : 0.0, db2 = i == 0 ? 0.0 : -b.z();
     const double dn1 = i == 0 ? -n3 : 0.0, dn2 = i == 0 ? 0.0 : -n3, dn3 = i == 0 ? n1 : n2;
@@ -134,6 +151,11 @@ ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
     s.J(0, i) = use0 ? dr1 * p.inv_scale : 0.0;
     s.J(1, i) = use1 ? dr2 * p.inv_scale : 0.0;
   }
+}
+
+ConeState evaluate(const Problem& p, const Axis& ax) noexcept {
+  ConeState s = evaluate_residual(p, ax);
+  add_jacobian(p, s);
   return s;
 }
 
@@ -249,18 +271,23 @@ Root newton(const Problem& p, const Axis& seed, int max_iterations, double toler
     const Mat2& J = s.J;
     const Mat2 JtJ = J.transpose() * J;
     const double mu = 1e-12 * (JtJ.trace() + 1e-30);
-    Vec2 step = -(JtJ + mu * Mat2::Identity()).ldlt().solve(J.transpose() * s.r);
+    // (JᵀJ + μI) step = −Jᵀr, symmetric 2×2: by its inverse (a factorisation object costs more than the solve).
+    const double a11 = JtJ(0, 0) + mu, a12 = JtJ(0, 1), a22 = JtJ(1, 1) + mu;
+    const Vec2 g = J.transpose() * s.r;
+    const double inv_det = 1.0 / (a11 * a22 - a12 * a12);
+    Vec2 step{-(a22 * g[0] - a12 * g[1]) * inv_det, -(a11 * g[1] - a12 * g[0]) * inv_det};
     if (!step.allFinite()) return root;
     if (step.norm() > kMaxStep) step *= kMaxStep / step.norm();
     bool accepted = false;
     for (int h = 0; h < kMaxHalvings && !accepted; ++h, step *= 0.5) {
       const Axis trial = chart(root.axis, step);
-      const ConeState ts = evaluate(p, trial);
+      const ConeState ts = evaluate_residual(p, trial);
       ++n.evaluations;
       const double tn = ts.r.norm();
       if (tn < rn) {
         root.axis = trial;
         s = ts;
+        add_jacobian(p, s);
         rn = tn;
         accepted = true;
       }

@@ -1,9 +1,12 @@
 #include "poinsot/solver/verify.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
+
+#include "extremal_taylor.hpp"
 
 namespace poinsot::solver {
 namespace {
@@ -16,37 +19,96 @@ constexpr double kStepsPerRadian = 70.0;
 constexpr int kMinSteps = 64;
 constexpr int kMaxSteps = 40000;
 
-Quat advance(const Quat& q, const Vec3& w1, const Vec3& wm, const Vec3& w2, double h) noexcept {
-  const Eigen::Vector4d k1 = kinematics_rate(q, w1);
-  auto shifted = [&q](const Eigen::Vector4d& k, double s) {
-    return Quat{q.w() + s * k[0], q.x() + s * k[1], q.y() + s * k[2], q.z() + s * k[3]};
-  };
-  const Eigen::Vector4d k2 = kinematics_rate(shifted(k1, 0.5 * h), wm);
-  const Eigen::Vector4d k3 = kinematics_rate(shifted(k2, 0.5 * h), wm);
-  const Eigen::Vector4d k4 = kinematics_rate(shifted(k3, h), w2);
-  return shifted((k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0, h);
+// The quaternion as a plain array: the step below is the whole cost of the check, and Eigen's quaternion product
+// through an out-of-line kinematics_rate() costs more than the arithmetic itself.
+using Q4 = std::array<double, 4>;
+
+/// ½ q ∘ (0, w), scaled by s (the step's fraction folded in).
+inline Q4 rate_times(const Q4& q, const Vec3& w, double s) noexcept {
+  const double p = s * w.x(), r = s * w.y(), u = s * w.z();
+  return {-q[1] * p - q[2] * r - q[3] * u, q[0] * p + q[2] * u - q[3] * r, q[0] * r + q[3] * p - q[1] * u,
+          q[0] * u + q[1] * r - q[2] * p};
+}
+
+inline Q4 shifted(const Q4& q, const Q4& k, double s) noexcept {
+  return {q[0] + s * k[0], q[1] + s * k[1], q[2] + s * k[2], q[3] + s * k[3]};
+}
+
+/// One classical RK4 step of 2Λ' = Λ ∘ ω over h, with ω at the start, middle and end of the step.
+inline Q4 advance(const Q4& q, const Vec3& w1, const Vec3& wm, const Vec3& w2, double h) noexcept {
+  const Q4 k1 = rate_times(q, w1, 0.5);
+  const Q4 k2 = rate_times(shifted(q, k1, 0.5 * h), wm, 0.5);
+  const Q4 k3 = rate_times(shifted(q, k2, 0.5 * h), wm, 0.5);
+  const Q4 k4 = rate_times(shifted(q, k3, h), w2, 0.5);
+  const double s = h / 6.0;
+  return {q[0] + s * (k1[0] + 2.0 * (k2[0] + k3[0]) + k4[0]), q[1] + s * (k1[1] + 2.0 * (k2[1] + k3[1]) + k4[1]),
+          q[2] + s * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]), q[3] + s * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3])};
 }
 
 // ω(τ) alone, the only thing the check takes from the law. For the conical law the frame Q is computed once.
 template <class Law>
 struct RateOf;
 
+// The conical law's rate from its cubics (8.5), evaluated by Horner from coefficients taken once: B' and Γ' are
+// quadratics and Γ a cubic in t (conical_angles() computes all six angles, with divisions, at every call).
 template <>
 struct RateOf<ConicalLaw> {
-  explicit RateOf(const ConicalLaw& law) : c(law.c), to_body(law.cone_frame().conjugate().toRotationMatrix()) {}
+  explicit RateOf(const ConicalLaw& law)
+      : b{law.c[4], 0.5 * law.c[2], -0.25 * law.c[0]},
+        g{law.c[7], law.c[6], 0.25 * law.c[3], -law.c[1] / 12.0},
+        g1{law.c[6], 0.5 * law.c[3], -0.25 * law.c[1]},
+        to_body(law.cone_frame().conjugate().toRotationMatrix()) {}
   Vec3 operator()(double t) const noexcept {
-    const ConicalAngles a = conical_angles(c, t);
-    return to_body * Vec3{a.B1 * std::sin(a.G), a.B1 * std::cos(a.G), a.G1};
+    const double B1 = (b[2] * t + b[1]) * t + b[0];
+    const double G = ((g[3] * t + g[2]) * t + g[1]) * t + g[0];
+    const double G1 = (g1[2] * t + g1[1]) * t + g1[0];
+    return to_body * Vec3{B1 * std::sin(G), B1 * std::cos(G), G1};
   }
-  const std::array<double, 8>& c;
-  Eigen::Matrix3d to_body;  ///< v ↦ vect(Q̃ ∘ v ∘ Q), computed once
+  std::array<double, 3> b;   ///< B'(t), ascending powers
+  std::array<double, 4> g;   ///< Γ(t)
+  std::array<double, 3> g1;  ///< Γ'(t)
+  Eigen::Matrix3d to_body;   ///< v ↦ vect(Q̃ ∘ v ∘ Q), computed once
 };
 
+// ExtremalLaw::at(t) runs a Taylor series from the nearest knot at every call. The check asks for the rate at
+// increasing t, several times per knot interval, so the series of the current knot is kept and ω(t) is its
+// Horner sum: the same series from the same knot state, taken once to reach the whole half interval at rounding
+// level. Where one step cannot (rates near the validation bound), at() as before.
 template <>
 struct RateOf<ExtremalLaw> {
+  static constexpr double kHalfInterval = 0.5 / (ExtremalLaw::kKnots - 1);
   explicit RateOf(const ExtremalLaw& l) : law(l) {}
-  Vec3 operator()(double t) const noexcept { return law.at(t).w; }
+  Vec3 operator()(double t) noexcept {
+    t = std::clamp(t, 0.0, 1.0);
+    const auto k = static_cast<int>(std::lround(t * (ExtremalLaw::kKnots - 1)));
+    if (k != knot) expand(k);
+    const double h = t - k * (2.0 * kHalfInterval);
+    if (order <= 0) return law.at(t).w;
+    using namespace taylor;
+    Vec3 w = Vec3{series[static_cast<std::size_t>(order)][kW], series[static_cast<std::size_t>(order)][kW + 1],
+                  series[static_cast<std::size_t>(order)][kW + 2]};
+    for (int i = order - 1; i >= 0; --i) {
+      const State<double>& c = series[static_cast<std::size_t>(i)];
+      w = h * w + Vec3{c[kW], c[kW + 1], c[kW + 2]};
+    }
+    return w;
+  }
+  void expand(int k) noexcept {
+    using namespace taylor;
+    knot = k;
+    const ExtremalState& s = law.knots[static_cast<std::size_t>(k)];
+    const Vec3 p = conj_sandwich(s.q, law.c);
+    State<double> x{s.q.w(),   s.q.x(),   s.q.y(),   s.q.z(), s.w.x(), s.w.y(), s.w.z(),
+                    s.eps.x(), s.eps.y(), s.eps.z(), p.x(),   p.y(),   p.z(),   0.0};
+    // step() stops the series once its last terms at kHalfInterval are at rounding level; the bound is in |h|, so
+    // the same series serves both sides of the knot.
+    const StepResult r = step<double, false>(x, kHalfInterval, 1e-16, series);
+    order = r.h == kHalfInterval ? r.order : 0;
+  }
   const ExtremalLaw& law;
+  int knot = -1;
+  int order = 0;
+  taylor::Series<double> series{};
 };
 
 template <>
@@ -71,9 +133,9 @@ BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& b
 
   const KinematicState start = profile.at_nd(0.0);
   const KinematicState end = profile.at_nd(1.0);
-  Quat q = bc.q0;
+  Q4 q{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z()};
   visit_law(profile.law(), [&](const auto& law) {
-    const RateOf<std::decay_t<decltype(law)>> rate(law);
+    RateOf<std::decay_t<decltype(law)>> rate(law);
     Vec3 w_prev = rate(0.0);
     for (int i = 0; i < n; ++i) {
       const double t = i * h;
@@ -85,11 +147,12 @@ BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& b
   });
 
   r.steps = n;
-  r.attitude = attitude_residual(q.normalized(), bc.qT);
+  const Quat q_end = Quat{q[0], q[1], q[2], q[3]}.normalized();
+  r.attitude = attitude_residual(q_end, bc.qT);
   r.w0 = (start.w - bc.w0).norm();
   r.wT = (end.w - bc.wT).norm();
   r.norm = std::abs(end.q.norm() - 1.0);
-  r.law_vs_integrated = attitude_residual(end.q, q.normalized());
+  r.law_vs_integrated = attitude_residual(end.q, q_end);
   if (!std::isfinite(r.attitude) || !std::isfinite(r.w0) || !std::isfinite(r.wT) || !std::isfinite(r.norm)) {
     r.attitude = r.w0 = r.wT = r.norm = std::numeric_limits<double>::infinity();
   }

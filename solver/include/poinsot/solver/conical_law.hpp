@@ -48,7 +48,19 @@ struct ConicalLaw {
 struct ConicalAngles {
   double B, B1, u1, G, G1, u2;
 };
-[[nodiscard]] ConicalAngles conical_angles(const std::array<double, 8>& c, double t) noexcept;
+/// Inline: the solver evaluates it in its innermost loops (costs, peaks, branch search).
+[[nodiscard]] inline ConicalAngles conical_angles(const std::array<double, 8>& c, double t) noexcept {
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  ConicalAngles a{};
+  a.B = -c[0] * t3 / 12.0 + c[2] * t2 / 4.0 + c[4] * t + c[5];
+  a.B1 = -c[0] * t2 / 4.0 + c[2] * t / 2.0 + c[4];
+  a.u1 = (-c[0] * t + c[2]) / 2.0;
+  a.G = -c[1] * t3 / 12.0 + c[3] * t2 / 4.0 + c[6] * t + c[7];
+  a.G1 = -c[1] * t2 / 4.0 + c[3] * t / 2.0 + c[6];
+  a.u2 = (-c[1] * t + c[3]) / 2.0;
+  return a;
+}
 
 /// Cubic coefficients from end values and slopes on [0, 1]:
 ///   B(0) = 0, B(1) = B_end, B'(0) = B1_0, B'(1) = B1_end;  Γ(0) = G_0, Γ(1) = G_end, Γ'(0) = G1_0, Γ'(1) = G1_end.
