@@ -8,5 +8,6 @@ if(TARGET poinsot-planner AND TARGET poinsot-sim AND TARGET poinsot-monitor)
   add_subdirectory(tester)
   add_subdirectory(integration)
   add_subdirectory(multihost)
+  # The security tests run the components too (bench/run_solver_bench.sh configures without the transport).
+  add_subdirectory(security)
 endif()
-add_subdirectory(security)
