@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace poinsot::planner {
@@ -53,25 +54,33 @@ void Planner::on_release() {
       "max {:.1f} us",
       received_.load(), answered_.load(), rejected_.load(), failed_.load(), core_.duplicates(),
       core_.solve_time_mean_us(), core_.solve_time_max_us());
+  timing_.log(spdlog::level::info);
   status_writer_.reset();
   profile_writer_.reset();
 }
 
 void Planner::on_request(const tp::ManeuverRequest& r) {
+  const auto taken = StageTiming::Clock::now();
   received_.fetch_add(1, std::memory_order_relaxed);
-  std::lock_guard lock(queue_m_);
-  if (queue_.size() >= core_.config().queue_capacity) {
-    // Dropped without an answer, so that a request id is never answered twice; the requester re-sends it.
-    spdlog::warn("queue full ({}): request {} dropped", queue_.size(), r.request_id);
-    return;
+  {
+    std::lock_guard lock(queue_m_);
+    if (queue_.size() >= core_.config().queue_capacity) {
+      // Dropped without an answer, so that a request id is never answered twice; the requester re-sends it.
+      spdlog::warn("queue full ({}): request {} dropped", queue_.size(), r.request_id);
+      return;
+    }
+    queue_.push_back(r);
+    taken_at_.push_back(taken);
   }
-  queue_.push_back(r);
+  // Notified outside the lock: the worker it wakes need not block on the mutex at once.
   queue_cv_.notify_one();
+  timing_.add(Stage::take, taken, StageTiming::Clock::now());
 }
 
 void Planner::worker() {
   for (;;) {
     tp::ManeuverRequest r;
+    StageTiming::Clock::time_point taken;
     {
       std::unique_lock lock(queue_m_);
       const auto ready = [this] { return stopping_ || !queue_.empty(); };
@@ -89,9 +98,20 @@ void Planner::worker() {
       if (stopping_) return;
       r = std::move(queue_.front());
       queue_.pop_front();
+      taken = taken_at_.front();
+      taken_at_.pop_front();
     }
     try {
-      publish(r, core_.handle(r));
+      const auto started = StageTiming::Clock::now();
+      timing_.add(Stage::queue, taken, started);
+      Outcome outcome = core_.handle(r);
+      const double handle_us = StageTiming::us_between(started, StageTiming::Clock::now());
+      if (outcome.kind == Outcome::Kind::answered) {
+        timing_.add(Stage::handle, handle_us);
+        timing_.add(Stage::solve, outcome.status.solve_time_us);
+        timing_.add(Stage::encode, std::max(0.0, handle_us - outcome.status.solve_time_us));
+      }
+      publish(r, std::move(outcome), taken);
     } catch (const std::exception& e) {
       // Bad input must never stop the planner: whatever went wrong, answer and carry on.
       spdlog::error("request {}: unexpected exception: {}", r.request_id, e.what());
@@ -100,25 +120,37 @@ void Planner::worker() {
   }
 }
 
-void Planner::publish(const tp::ManeuverRequest& r, Outcome outcome) {
+void Planner::publish(const tp::ManeuverRequest& r, Outcome outcome, StageTiming::Clock::time_point taken) {
+  using Clock = StageTiming::Clock;
   if (outcome.kind != Outcome::Kind::answered) return;
   if (outcome.profile) {
     // Profile before status: a requester that sees "ok" can already read the profile (transient-local).
     const tp::ReferenceProfile& msg = *outcome.profile;
+    const auto t0 = Clock::now();
     if (auto s = profile_writer_->write(msg); !s) {
       answer(Core::status_of(r, PlannerError::publish_failed, s.error().message().substr(0, 150),
                              outcome.status.solve_time_us));
       return;
     }
+    const auto t1 = Clock::now();
+    timing_.add(Stage::profile_write, t0, t1);
     answer(outcome.status);
+    const auto t2 = Clock::now();
+    timing_.add(Stage::status_write, t1, t2);
+    timing_.add(Stage::total, taken, t2);
     spdlog::info("request {} ({}): {} J={:.6g} rad^2/s^3 J_nd={:.6g} in {:.1f} us", r.request_id, r.spacecraft_id,
                  msg.method, msg.J_rad2_s3, msg.J_nd, outcome.status.solve_time_us);
     if (!outcome.status.error_message.empty()) {
       spdlog::warn("request {} ({}): {}", r.request_id, r.spacecraft_id, outcome.status.error_message);
     }
+    timing_.add(Stage::log, t2, Clock::now());
     return;
   }
+  const auto t0 = Clock::now();
   answer(outcome.status);
+  const auto t1 = Clock::now();
+  timing_.add(Stage::status_write, t0, t1);
+  timing_.add(Stage::total, taken, t1);
 }
 
 void Planner::answer(const tp::ManeuverStatus& s) {
@@ -170,6 +202,7 @@ void Planner::fill_heartbeat(tp::Heartbeat& hb) const {
   hb.solve_time_max_us = core_.solve_time_max_us();
   spdlog::debug("heartbeat: received {} answered {} solves {} mean {:.1f} us max {:.1f} us", hb.received, hb.answered,
                 hb.solves, hb.solve_time_mean_us, hb.solve_time_max_us);
+  timing_.log(spdlog::level::debug);
 }
 
 }  // namespace poinsot::planner

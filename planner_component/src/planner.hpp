@@ -22,6 +22,7 @@
 #include "core.hpp"
 #include "poinsot/component/lifecycle.hpp"
 #include "poinsot/transport/transport.hpp"
+#include "stage_timing.hpp"
 
 namespace poinsot::planner {
 
@@ -39,7 +40,7 @@ class Planner final : public component::ComponentBase {
 
   void on_request(const transport::ManeuverRequest& r);
   void worker();
-  void publish(const transport::ManeuverRequest& r, Outcome outcome);
+  void publish(const transport::ManeuverRequest& r, Outcome outcome, StageTiming::Clock::time_point taken);
   void answer(const transport::ManeuverStatus& s);
   void retire_acknowledged_statuses();
 
@@ -51,9 +52,12 @@ class Planner final : public component::ComponentBase {
   std::mutex queue_m_;
   std::condition_variable queue_cv_;
   std::deque<transport::ManeuverRequest> queue_;
+  std::deque<StageTiming::Clock::time_point> taken_at_;  // parallel to queue_: when the callback received each
   bool stopping_ = false;
   std::thread worker_;
   std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
+
+  StageTiming timing_;  // per-stage latency histograms (stage_timing.hpp)
 
   // Counters of what went out, read by the heartbeat thread (the core counts the rest).
   std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0};
