@@ -51,23 +51,48 @@ struct RateOf;
 
 // The conical law's rate from its cubics (8.5), evaluated by Horner from coefficients taken once: B' and Γ' are
 // quadratics and Γ a cubic in t (conical_angles() computes all six angles, with divisions, at every call).
+// The check asks for increasing t, half a step apart, where Γ moves by |Γ'|·h/2 ≤ 1/140 rad: (cos Γ, sin Γ) is
+// turned from the previous sample by the increment of Γ (itself from the cubic, so nothing accumulates but the
+// rounding of the turns, ~1e-16 each), with sin and cos of that small angle by their series; every kResync samples,
+// and whenever the increment is not small, std::sin and std::cos afresh. libm's sincos of a large Γ was half the
+// check's cost.
 template <>
 struct RateOf<ConicalLaw> {
+  static constexpr int kResync = 32;
+  static constexpr double kSmallTurn = 0.05;  // rad: the series below are exact to rounding up to here
   explicit RateOf(const ConicalLaw& law)
       : b{law.c[4], 0.5 * law.c[2], -0.25 * law.c[0]},
         g{law.c[7], law.c[6], 0.25 * law.c[3], -law.c[1] / 12.0},
         g1{law.c[6], 0.5 * law.c[3], -0.25 * law.c[1]},
         to_body(law.cone_frame().conjugate().toRotationMatrix()) {}
-  Vec3 operator()(double t) const noexcept {
+  Vec3 operator()(double t) noexcept {
     const double B1 = (b[2] * t + b[1]) * t + b[0];
     const double G = ((g[3] * t + g[2]) * t + g[1]) * t + g[0];
     const double G1 = (g1[2] * t + g1[1]) * t + g1[0];
-    return to_body * Vec3{B1 * std::sin(G), B1 * std::cos(G), G1};
+    const double d = G - G_prev;
+    if (samples % kResync == 0 || !(std::abs(d) < kSmallTurn)) {
+      sin_G = std::sin(G);
+      cos_G = std::cos(G);
+    } else {
+      // |d| < 0.05: the first terms left out, d⁹/9! and d¹⁰/10!, are below 6e-18.
+      const double d2 = d * d;
+      const double sd = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+      const double cd =
+          1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
+      const double s = sin_G * cd + cos_G * sd;
+      cos_G = cos_G * cd - sin_G * sd;
+      sin_G = s;
+    }
+    G_prev = G;
+    ++samples;
+    return to_body * Vec3{B1 * sin_G, B1 * cos_G, G1};
   }
   std::array<double, 3> b;   ///< B'(t), ascending powers
   std::array<double, 4> g;   ///< Γ(t)
   std::array<double, 3> g1;  ///< Γ'(t)
   Eigen::Matrix3d to_body;   ///< v ↦ vect(Q̃ ∘ v ∘ Q), computed once
+  double G_prev = 0.0, sin_G = 0.0, cos_G = 1.0;
+  int samples = 0;
 };
 
 // ExtremalLaw::at(t) runs a Taylor series from the nearest knot at every call. The check asks for the rate at
