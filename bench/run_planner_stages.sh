@@ -10,7 +10,7 @@
 #
 # Knobs: BUILD_DIR=build VENDOR=cyclonedds (planner and requester) N_BURST=2000 METHOD=quasi_optimal
 #        LOG_LEVEL=info (the planner's; the per-request lines are part of what is measured) PROFILE= (or callgrind)
-#        OUT= (a file to write the markdown table to; default stdout only)
+#        OUT= (a file to write the markdown table to; default stdout only) CALLGRIND_OUT= (keep the raw profile there)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -42,9 +42,9 @@ if [ "$PROFILE" = callgrind ]; then
   for pkg in valgrind graphviz; do
     dpkg -s "$pkg" >/dev/null 2>&1 || { sudo apt-get install -y "$pkg" >/dev/null 2>&1 || apt-get install -y "$pkg" >/dev/null; }
   done
-  # Collection starts off and is switched on for the burst only (callgrind_control), so the picture is the
+  # Instrumentation starts off and is switched on for the burst only (callgrind_control -i), so the picture is the
   # request path, not discovery and start-up.
-  WRAP=(valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$WORK/callgrind.out")
+  WRAP=(valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file="$WORK/callgrind.out")
 fi
 
 # The request: the paper's case (6.6)-(6.7), as in bench/run_bus_bench.sh.
@@ -86,5 +86,6 @@ if [ "$PROFILE" = callgrind ]; then
   bench/callgrind_dot.py "$WORK/callgrind.out" --node-threshold "${NODE_THRESHOLD:-1.5}" --edge-threshold 0.5 |
     dot -Tpng -Gdpi="${DPI:-70}" -o bench/planner_burst_profile.png
   callgrind_annotate --inclusive=yes "$WORK/callgrind.out" 2>/dev/null | sed -n '/file:function/,+30p' | cut -c1-160
+  [ -n "${CALLGRIND_OUT:-}" ] && cp "$WORK/callgrind.out" "$CALLGRIND_OUT"
   echo "wrote bench/planner_burst_profile.png"
 fi
