@@ -9,6 +9,7 @@
 # are unset. Domain 151 (PROFILE=callgrind: 152). Every process started here is stopped by its pid (SIGTERM).
 #
 # Knobs: BUILD_DIR=build VENDOR=cyclonedds (planner and requester) N_BURST=2000 METHOD=quasi_optimal
+#        N_SEQ=0 (> 0: that many sequential single requests, one requester process each, instead of the burst)
 #        LOG_LEVEL=info (the planner's; the per-request lines are part of what is measured) PROFILE= (or callgrind)
 #        OUT= (a file to write the markdown table to; default stdout only) CALLGRIND_OUT= (keep the raw profile there)
 set -euo pipefail
@@ -18,6 +19,7 @@ BUILD_DIR=${BUILD_DIR:-$ROOT/build}
 BIN=$BUILD_DIR/bin
 VENDOR=${VENDOR:-cyclonedds}
 N_BURST=${N_BURST:-2000}
+N_SEQ=${N_SEQ:-0}
 METHOD=${METHOD:-quasi_optimal}
 LOG_LEVEL=${LOG_LEVEL:-info}
 PROFILE=${PROFILE:-}
@@ -56,8 +58,17 @@ PL=$!
 sleep "$([ "$PROFILE" = callgrind ] && echo 15 || echo 3)"
 [ "$PROFILE" = callgrind ] && callgrind_control -i on "$PL" >/dev/null
 start=$(date +%s.%N)
-POINSOT_TRANSPORT=$VENDOR timeout 600 "$BIN/poinsot" request --domain "$DOMAIN" --timeout 300 --no-profile \
-  --repeat "$N_BURST" --json "$REQ" --summary "$WORK/burst.json" >"$WORK/burst.out" 2>&1 || true
+if [ "$N_SEQ" -gt 0 ]; then
+  # Sequential: one `poinsot request` process per request (discovery excluded: it waits for the planner to match);
+  # the requester's latency_ms next to the planner's own hold time (stage `total`).
+  for i in $(seq 1 "$N_SEQ"); do
+    POINSOT_TRANSPORT=$VENDOR timeout 60 "$BIN/poinsot" request --domain "$DOMAIN" --timeout 20 --no-profile \
+      --json "${REQ/\"stages\"/\"seq-$i\"}" 2>/dev/null | jq -r '.latency_ms // empty' >>"$WORK/seq.lat" || true
+  done
+else
+  POINSOT_TRANSPORT=$VENDOR timeout 600 "$BIN/poinsot" request --domain "$DOMAIN" --timeout 300 --no-profile \
+    --repeat "$N_BURST" --json "$REQ" --summary "$WORK/burst.json" >"$WORK/burst.out" 2>&1 || true
+fi
 end=$(date +%s.%N)
 [ "$PROFILE" = callgrind ] && callgrind_control -i off "$PL" >/dev/null
 kill -TERM "$PL"
@@ -65,10 +76,15 @@ wait "$PL" || true
 PL=
 
 {
-  echo "Planner stages, $VENDOR planner and requester, burst of $N_BURST \`$METHOD\` requests (paper case),"
+  if [ "$N_SEQ" -gt 0 ]; then
+    echo "Planner stages, $VENDOR planner and requester, $N_SEQ sequential \`$METHOD\` requests (paper case, one requester"
+    echo "process each; requester's latency_ms median / max: $(sort -g "$WORK/seq.lat" | awk '{v[NR]=$1} END {if (NR) printf "%.3f / %.3f ms over %d answers", v[int((NR+1)/2)], v[NR], NR}')),"
+  else
+    echo "Planner stages, $VENDOR planner and requester, burst of $N_BURST \`$METHOD\` requests (paper case),"
+  fi
   echo "planner log level $LOG_LEVEL${PROFILE:+, under $PROFILE}; $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "at the end; Poinsot $(git rev-parse --short HEAD), $(date -u +%Y-%m-%dT%H:%MZ). Command: \`VENDOR=$VENDOR N_BURST=$N_BURST"
-  echo "METHOD=$METHOD LOG_LEVEL=$LOG_LEVEL${PROFILE:+ PROFILE=$PROFILE} bench/run_planner_stages.sh\`. Wall clock $(echo "$end - $start" | bc) s for the requester process;"
+  echo "N_SEQ=$N_SEQ METHOD=$METHOD LOG_LEVEL=$LOG_LEVEL${PROFILE:+ PROFILE=$PROFILE} bench/run_planner_stages.sh\`. Wall clock $(echo "$end - $start" | bc) s for the requester process;"
   if [ -s "$WORK/burst.json" ]; then
     echo "requester's summary: $(jq -c '{requests, ok, timeout, resends, duplicate_statuses, latency_ms_p50, latency_ms_p99, elapsed_s}' "$WORK/burst.json" 2>/dev/null || cat "$WORK/burst.json")."
   fi
