@@ -126,13 +126,14 @@ inline StepResult step(State<S>& x, double h_want, double tol, Series<S>& series
 }
 
 /// Integrates x over a signed interval of length `span` with at most max_steps steps; false if that was not
-/// enough or the state stopped being finite.
+/// enough or the state stopped being finite. `steps_taken` (if given) receives the steps, also on failure.
 template <class S, bool kCost>
 inline bool integrate(State<S>& x, double span, double tol, int max_steps, Series<S>& series,
                       int* steps_taken = nullptr) noexcept {
   double done = 0.0;
   int steps = 0;
   while (std::abs(span - done) > 0.0) {
+    if (steps_taken) *steps_taken = steps;
     if (steps >= max_steps) return false;
     const double remaining = span - done;
     const StepResult r = step<S, kCost>(x, remaining, tol, series);

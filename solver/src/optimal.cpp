@@ -23,6 +23,11 @@ constexpr double kJacobianTolerance = 1e-10;  // the variations' series: Newton'
 constexpr int kMaxShootSteps = 4000;          // far above what any validated manoeuvre needs (a few dozen)
 constexpr double kDivergence = 1e8;           // |unknowns| beyond this: the seed has run away
 constexpr int kMaxHalvings = 12;              // line search
+// Below this max-norm residual the Newton step lands at rounding level: its trial is evaluated without the
+// variational equations (two thirds of an integration's cost), and should it not have converged the next step
+// reuses the Jacobian it came from (a chord step, contracting by ~|Δz|): the same Newton iteration counts on the
+// bench's random set as exact Newton, at a tenth fewer instructions per solve.
+constexpr double kChordResidual = 1e-3;
 
 // The work done so far, in Taylor steps of the shooting integrator: the deterministic stopping rule. The wall
 // clock is only a last-resort guard (OptimalOptions::time_budget_s).
@@ -54,8 +59,10 @@ struct Evaluation {
 };
 
 // Integrates from the unknowns z = (ε(0), p(0)) (body axes at t = 0) to t = 1 with the variational equations and
-// forms the six residuals and their Jacobian.
-Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget = nullptr) noexcept {
+// forms the six residuals and their Jacobian; without `jacobian` the trajectory alone, on the same steps (the
+// residuals are the same bits), and dF is left zero.
+Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget = nullptr,
+                    bool jacobian = true) noexcept {
   using namespace taylor;
   const Quat& q = bc.q0;
   State<double> x{q.w(), q.x(), q.y(), q.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(), z[0], z[1], z[2], z[3], z[4], z[5], 0.0};
@@ -69,8 +76,9 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget 
   Evaluation e;
   int steps = 0;
   const int max_steps = budget ? budget->max_shoot_steps : kMaxShootSteps;
-  e.ok =
-      integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kJacobianTolerance, max_steps, series, vseries, &steps);
+  e.ok = jacobian ? integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kJacobianTolerance, max_steps, series,
+                                                 vseries, &steps)
+                  : integrate<double, false>(x, 1.0, kShootTolerance, max_steps, series, &steps);
   if (budget) budget->spend(steps);
   // vect(Λ(1) ∘ Λ̃T) = a0 b + b0 a + a × b with a = Λ(1), b = vect(Λ̃T) = −vect(ΛT), b0 = scal(ΛT): linear in Λ(1),
   // so its Jacobian is the same map applied to δΛ(1).
@@ -79,7 +87,7 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget 
   auto attitude = [&](double a0, const Vec3& a) -> Vec3 { return a0 * b + b0 * a + a.cross(b); };
   e.F.head<3>() = attitude(x[kQ], Vec3{x[kQ + 1], x[kQ + 2], x[kQ + 3]});
   e.F.tail<3>() = Vec3{x[kW], x[kW + 1], x[kW + 2]} - bc.wT;
-  for (std::size_t m = 0; m < 6; ++m) {
+  for (std::size_t m = 0; jacobian && m < 6; ++m) {
     e.dF.col(static_cast<Eigen::Index>(m)).head<3>() =
         attitude(dx[kQ][m], Vec3{dx[kQ + 1][m], dx[kQ + 2][m], dx[kQ + 3][m]});
     e.dF.col(static_cast<Eigen::Index>(m)).tail<3>() = Vec3{dx[kW][m], dx[kW + 1][m], dx[kW + 2][m]};
@@ -109,6 +117,7 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
   r.z = seed;
   Evaluation e = evaluate(bc, r.z, &budget);
   if (!e.ok) return r;
+  bool stale = false;  // e.dF is the previous iterate's (a chord step)
   for (int it = 0;; ++it) {
     r.residual = e.norm;
     if (e.norm <= tolerance) {
@@ -128,6 +137,7 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
     if (!lu.isInvertible()) return r;
     const Vec6 dz = -lu.solve(e.F);
     if (!dz.allFinite()) return r;
+    const bool near = e.norm <= kChordResidual;
     // Backtracking on the max-norm: full Newton steps near the root, shorter ones when a seed is far off.
     double lambda = 1.0;
     Evaluation trial;
@@ -138,19 +148,32 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
         r.outcome = exhausted_outcome(budget);
         return r;
       }
-      trial = evaluate(bc, r.z + lambda * dz, &budget);
+      trial = evaluate(bc, r.z + lambda * dz, &budget, !near);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
       }
     }
     if (!accepted) {
+      if (stale) {
+        // The chord step failed: Newton proper from here.
+        e = evaluate(bc, r.z, &budget);
+        if (!e.ok) return r;
+        stale = false;
+        continue;
+      }
       // At rounding level the residual cannot decrease any more: accept what is there if it is close enough.
       if (e.norm <= 100.0 * tolerance) r.outcome = Outcome::converged;
       return r;
     }
     r.z += lambda * dz;
     if (!(r.z.norm() < kDivergence)) return r;
+    if (near) {
+      trial.dF = e.dF;
+      stale = true;
+    } else {
+      stale = false;
+    }
     e = trial;
   }
 }
