@@ -71,10 +71,11 @@ void Planner::on_request(const tp::ManeuverRequest& r) {
     }
     queue_.push_back(r);
     taken_at_.push_back(taken);
+    // Under the lock: the middleware may call back from more than one thread, and a histogram has one writer.
+    timing_.add(Stage::take, taken, StageTiming::Clock::now());
   }
   // Notified outside the lock: the worker it wakes need not block on the mutex at once.
   queue_cv_.notify_one();
-  timing_.add(Stage::take, taken, StageTiming::Clock::now());
 }
 
 void Planner::worker() {

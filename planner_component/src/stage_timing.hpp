@@ -1,7 +1,7 @@
 // Where a request's time goes inside the planner (issue 15): steady_clock stamps at each hand-off, folded into one
-// fixed-size log-binned histogram per stage. No allocation and no lock on the request path: each stage has a single
-// writer thread (the middleware's callback for `take`, the worker for the rest), the bins are relaxed atomics so the
-// heartbeat and shutdown threads may read them at any time. Printed at shutdown (info) and each heartbeat (debug).
+// fixed-size log-binned histogram per stage. No allocation and no lock of its own on the request path: each stage has
+// one writer at a time (`take` under the queue lock, the rest on the worker thread), the bins are relaxed atomics so
+// the heartbeat and shutdown threads may read them at any time. Printed at shutdown (info) and each heartbeat (debug).
 #pragma once
 
 #include <algorithm>
