@@ -1,8 +1,12 @@
 // The dynamic problem (NOTES.md §6, issue 11): feedforward torque, optimal_torque, limits and the shortest T.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <bit>
 #include <cmath>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "paper_cases.hpp"
 #include "poinsot/solver/solver.hpp"
@@ -26,7 +30,7 @@ ManeuverSpec with_vehicle(const BoundaryConditions& bc, double T_s, const Vec3& 
 }
 
 Profile solved(const ManeuverSpec& spec, Method m) {
-  const Result<Profile> r = solve(spec, SolveOptions{.method = m});
+  const Result<VerifiedProfile> r = solve(spec, SolveOptions{.method = m});
   EXPECT_TRUE(r.ok()) << to_string(m) << ": " << (r.ok() ? "" : r.error().message());
   if (!r.ok()) std::abort();
   return r.value();
@@ -63,7 +67,7 @@ TEST(Vehicle, ValidationRejectsBadInertia) {
 
 TEST(Vehicle, SolveRejectsBadInertiaAndTorqueLimitsWithoutInertia) {
   ManeuverSpec s = with_vehicle(test::paper_case(), 60.0, {1, 1, 3});
-  Result<Profile> r = solve(s);
+  Result<VerifiedProfile> r = solve(s);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code(), ErrorCode::bad_inertia);
   s.vehicle.reset();
@@ -273,6 +277,59 @@ TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
   EXPECT_NEAR(torque_cost(p, vehicle(I)) / (I.y() * I.y() * 12.0 * phi * phi), 1.0, 1e-9);
 }
 
+// A 170° turn of the Shuttle-like body with boundary rates of 1 rad per manoeuvre time: the kinematic seed lands
+// on a dearer extremal and the inertia homotopy is needed (about 27,000 Taylor steps, measured).
+BoundaryConditions hard_shuttle_case() {
+  const Quat q0 = Quat(0.9, 0.1, -0.3, 0.2).normalized();
+  return {q0, Vec3{1.0, 0.0, -1.0}, q0 * exp_unit(Vec3{1.0, 1.0, 0.0}.normalized(), test::deg(170)),
+          Vec3{0.0, 1.0, 0.0}};
+}
+
+Mat3 shuttle_nd() {
+  const Mat3 I = Vec3{0.197, 1.217, 1.217}.asDiagonal();
+  return I / (I.trace() / 3.0);
+}
+
+TEST(OptimalTorque, SameRequestSameBitsUnderLoad) {
+  // The work is bounded by Taylor steps, not by the clock: solved idle and with every core busy, the same bits.
+  OptimalTorqueReport idle_rep, busy_rep;
+  const Result<TorqueLaw> idle = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &idle_rep);
+  ASSERT_TRUE(idle.ok()) << idle.error().message();
+  EXPECT_GT(idle_rep.seeds_tried, 1);  // the hard path, not the direct seed
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < cores; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  const Result<TorqueLaw> busy = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &busy_rep);
+  stop = true;
+  for (std::thread& t : load) t.join();
+  ASSERT_TRUE(busy.ok()) << busy.error().message();
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(bits(idle->M0[i]), bits(busy->M0[i])) << "M0[" << i << "]";
+    EXPECT_EQ(bits(idle->c[i]), bits(busy->c[i])) << "c[" << i << "]";
+  }
+  EXPECT_EQ(bits(idle->J), bits(busy->J));
+  EXPECT_EQ(idle_rep.taylor_steps, busy_rep.taylor_steps);
+  EXPECT_LT(idle->J, idle_rep.kinematic_torque_cost);
+}
+
+TEST(OptimalTorque, WorkBudgetIsADeterministicCodedFailure) {
+  OptimalTorqueOptions o;
+  o.max_taylor_steps = 500;  // the direct seed's Newton run alone needs more on this case
+  OptimalTorqueReport rep;
+  const Result<TorqueLaw> r = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &rep);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code(), ErrorCode::iteration_limit) << r.error().message();
+  EXPECT_GE(rep.taylor_steps, 500);
+  EXPECT_LT(rep.taylor_steps, 500 + 4000);  // stops within one integration of the budget
+}
+
 TEST(OptimalTorque, IndependentCheckAndParametersRoundTrip) {
   const Mat3 I = kTask[2].asDiagonal();
   const Mat3 In = I / (I.trace() / 3.0);
@@ -300,7 +357,7 @@ TEST(Limits, ViolatedFixedTIsLimitExceeded) {
   const Profile p = solved(s, Method::optimal);
   const TorqueSummary t = torque_summary(p, *s.vehicle);
   s.actuator_limits.torque_Nm = Vec3::Constant(0.9 * t.peak_axis_Nm.maxCoeff());
-  Result<Profile> r = solve(s, SolveOptions{.method = Method::optimal});
+  Result<VerifiedProfile> r = solve(s, SolveOptions{.method = Method::optimal});
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code(), ErrorCode::limit_exceeded);
   EXPECT_NE(r.error().message().find("torque_Nm"), std::string_view::npos) << r.error().message();
@@ -332,14 +389,14 @@ TEST(Limits, NeverExceededOnARandomSweep) {
     const Vec3 I{1.0 + std::abs(u(rng)), 1.0 + std::abs(u(rng)), 1.0 + std::abs(u(rng))};
     ManeuverSpec s{q0, Vec3(u(rng), u(rng), u(rng)) * 0.02, qT, Vec3(u(rng), u(rng), u(rng)) * 0.02, T};
     s.vehicle = vehicle(I);
-    const Result<Profile> free = solve(s);
+    const Result<VerifiedProfile> free = solve(s);
     ASSERT_TRUE(free.ok()) << c;
     const TorqueSummary ts = torque_summary(free.value(), *s.vehicle);
     // Limits just above or just below the peaks.
     const double f = 1.0 + 0.02 * u(rng);
     s.actuator_limits.torque_Nm = ts.peak_axis_Nm * f + Vec3::Constant(1e-12);
     s.actuator_limits.rate_rad_s = free->peak_w_rad_s() * (1.0 + 0.02 * std::abs(u(rng)));
-    const Result<Profile> r = solve(s);
+    const Result<VerifiedProfile> r = solve(s);
     if (!r.ok()) {
       EXPECT_EQ(r.error().code(), ErrorCode::limit_exceeded);
       ++refused;
@@ -389,7 +446,7 @@ TEST(Limits, MinimumTIsWithinATenthOfAPercent) {
     at.T_s = T;
     EXPECT_TRUE(solve(at, o).ok()) << T;
     at.T_s = 0.999 * T;
-    const Result<Profile> below = solve(at, o);
+    const Result<VerifiedProfile> below = solve(at, o);
     ASSERT_FALSE(below.ok()) << T;
     EXPECT_EQ(below.error().code(), ErrorCode::limit_exceeded);
     at.T_s = 0.99 * T;
