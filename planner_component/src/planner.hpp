@@ -23,6 +23,7 @@
 #include "poinsot/component/lifecycle.hpp"
 #include "poinsot/component/mission_clock.hpp"
 #include "poinsot/transport/transport.hpp"
+#include "stage_timing.hpp"
 
 namespace poinsot::planner {
 
@@ -41,7 +42,7 @@ class Planner final : public component::ComponentBase {
   void on_request(const transport::ManeuverRequest& r);
   void on_command(const transport::ManeuverCommand& c);
   void worker();
-  void publish(const transport::ManeuverRequest& r, Outcome outcome);
+  void publish(const transport::ManeuverRequest& r, Outcome outcome, StageTiming::Clock::time_point taken);
   void answer(const transport::ManeuverStatus& s);
   void retire_acknowledged_statuses();
 
@@ -57,9 +58,12 @@ class Planner final : public component::ComponentBase {
   std::condition_variable queue_cv_;
   std::deque<transport::ManeuverRequest> queue_;
   std::deque<transport::ManeuverCommand> commands_;  ///< served before queued requests (a cancel must not wait)
+  std::deque<StageTiming::Clock::time_point> taken_at_;  // parallel to queue_: when the callback received each
   bool stopping_ = false;
   std::thread worker_;
   std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
+
+  StageTiming timing_;  // per-stage latency histograms (stage_timing.hpp)
 
   // Counters of what went out, read by the heartbeat thread (the core counts the rest).
   std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0};
