@@ -13,6 +13,7 @@ add_library(poinsot_component_kit STATIC
   src/parameters.cpp
   src/lifecycle.cpp
   src/main.cpp
+  src/events.cpp
 )
 add_library(poinsot::component_kit ALIAS poinsot_component_kit)
 target_include_directories(poinsot_component_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

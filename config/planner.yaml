@@ -1,15 +1,18 @@
-# poinsot-planner defaults (docs/planner.md). Every key can be overridden by the flag of the same name.
+# poinsot-planner defaults (docs/planner.md). Every key is declared once, in planner_component/src/main.cpp; an
+# unknown key is an error (exit 2). The flag that overrides a key is in its comment; `poinsot-planner --help` lists
+# every key with its flag (or "YAML only").
 common:
-  domain_id: 0
-  transport: fastdds          # fastdds | cyclonedds; $POINSOT_TRANSPORT overrides, --transport overrides both
-  dds_config_file: ""         # empty: the project's loopback-only config/fastdds_profiles.xml or config/cyclonedds.xml
-  instance: planner-1
-  log_level: info
-  heartbeat_period_s: 1.0
+  domain_id: 0                # --domain
+  transport: fastdds          # --transport: fastdds | cyclonedds; $POINSOT_TRANSPORT overrides the file, the flag both
+  dds_config_file: ""         # --dds-config; empty: the project's loopback-only config/fastdds_profiles.xml or cyclonedds.xml
+  instance: planner-1         # --instance (1..64 characters)
+  log_level: info             # --log-level: trace | debug | info | warn | error | critical | off
+  heartbeat_period_s: 1.0     # --heartbeat-period [s], 0.05..60
 planner:
-  spacecraft: []              # served spacecraft ids; empty = every spacecraft
-  queue_capacity: 10000       # pending requests; beyond it a request is dropped unanswered (the requester re-sends)
-  dedup_capacity: 100000      # request ids remembered; a duplicate id is never answered twice
-  default_method: auto
-  status_retention: 10000     # newest statuses kept for late joiners (memory bound); older ones unregistered
-  inject_delay_ms: 0         # fault injection for tests: sleep before each solve
+  spacecraft: []              # --spacecraft (repeat): served spacecraft ids; empty = every spacecraft
+  queue_capacity: 10000       # --queue-capacity: pending requests; beyond it a request is dropped unanswered (re-sent)
+  dedup_capacity: 100000      # --dedup-capacity: request ids remembered; a duplicate id is never answered twice
+  default_method: auto        # --default-method
+  status_retention: 10000     # --status-retention: newest statuses kept for late joiners; older ones unregistered
+  watchdog_period_s: 15.0     # --watchdog-period [s]: a request held longer turns the planner degraded (docs/events.md)
+  inject_delay_ms: 0          # --inject-delay-ms: fault injection, tests only: sleep before each solve

@@ -1,23 +1,25 @@
-# poinsot-sim defaults (docs/sim.md). Every key can be overridden by the flag of the same name.
+# poinsot-sim defaults (docs/sim.md). Every key is declared once, in sim_component/src/main.cpp; an unknown key is
+# an error (exit 2). The flag that overrides a key is in its comment ("YAML only": none); `poinsot-sim --help` lists
+# every key with its flag.
 common:
-  domain_id: 0
-  transport: fastdds          # fastdds | cyclonedds; $POINSOT_TRANSPORT overrides, --transport overrides both
-  dds_config_file: ""         # empty: the project's loopback-only config
-  instance: sim-1
-  log_level: info
-  heartbeat_period_s: 1.0
+  domain_id: 0                # --domain
+  transport: fastdds          # --transport: fastdds | cyclonedds; $POINSOT_TRANSPORT overrides the file, the flag both
+  dds_config_file: ""         # --dds-config; empty: the project's loopback-only config/fastdds_profiles.xml or cyclonedds.xml
+  instance: sim-1             # --instance (1..64 characters)
+  log_level: info             # --log-level: trace | debug | info | warn | error | critical | off
+  heartbeat_period_s: 1.0     # --heartbeat-period [s], 0.05..60
 sim:
-  spacecraft: sc-1
-  time_mode: realtime         # realtime | scaled | afap (as fast as possible; tests)
-  time_scale: 10.0            # scaled mode: sim seconds per wall second
-  integration_rate_hz: 100.0  # fixed-step RK4
-  telemetry_rate_hz: 10.0     # in sim time
-  feedback: false             # open loop: ε straight from the profile
-  kp_per_s2: 0.04             # feedback attitude gain [rad/s^2 per rad]
-  kd_per_s: 0.4               # feedback rate gain [rad/s^2 per rad/s]
-  rate_noise_rad_s: 0.0       # 1-sigma noise on the measured rate (seen by the feedback only)
-  disturbance_rad_s2: [0.0, 0.0, 0.0]
-  seed: 1
-  exit_after: 0               # exit after N completed manoeuvres; 0 = until SIGINT/SIGTERM
-  afap_publish_pause_us: 200  # afap: pause per telemetry sample so best-effort readers keep up
-  final_sample_repeats: 3     # the terminal telemetry sample is sent this often (best effort)
+  spacecraft: sc-1            # --spacecraft
+  time_mode: realtime         # --time-mode: realtime | scaled | afap (as fast as possible; tests)
+  time_scale: 10.0            # --time-scale: scaled mode, sim seconds per wall second
+  integration_rate_hz: 100.0  # --rate: fixed-step RK4
+  telemetry_rate_hz: 10.0     # --telemetry-rate: in sim time
+  feedback: false             # --feedback / --open-loop; false: open loop, ε straight from the profile
+  kp_per_s2: 0.04             # --kp: feedback attitude gain [rad/s^2 per rad]
+  kd_per_s: 0.4               # --kd: feedback rate gain [rad/s^2 per rad/s]
+  rate_noise_rad_s: 0.0       # --rate-noise: 1-sigma noise on the measured rate (seen by the feedback only)
+  disturbance_rad_s2: [0.0, 0.0, 0.0]  # --disturbance X Y Z
+  seed: 1                     # --seed
+  exit_after: 0               # --exit-after: exit after N completed manoeuvres; 0 = until SIGINT/SIGTERM
+  afap_publish_pause_us: 200  # YAML only: afap, pause per telemetry sample so best-effort readers keep up
+  final_sample_repeats: 3     # YAML only: the terminal telemetry sample is sent this often (best effort)

@@ -10,12 +10,13 @@
 #   OUT_DIR/foreign/  an unrelated CA "Foreign Test CA" with identities request and monitor, same grants, so the
 #                     only thing wrong with them is who signed them
 # EC P-256 keys, SHA-256 signatures; governance and permissions are S/MIME-signed by the CA (openssl smime -sign).
-# Idempotent: an existing OUT_DIR/.complete skips the work (delete OUT_DIR to start over).
+# Idempotent: an existing OUT_DIR/.complete-2 skips the work (delete OUT_DIR to start over). The marker names the
+# grants' version (2: poinsot/event), so that a directory made for older grants is made again.
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: $0 OUT_DIR" >&2; exit 2; }
 OUT=$1
 TEMPLATES="$(cd "$(dirname "$0")/.." && pwd)/config/security"
-[ -f "$OUT/.complete" ] && exit 0
+[ -f "$OUT/.complete-2" ] && exit 0
 command -v openssl >/dev/null || { echo "make-test-pki.sh: openssl not found" >&2; exit 1; }
 umask 077
 mkdir -p "$OUT"
@@ -25,6 +26,7 @@ T_STATUS=poinsot/maneuver_status
 T_PROFILE=poinsot/reference_profile
 T_TELEMETRY=poinsot/attitude_telemetry
 T_HEARTBEAT=poinsot/heartbeat
+T_EVENT=poinsot/event
 
 # Validity of certificates and grants: from yesterday (clock skew between hosts) for ten years.
 NOT_BEFORE=$(date -u -d 'yesterday' +%Y-%m-%dT%H:%M:%S)
@@ -78,13 +80,13 @@ make_identity() {  # dir name "publish topics" "subscribe topics"
   sign_doc "$d" "$d/$name.permissions.xml" "$d/$name.permissions.p7s"
 }
 
-# The role grants (docs/security.md). Every component publishes its own heartbeat. The sim also reads requests:
-# it takes the initial attitude from them (sim_component/src/sim.cpp).
+# The role grants (docs/security.md). Every component publishes its own heartbeat and events (docs/events.md); the
+# monitor reads them. The sim also reads requests: it takes the initial attitude from them (sim_component/src/sim.cpp).
 grant_role() {  # dir role
   case $2 in
-    planner) make_identity "$1" planner "$T_STATUS $T_PROFILE $T_HEARTBEAT" "$T_REQ" ;;
-    sim) make_identity "$1" sim "$T_TELEMETRY $T_HEARTBEAT" "$T_REQ $T_PROFILE" ;;
-    monitor) make_identity "$1" monitor "$T_HEARTBEAT" "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT" ;;
+    planner) make_identity "$1" planner "$T_STATUS $T_PROFILE $T_HEARTBEAT $T_EVENT" "$T_REQ" ;;
+    sim) make_identity "$1" sim "$T_TELEMETRY $T_HEARTBEAT $T_EVENT" "$T_REQ $T_PROFILE" ;;
+    monitor) make_identity "$1" monitor "$T_HEARTBEAT $T_EVENT" "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT $T_EVENT" ;;
     request) make_identity "$1" request "$T_REQ" "$T_STATUS $T_PROFILE" ;;
     intruder) make_identity "$1" intruder "" "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT" ;;
   esac
@@ -99,4 +101,4 @@ make_governance "$OUT/foreign"
 for role in request monitor; do grant_role "$OUT/foreign" "$role"; done
 
 chmod -R go-rwx "$OUT"
-touch "$OUT/.complete"
+touch "$OUT/.complete-2"

@@ -41,15 +41,29 @@ YAML::Node load_component_config(int argc, char** argv, const std::string& defau
   }
 }
 
+CLI::Validator bounded_name(std::size_t max_length) {
+  return CLI::Validator(
+      [max_length](std::string& v) -> std::string {
+        if (v.empty() || v.size() > max_length) {
+          return "'" + v + "' must have 1.." + std::to_string(max_length) + " characters";
+        }
+        return {};
+      },
+      "TEXT(1.." + std::to_string(max_length) + ")");
+}
+
 ParameterTable common_parameters(CommonOptions& common) {
   ParameterTable t("common");
   t.add("domain_id", "--domain", common.domain_id, "DDS domain id (0..232)", CLI::Range(0, 232))
       .add("transport", "--transport", common.transport,
-           "fastdds | cyclonedds (default from file, then $POINSOT_TRANSPORT)")
+           "fastdds | cyclonedds (default from file, then $POINSOT_TRANSPORT)",
+           CLI::IsMember({"fastdds", "cyclonedds", "inproc", "fast", "cyclone"}))
       .add("dds_config_file", "--dds-config", common.dds_config_file,
            "vendor XML (default: the project's loopback-only config)")
-      .add("instance", "--instance", common.instance, "instance name carried in heartbeats")
-      .add("log_level", "--log-level", common.log_level, "trace | debug | info | warn | error")
+      .add("instance", "--instance", common.instance, "instance name carried in heartbeats and events",
+           bounded_name(transport::kMaxIdLength))
+      .add("log_level", "--log-level", common.log_level, "trace | debug | info | warn | error",
+           CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       .add("heartbeat_period_s", "--heartbeat-period", common.heartbeat_period_s, "heartbeat period [s]",
            CLI::Range(0.05, 60.0));
   return t;

@@ -19,6 +19,7 @@ transport::Heartbeat base_heartbeat(const char* component_name, const CommonOpti
     hb.incompatible_qos = participant->events().incompatible_qos();
     hb.deadline_missed = participant->events().deadline_missed();
     hb.liveliness_changed = participant->events().count(transport::EventKind::liveliness_changed);
+    hb.foreign_schema = participant->events().count(transport::EventKind::foreign_schema);
   }
   hb.transport = common.transport;
   hb.security_enabled = security_enabled(common);

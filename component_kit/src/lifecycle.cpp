@@ -16,18 +16,53 @@ std::string_view to_string(LifecycleState s) noexcept {
       return "active";
     case LifecycleState::finalized:
       return "finalized";
+    case LifecycleState::degraded:
+      return "degraded";
   }
   return "unknown";
 }
 
-ComponentBase::ComponentBase(const char* role, CommonOptions common) : role_(role), common_(std::move(common)) {}
+ComponentBase::ComponentBase(const char* role, CommonOptions common)
+    : role_(role), common_(std::move(common)), events_(role_, common_.instance) {}
 
-void ComponentBase::on_event(const tp::Event& e) {
-  if (e.kind == tp::EventKind::offered_incompatible_qos || e.kind == tp::EventKind::requested_incompatible_qos) {
-    spdlog::error("incompatible QoS on {}: {} ({})", tp::to_string(e.topic), tp::to_string(e.kind), e.detail);
-  } else if (e.kind == tp::EventKind::invalid_sample || e.kind == tp::EventKind::callback_failed) {
-    spdlog::warn("{} on {}: {}", tp::to_string(e.kind), tp::to_string(e.topic), e.detail);
+void ComponentBase::on_event(const tp::Event& /*e*/) {}
+
+void ComponentBase::dispatch_event(const tp::Event& e) {
+  const auto topic = static_cast<std::size_t>(e.topic);
+  const auto first = [&](auto& flags) { return topic < flags.size() && !flags[topic].exchange(true); };
+  const std::string where = std::string(tp::to_string(e.topic)) + ": " + e.detail;
+  switch (e.kind) {
+    case tp::EventKind::foreign_schema:
+      // Once per topic: a peer of another build sends every sample so; the heartbeat counts them all.
+      if (first(foreign_raised_)) raise(EventId::foreign_schema, where + " (further ones counted in the heartbeat)");
+      break;
+    case tp::EventKind::invalid_sample:
+      if (first(invalid_raised_)) raise(EventId::invalid_sample, where);
+      break;
+    case tp::EventKind::callback_failed:
+      if (first(callback_raised_)) raise(EventId::callback_failed, where);
+      break;
+    case tp::EventKind::offered_incompatible_qos:
+    case tp::EventKind::requested_incompatible_qos:
+      raise(EventId::incompatible_qos, std::string(tp::to_string(e.kind)) + " on " + where);
+      break;
+    case tp::EventKind::liveliness_lost:
+      raise(EventId::liveliness_lost, where);
+      break;
+    default:
+      break;
   }
+  on_event(e);
+}
+
+void ComponentBase::set_degraded(bool degraded, std::string_view why) {
+  std::lock_guard lock(health_m_);
+  LifecycleState from = degraded ? LifecycleState::active : LifecycleState::degraded;
+  const LifecycleState to = degraded ? LifecycleState::degraded : LifecycleState::active;
+  if (!state_.compare_exchange_strong(from, to)) return;
+  raise(degraded ? EventId::degraded : EventId::recovered, why);
+  // At once, not at the next period: the state change is what the heartbeat's reader is waiting for.
+  if (heartbeat_) heartbeat_->publish_now();
 }
 
 std::nullopt_t ComponentBase::log_failure(tp::TopicId topic, const char* what, const tp::Error& e) {
@@ -37,7 +72,7 @@ std::nullopt_t ComponentBase::log_failure(tp::TopicId topic, const char* what, c
 
 bool ComponentBase::configure() {
   if (state() != LifecycleState::unconfigured) return false;
-  auto p = make_participant(common_, role_, [this](const tp::Event& e) { on_event(e); });
+  auto p = make_participant(common_, role_, [this](const tp::Event& e) { dispatch_event(e); });
   if (!p) {
     spdlog::error("configure: no participant: {}", p.error().message());
     return false;
@@ -48,6 +83,10 @@ bool ComponentBase::configure() {
   heartbeat_ = std::make_unique<HeartbeatPublisher>(
       std::move(*hw), [this] { return heartbeat(); },
       std::chrono::milliseconds(static_cast<int>(common_.heartbeat_period_s * 1000.0)));
+  auto ew = make_writer<tp::EventReport>();
+  if (!ew) return false;
+  events_.start(std::move(*ew));
+  for (const std::string& line : configuration_) raise(EventId::configuration, line);
   if (!on_configure()) return false;
   state_ = LifecycleState::inactive;
   return true;
@@ -57,11 +96,14 @@ bool ComponentBase::activate() {
   if (state() != LifecycleState::inactive || !on_activate()) return false;
   state_ = LifecycleState::active;
   heartbeat_->start();
+  raise(EventId::activated, std::string(role_) + "/" + common_.instance + " active on " + common_.transport +
+                                ", domain " + std::to_string(common_.domain_id));
   return true;
 }
 
 bool ComponentBase::deactivate() {
-  if (state() != LifecycleState::active || !on_deactivate()) return false;
+  const LifecycleState s = state();
+  if ((s != LifecycleState::active && s != LifecycleState::degraded) || !on_deactivate()) return false;
   state_ = LifecycleState::inactive;
   return true;
 }
@@ -69,12 +111,17 @@ bool ComponentBase::deactivate() {
 void ComponentBase::shutdown() {
   if (!participant_) return;
   on_stop_intake();
-  state_ = LifecycleState::finalized;
+  {
+    std::lock_guard lock(health_m_);
+    state_ = LifecycleState::finalized;
+  }
+  raise(EventId::finalized, std::string(role_) + "/" + common_.instance + " shutting down");
   if (heartbeat_) {
     heartbeat_->stop();
     heartbeat_->publish_now();
   }
   heartbeat_.reset();
+  events_.stop();  // what is queued is written first
   on_release();
   participant_.reset();
 }

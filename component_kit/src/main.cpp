@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace poinsot::component {
 
@@ -31,10 +33,22 @@ int component_main(int argc, char** argv, const ComponentInfo& info, const Param
   common_params.add_flags(app);
   security_params.add_flags(app);
   params.add_flags(app);
-  CLI11_PARSE(app, argc, argv);
+  // Every key, also those without a flag, so that --help lists exactly what the file may contain.
+  app.footer("\nConfiguration keys (" + std::string(info.role) + ".yaml; an unknown key is an error):\n" +
+             common_params.help_text() + security_params.help_text() + params.help_text());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a ParseError with exit code 0; anything else is a command-line error: 2, as a bad file is (CLI11's
+    // own codes, 105 for a failed check, would say otherwise for the same value given as a flag).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   setup_logging(info.role, common.log_level);
+  // Read before make() moves `common` (the tables are bound to it).
+  std::vector<std::string> configuration{common_params.effective(), security_params.effective(), params.effective()};
   std::unique_ptr<ComponentBase> c = make(std::move(common));
+  c->set_configuration(std::move(configuration));
   if (!c->configure() || !c->activate()) {
     c->shutdown();
     return 1;

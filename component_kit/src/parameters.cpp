@@ -50,6 +50,21 @@ std::vector<std::string> ParameterTable::unknown_keys(const YAML::Node& root) co
   return out;
 }
 
+std::string ParameterTable::effective() const {
+  std::string out = section_ + ":";
+  for (const Entry& e : entries_) out += (out.back() == ':' ? " " : ", ") + e.key + "=" + e.value_text();
+  return out;
+}
+
+std::string ParameterTable::help_text() const {
+  std::string out;
+  for (const Entry& e : entries_) {
+    out += "  " + section_ + "." + e.key + " (" + (e.flag.empty() ? "YAML only" : e.flag) + ") " + e.type +
+           ", default " + (e.default_text.empty() ? "\"\"" : e.default_text) + ": " + e.doc + "\n";
+  }
+  return out;
+}
+
 std::string ParameterTable::markdown() const {
   std::string out;
   for (const Entry& e : entries_) {
@@ -60,11 +75,14 @@ std::string ParameterTable::markdown() const {
 }
 
 void check_known_keys(const YAML::Node& root, const std::vector<const ParameterTable*>& tables) {
-  if (!root || !root.IsMap()) return;
+  if (!root || root.IsNull()) return;  // an empty file
+  if (!root.IsMap()) throw std::runtime_error("the configuration is not a mapping of sections (common:, ...)");
   std::set<std::string> sections;
   std::vector<std::string> unknown;
   for (const ParameterTable* t : tables) {
     sections.insert(t->section());
+    const YAML::Node s = root[t->section()];
+    if (s && !s.IsNull() && !s.IsMap()) throw std::runtime_error(t->section() + ": not a mapping of keys");
     for (auto& k : t->unknown_keys(root)) unknown.push_back(std::move(k));
   }
   for (const auto& kv : root) {

@@ -18,6 +18,8 @@ using nlohmann::json;
 
 namespace {
 constexpr double kArcsecPerRad = 206264.80624709636;
+constexpr std::size_t kMaxLoggedEvents = 1000;  // in the summary; all are counted and printed
+using component::EventId;
 
 double seconds_since(Clock::time_point t, Clock::time_point now) {
   return std::chrono::duration<double>(now - t).count();
@@ -44,7 +46,9 @@ bool Monitor::on_configure() {
   profile_reader_ = make_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& m) { on_profile(m); });
   telemetry_reader_ = make_reader<tp::AttitudeTelemetry>([this](const tp::AttitudeTelemetry& t) { on_telemetry(t); });
   heartbeat_reader_ = make_reader<tp::Heartbeat>([this](const tp::Heartbeat& h) { on_heartbeat(h); });
-  if (!request_reader_ || !status_reader_ || !profile_reader_ || !telemetry_reader_ || !heartbeat_reader_) {
+  event_reader_ = make_reader<tp::EventReport>([this](const tp::EventReport& e) { on_event_report(e); });
+  if (!request_reader_ || !status_reader_ || !profile_reader_ || !telemetry_reader_ || !heartbeat_reader_ ||
+      !event_reader_) {
     return false;
   }
   if (!config_.output_dir.empty()) {
@@ -64,6 +68,7 @@ int Monitor::run(component::Shutdown& shutdown) {
 }
 
 void Monitor::on_stop_intake() {
+  event_reader_.reset();
   heartbeat_reader_.reset();
   telemetry_reader_.reset();
   profile_reader_.reset();
@@ -162,6 +167,20 @@ void Monitor::on_heartbeat(const tp::Heartbeat& h) {
     // Flushed at once: a harness watching stdout must see the recovery when it happens, not with the next line.
     std::printf("%s alive again (%s)\n", key.c_str(), h.lifecycle_state.c_str());
     std::fflush(stdout);
+    raise(EventId::peer_alive, key + " alive again (" + h.lifecycle_state + ")");
+  }
+  if (h.lifecycle_state == "degraded" && peer.last.lifecycle_state != "degraded") {
+    std::printf("%s degraded\n", key.c_str());
+    std::fflush(stdout);
+    raise(EventId::peer_degraded, key + " reports degraded");
+  } else if (!inserted && peer.last.lifecycle_state == "degraded" && h.lifecycle_state == "active") {
+    std::printf("%s active again\n", key.c_str());
+    std::fflush(stdout);
+  }
+  if (h.foreign_schema > peer.last.foreign_schema) {
+    std::printf("%s counts %llu foreign-schema sample(s)\n", key.c_str(),
+                static_cast<unsigned long long>(h.foreign_schema));
+    std::fflush(stdout);
   }
   if (h.incompatible_qos > peer.last.incompatible_qos) {
     ++incompatible_qos_;
@@ -176,6 +195,27 @@ void Monitor::on_heartbeat(const tp::Heartbeat& h) {
   peer.last = h;
   peer.at = Clock::now();
   peer.lost = false;
+}
+
+void Monitor::on_event_report(const tp::EventReport& e) {
+  std::lock_guard lock(m_);
+  ++events_by_severity_.at(static_cast<std::size_t>(e.severity));
+  // One line per event on stdout (what an operator watches) and in the log.
+  std::printf("EVENT %s %s/%s #%u %s: %s\n", std::string(tp::to_string(e.severity)).c_str(), e.component_name.c_str(),
+              e.instance_name.c_str(), e.event_id, e.event_name.c_str(), e.text.c_str());
+  std::fflush(stdout);
+  spdlog::info("event from {}/{} #{} {} ({}, seq {}): {}", e.component_name, e.instance_name, e.event_id, e.event_name,
+               tp::to_string(e.severity), e.event_sequence, e.text);
+  if (event_log_.size() < kMaxLoggedEvents) {
+    event_log_.push_back({{"component", e.component_name},
+                          {"instance", e.instance_name},
+                          {"severity", std::string(tp::to_string(e.severity))},
+                          {"id", e.event_id},
+                          {"name", e.event_name},
+                          {"text", e.text},
+                          {"time_s", e.time_s},
+                          {"sequence", e.event_sequence}});
+  }
 }
 
 void Monitor::on_event(const tp::Event& e) {
@@ -209,6 +249,8 @@ bool Monitor::poll() {
       ++missing_status_;
       alarm("missing answer: no status for request " + m.request_id + " after " +
             std::to_string(config_.status_timeout_s) + " s");
+      raise(EventId::missing_answer, "no status for request " + m.request_id + " (" + m.spacecraft_id + ") after " +
+                                         fmt::format("{:g}", config_.status_timeout_s) + " s");
     }
     if (!m.profile_msg || m.rows.empty() || m.judged) continue;
     const double end_s = m.profile_msg->epoch_s + m.profile_msg->T_s;
@@ -240,6 +282,7 @@ bool Monitor::poll() {
       peer.lost = true;
       ++liveliness_lost_;
       alarm("lost liveliness: " + key + " silent for " + std::to_string(seconds_since(peer.at, now)) + " s");
+      raise(EventId::peer_lost, key + fmt::format(" silent for {:.1f} s", seconds_since(peer.at, now)));
     }
   }
   if (config_.exit_after > 0 && verdicts_ >= config_.exit_after) return false;
@@ -311,8 +354,12 @@ void Monitor::write_summary() const {
                 {"missing_status", missing_status_},
                 {"liveliness_lost", liveliness_lost_},
                 {"deadline_missed", deadline_missed_},
-                {"incompatible_qos", incompatible_qos_}}},
+                {"incompatible_qos", incompatible_qos_},
+                {"events_info", events_by_severity_[0]},
+                {"events_warning", events_by_severity_[1]},
+                {"events_error", events_by_severity_[2]}}},
               {"alarms", alarms_},
+              {"events", event_log_},
               {"verdicts", json::array()}};
   for (const std::string& key : order_) {
     const Manoeuvre& m = manoeuvres_.at(key);

@@ -1,12 +1,14 @@
 // The monitor component (docs/monitor.md): watches every topic and follows each manoeuvre through
 // request → status → profile → telemetry → completion. It rebuilds the reference from the profile's law with
 // poinsot::solver and compares it with the flown attitude; it flags missing answers, deadline misses, lost
-// liveliness and incompatible QoS; it prints a live line per manoeuvre and a verdict, and writes CSV + SVG.
+// liveliness and incompatible QoS; it prints a live line per manoeuvre and a verdict, and writes CSV + SVG. It prints
+// and logs every operator event on poinsot/event (docs/events.md), its own included.
 //
 // Threading: DDS callbacks append to the tracker under one mutex (allocation there is acceptable in a ground-side
 // monitor); poll() runs on the main thread, decides, prints and writes files.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -32,7 +34,7 @@ struct MonitorConfig {
   double terminal_error_bound_arcsec = 1.0;  ///< verdict PASS bound on the terminal attitude error
   double reference_tolerance_rad = 1e-6;     ///< sim's reference vs the monitor's own evaluation
   std::string output_dir = "monitor-out";    ///< CSV and SVG per manoeuvre; empty = none
-  std::string plot = "svg";                  ///< svg | png (gnuplot) | none
+  std::string plot = "svg";                  ///< svg | none
   int exit_after = 0;                        ///< exit after this many verdicts (0 = until a signal)
   double timeout_s = 0.0;                    ///< give up after this long (0 = never)
   std::string summary_file;                  ///< JSON summary written at exit; empty = none
@@ -58,6 +60,7 @@ class Monitor final : public component::ComponentBase {
   void on_profile(const transport::ReferenceProfile& p);
   void on_telemetry(const transport::AttitudeTelemetry& t);
   void on_heartbeat(const transport::Heartbeat& h);
+  void on_event_report(const transport::EventReport& e);
   void on_event(const transport::Event& e) override;
   bool on_configure() override;
   void on_stop_intake() override;
@@ -78,6 +81,7 @@ class Monitor final : public component::ComponentBase {
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
   std::optional<transport::Reader<transport::AttitudeTelemetry>> telemetry_reader_;
   std::optional<transport::Reader<transport::Heartbeat>> heartbeat_reader_;
+  std::optional<transport::Reader<transport::EventReport>> event_reader_;
 
   mutable std::mutex m_;
   std::map<std::string, Manoeuvre> manoeuvres_;  ///< by spacecraft_id + '/' + request_id
@@ -91,6 +95,8 @@ class Monitor final : public component::ComponentBase {
   std::vector<std::string> alarms_;
   std::uint64_t n_requests_ = 0, n_statuses_ = 0, n_profiles_ = 0, n_telemetry_ = 0, n_heartbeats_ = 0;
   std::uint64_t missing_status_ = 0, liveliness_lost_ = 0, deadline_missed_ = 0, incompatible_qos_ = 0;
+  std::array<std::uint64_t, 3> events_by_severity_{};  ///< events seen on the bus: info, warning, error
+  std::vector<nlohmann::json> event_log_;              ///< the first kMaxLoggedEvents of them, for the summary
   int verdicts_ = 0, failed_verdicts_ = 0;
 };
 

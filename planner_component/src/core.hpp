@@ -27,7 +27,10 @@ struct PlannerConfig {
   std::size_t queue_capacity = 10000;   ///< pending requests; beyond it a request is dropped unanswered
   std::size_t dedup_capacity = 100000;  ///< remembered request ids (oldest forgotten first)
   std::string default_method = "auto";  ///< used when a request's method is empty
-  int inject_delay_ms = 0;              ///< fault injection: sleep before each solve (a slow planner, for tests)
+  int inject_delay_ms = 0;              ///< fault injection, tests only: sleep before each solve (a stuck worker)
+  /// A request in the worker's hands longer than this turns the planner `degraded` (component/watchdog.hpp); back
+  /// to active when it is finished. Above the solver's 10 s wall-clock guard, so that a legitimate solve never trips.
+  double watchdog_period_s = 15.0;
   /// Statuses kept in the status writer's transient-local history (newest first): each request is an instance of
   /// its own, so without a bound the planner's memory grows with every request it ever answered. Older statuses
   /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all.

@@ -3,6 +3,7 @@
 
 #include "planner.hpp"
 #include "poinsot/component/main.hpp"
+#include "poinsot/solver/method.hpp"
 
 namespace {
 
@@ -10,16 +11,27 @@ int run(int argc, char** argv) {
   using poinsot::component::ParameterTable;
   poinsot::planner::PlannerConfig c;
   ParameterTable t("planner");
-  t.add("spacecraft", "--spacecraft", c.spacecraft, "served spacecraft ids (default: every spacecraft)")
+  const CLI::Validator method(
+      [](std::string& v) -> std::string {
+        return poinsot::solver::method_from_string(v) ? std::string() : "unknown method '" + v + "'";
+      },
+      "METHOD");
+  t.add("spacecraft", "--spacecraft", c.spacecraft, "served spacecraft ids (default: every spacecraft)",
+        poinsot::component::bounded_name(poinsot::transport::kMaxIdLength))
       .add("queue_capacity", "--queue-capacity", c.queue_capacity, "pending requests kept",
            CLI::Range(std::size_t{1}, std::size_t{100'000'000}))
       .add("dedup_capacity", "--dedup-capacity", c.dedup_capacity, "request ids remembered for de-duplication",
            CLI::Range(std::size_t{1}, std::size_t{100'000'000}))
-      .add("default_method", "--default-method", c.default_method, "method when a request names none")
+      .add("default_method", "--default-method", c.default_method,
+           "method when a request names none (auto, eigenaxis, regular_precession, quasi_optimal, optimal, "
+           "optimal_torque)",
+           method)
       .add("status_retention", "--status-retention", c.status_retention,
            "newest statuses kept for late joiners; older ones are unregistered (0 = keep all)")
+      .add("watchdog_period_s", "--watchdog-period", c.watchdog_period_s,
+           "a request held by the worker longer than this turns the planner degraded [s]", CLI::Range(0.05, 86400.0))
       .add("inject_delay_ms", "--inject-delay-ms", c.inject_delay_ms,
-           "fault injection: sleep this long before each solve (tests of a slow or killed planner)",
+           "fault injection, tests only: sleep this long before each solve (a slow, stuck or killed planner)",
            CLI::Range(0, 3'600'000));
   return poinsot::component::component_main(
       argc, argv,

@@ -2,14 +2,20 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace poinsot::planner {
 
 namespace tp = poinsot::transport;
 
+using component::EventId;
+
 Planner::Planner(component::CommonOptions common, PlannerConfig config)
-    : ComponentBase("planner", std::move(common)), core_(std::move(config)) {}
+    : ComponentBase("planner", std::move(common)),
+      core_(std::move(config)),
+      watchdog_(std::chrono::duration_cast<component::Watchdog::Clock::duration>(
+          std::chrono::duration<double>(core_.config().watchdog_period_s))) {}
 
 Planner::~Planner() {
   shutdown();
@@ -57,14 +63,42 @@ void Planner::on_release() {
   profile_writer_.reset();
 }
 
+int Planner::run(component::Shutdown& shutdown) {
+  const auto tick =
+      std::min<component::Watchdog::Clock::duration>(std::chrono::milliseconds(100), watchdog_.period() / 10);
+  while (!shutdown.wait_for(tick)) check_watchdog(component::Watchdog::Clock::now());
+  return 0;
+}
+
+void Planner::check_watchdog(component::Watchdog::Clock::time_point now) {
+  const bool overdue = watchdog_.overdue(now);
+  if (overdue == (state() == component::LifecycleState::degraded)) return;
+  std::string id;
+  {
+    std::lock_guard lock(in_hand_m_);
+    id = in_hand_;
+  }
+  const double held_s = std::chrono::duration<double>(watchdog_.held(now)).count();
+  set_degraded(overdue, overdue ? fmt::format("worker has held request {} for {:.3f} s (watchdog_period_s {:g})", id,
+                                              held_s, core_.config().watchdog_period_s)
+                                : "worker making progress again");
+}
+
 void Planner::on_request(const tp::ManeuverRequest& r) {
   received_.fetch_add(1, std::memory_order_relaxed);
   std::lock_guard lock(queue_m_);
   if (queue_.size() >= core_.config().queue_capacity) {
     // Dropped without an answer, so that a request id is never answered twice; the requester re-sends it.
-    spdlog::warn("queue full ({}): request {} dropped", queue_.size(), r.request_id);
+    queue_dropped_.fetch_add(1, std::memory_order_relaxed);
+    if (!dropping_) {
+      raise(EventId::request_dropped, fmt::format("queue full ({}): request {} ({}) dropped; further drops counted in "
+                                                  "the heartbeat until the queue accepts again",
+                                                  queue_.size(), r.request_id, r.spacecraft_id));
+    }
+    dropping_ = true;
     return;
   }
+  dropping_ = false;
   queue_.push_back(r);
   queue_cv_.notify_one();
 }
@@ -90,6 +124,11 @@ void Planner::worker() {
       r = std::move(queue_.front());
       queue_.pop_front();
     }
+    {
+      std::lock_guard lock(in_hand_m_);
+      in_hand_ = r.request_id;
+    }
+    watchdog_.begin(component::Watchdog::Clock::now());
     try {
       publish(r, core_.handle(r));
     } catch (const std::exception& e) {
@@ -97,6 +136,7 @@ void Planner::worker() {
       spdlog::error("request {}: unexpected exception: {}", r.request_id, e.what());
       answer(Core::status_of(r, PlannerError::internal_error, e.what(), 0.0));
     }
+    watchdog_.end();
   }
 }
 
@@ -123,11 +163,11 @@ void Planner::publish(const tp::ManeuverRequest& r, Outcome outcome) {
 
 void Planner::answer(const tp::ManeuverStatus& s) {
   if (s.code != tp::StatusCode::ok) {
-    spdlog::info("request {} ({}): {} {}: {}", s.request_id, s.spacecraft_id, tp::to_string(s.code), s.error_code,
-                 s.error_message);
+    raise(s.code == tp::StatusCode::rejected ? EventId::request_rejected : EventId::request_failed,
+          fmt::format("request {} ({}): {}: {}", s.request_id, s.spacecraft_id, s.error_code, s.error_message));
   }
   if (auto st = status_writer_->write(s); !st) {
-    spdlog::error("status for {} not written: {}", s.request_id, st.error().message());
+    raise(EventId::publish_failed, fmt::format("status for {} not written: {}", s.request_id, st.error().message()));
     return;
   }
   answered_.fetch_add(1, std::memory_order_relaxed);
@@ -168,6 +208,8 @@ void Planner::fill_heartbeat(tp::Heartbeat& hb) const {
   hb.solves = core_.solves();
   hb.solve_time_mean_us = core_.solve_time_mean_us();
   hb.solve_time_max_us = core_.solve_time_max_us();
+  hb.queue_dropped = queue_dropped_.load();
+  hb.duplicates = core_.duplicates();
   spdlog::debug("heartbeat: received {} answered {} solves {} mean {:.1f} us max {:.1f} us", hb.received, hb.answered,
                 hb.solves, hb.solve_time_mean_us, hb.solve_time_max_us);
 }

@@ -3,7 +3,8 @@
 // parameters and limits.
 //
 // Threading: the request callback (a middleware thread) only enqueues; one worker thread runs the core in arrival
-// order, so a slow solve never blocks the middleware and statuses leave in request order.
+// order, so a slow solve never blocks the middleware and statuses leave in request order. The main thread (run())
+// watches the worker: a request held longer than watchdog_period_s turns the planner `degraded` (docs/planner.md).
 // Lifecycle (component_kit/lifecycle.hpp): configure() creates every DDS entity, activate() starts the worker and
 // the heartbeat, shutdown() stops both and deletes the participant.
 #pragma once
@@ -21,6 +22,7 @@
 
 #include "core.hpp"
 #include "poinsot/component/lifecycle.hpp"
+#include "poinsot/component/watchdog.hpp"
 #include "poinsot/transport/transport.hpp"
 
 namespace poinsot::planner {
@@ -29,6 +31,11 @@ class Planner final : public component::ComponentBase {
  public:
   Planner(component::CommonOptions common, PlannerConfig config);
   ~Planner() override;
+
+  /// Until shutdown: checks the worker's watchdog every min(100 ms, period / 10) (degraded <-> active).
+  int run(component::Shutdown& shutdown) override;
+  /// One watchdog check at `now` (run() calls it; tests too).
+  void check_watchdog(component::Watchdog::Clock::time_point now);
 
  private:
   bool on_configure() override;
@@ -55,8 +62,14 @@ class Planner final : public component::ComponentBase {
   std::thread worker_;
   std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
 
+  bool dropping_ = false;  ///< under queue_m_: the last request found the queue full (one event per run of drops)
+
+  component::Watchdog watchdog_;
+  std::mutex in_hand_m_;
+  std::string in_hand_;  ///< under in_hand_m_: the request the worker holds ("" when idle), for the event's text
+
   // Counters of what went out, read by the heartbeat thread (the core counts the rest).
-  std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0};
+  std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0}, queue_dropped_{0};
 };
 
 }  // namespace poinsot::planner

@@ -78,7 +78,8 @@ void Sim::on_profile(const tp::ReferenceProfile& m) {
   auto profile = tp::to_solver_profile(m);
   if (!profile) {
     profiles_rejected_.fetch_add(1, std::memory_order_relaxed);
-    spdlog::error("profile {} refused: {}", m.request_id, profile.error().message());
+    raise(component::EventId::profile_refused,
+          "profile " + m.request_id + " refused: " + std::string(profile.error().message()));
     return;
   }
   Flight f{m, profile.value(), std::nullopt, std::nullopt, std::nullopt};

@@ -74,6 +74,14 @@ foreach(pair IN LISTS _pairs)
   poinsot_wire_test(incompatible_qos ${pair} attitude_telemetry 0)
   poinsot_wire_test(burst ${pair} maneuver_request 1000)
 endforeach()
+# Topics added after the range above filled up (60..99 for the five topics; 100..104 left for one more): their wire
+# round trips use ids from the range of the change that added them. poinsot/event (issue 13): 131..134.
+set(_domain_before_event ${_domain})
+set(_domain 131)
+foreach(pair IN LISTS _pairs)
+  poinsot_wire_test(cross ${pair} event 3)
+endforeach()
+set(_domain ${_domain_before_event})
 # After every DDS test of the run: no Fast DDS file that the run created may be left in /dev/shm (the setup
 # snapshot tells the run's files from older ones).
 set(_shm_snapshot ${CMAKE_CURRENT_BINARY_DIR}/shm_before_dds_tests.txt)

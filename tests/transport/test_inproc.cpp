@@ -44,6 +44,7 @@ TEST(Inproc, EveryTopicTypeRoundTrips) {
   round_trip<pt::ReferenceProfile>(3);
   round_trip<pt::AttitudeTelemetry>(4);
   round_trip<pt::Heartbeat>(5);
+  round_trip<pt::EventReport>(7);
 }
 
 TEST(Inproc, OverLongFieldIsAnErrorAndNothingIsSent) {

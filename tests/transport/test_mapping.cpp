@@ -28,6 +28,9 @@ static_assert(sizeof(poinsot_ReferenceProfile::law_parameters) == pt::kMaxLawPar
 static_assert(sizeof(poinsot_Heartbeat::component_name) == pt::kMaxIdLength + 1);
 static_assert(sizeof(poinsot_Heartbeat::lifecycle_state) == pt::kMaxShortNameLength + 1);
 static_assert(sizeof(poinsot_Heartbeat::transport) == pt::kMaxShortNameLength + 1);
+static_assert(sizeof(poinsot_EventReport::component_name) == pt::kMaxIdLength + 1);
+static_assert(sizeof(poinsot_EventReport::event_name) == pt::kMaxIdLength + 1);
+static_assert(sizeof(poinsot_EventReport::text) == pt::kMaxEventTextLength + 1);
 // Fast DDS maps them to fixed_string<bound>.
 static_assert(std::is_same_v<std::decay_t<decltype(std::declval<::poinsot::ManeuverRequest>().spacecraft_id())>,
                              eprosima::fastrtps::fixed_string<pt::kMaxIdLength>>);
@@ -35,6 +38,8 @@ static_assert(std::is_same_v<std::decay_t<decltype(std::declval<::poinsot::Maneu
                              eprosima::fastrtps::fixed_string<pt::kMaxErrorMessageLength>>);
 static_assert(std::is_same_v<std::decay_t<decltype(std::declval<::poinsot::Heartbeat>().transport())>,
                              eprosima::fastrtps::fixed_string<pt::kMaxShortNameLength>>);
+static_assert(std::is_same_v<std::decay_t<decltype(std::declval<::poinsot::EventReport>().text())>,
+                             eprosima::fastrtps::fixed_string<pt::kMaxEventTextLength>>);
 
 template <class T>
 struct Types;
@@ -68,11 +73,17 @@ struct Types<pt::Heartbeat> {
   using FastPubSub = ::poinsot::HeartbeatPubSubType;
   using Cyc = poinsot_Heartbeat;
 };
+template <>
+struct Types<pt::EventReport> {
+  using Fast = ::poinsot::EventReport;
+  using FastPubSub = ::poinsot::EventReportPubSubType;
+  using Cyc = poinsot_EventReport;
+};
 
 template <class T>
 class Mapping : public ::testing::Test {};
 using MessageTypes = ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile,
-                                      pt::AttitudeTelemetry, pt::Heartbeat>;
+                                      pt::AttitudeTelemetry, pt::Heartbeat, pt::EventReport>;
 TYPED_TEST_SUITE(Mapping, MessageTypes);
 
 template <class T>
@@ -184,6 +195,29 @@ TEST(MappingChecks, OtherSchemaVersionFromTheWireIsRejected) {
   const pt::Status s = pt::cyclonedds::from_wire(cyc, out);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code(), pt::ErrorCode::invalid_value);
+}
+
+TEST(MappingChecks, SchemaVersionIsTheIdlConstantForBothGenerators) {
+  // The IDL states SCHEMA_VERSION once; messages.hpp's kSchemaVersion must be it (also static_asserted in the
+  // mappings), and every message built here carries it.
+  EXPECT_EQ(::poinsot::SCHEMA_VERSION, pt::kSchemaVersion);
+  EXPECT_EQ(poinsot_SCHEMA_VERSION, pt::kSchemaVersion);
+  EXPECT_EQ(pt::kSchemaVersion, 3);
+  EXPECT_EQ(pt::EventReport{}.schema_version, pt::kSchemaVersion);
+  EXPECT_EQ(pt::Heartbeat{}.schema_version, pt::kSchemaVersion);
+}
+
+TEST(MappingChecks, UnknownEventSeverityFromTheWireIsRejected) {
+  poinsot_EventReport cyc{};
+  pt::cyclonedds::to_wire(make_sample<pt::EventReport>(0), cyc);
+  const std::int32_t bad = 3;
+  static_assert(sizeof cyc.severity == sizeof bad);
+  std::memcpy(&cyc.severity, &bad, sizeof bad);
+  pt::EventReport out;
+  const pt::Status s = pt::cyclonedds::from_wire(cyc, out);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code(), pt::ErrorCode::invalid_value);
+  EXPECT_EQ(static_cast<int>(::poinsot::SEVERITY_ERROR), static_cast<int>(poinsot_SEVERITY_ERROR));
 }
 
 TEST(MappingChecks, StatusCodeEnumValuesAgreeAcrossGenerators) {

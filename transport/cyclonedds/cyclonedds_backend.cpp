@@ -156,7 +156,7 @@ void take_all(EndpointContext& c, dds_entity_t reader) {
     if (info[0].valid_data) {
       Domain_ msg;
       if (Status s = cyclonedds::from_wire(*static_cast<const Wire*>(samples[0]), msg); !s) {
-        c.emit(EventKind::invalid_sample, 0, 1, s.error().message());
+        c.emit(received_failure_kind(msg), 0, 1, s.error().message());
       } else {
         invoke_user_callback(c.callback, &msg, *c.sink, c.topic);
       }

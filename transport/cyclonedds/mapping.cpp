@@ -6,6 +6,10 @@
 #include <string>
 
 namespace poinsot::transport::cyclonedds {
+
+static_assert(poinsot_SCHEMA_VERSION == kSchemaVersion,
+              "idl/poinsot.idl SCHEMA_VERSION != messages.hpp kSchemaVersion");
+
 namespace {
 
 template <std::size_t N>
@@ -209,6 +213,9 @@ void to_wire(const Heartbeat& in, poinsot_Heartbeat& out) {
   out.solve_time_max_us = in.solve_time_max_us;
   put(in.transport, out.transport);
   out.security_enabled = in.security_enabled;
+  out.queue_dropped = in.queue_dropped;
+  out.duplicates = in.duplicates;
+  out.foreign_schema = in.foreign_schema;
 }
 
 Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out) {
@@ -229,6 +236,60 @@ Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out) {
   out.solve_time_max_us = in.solve_time_max_us;
   out.transport = get(in.transport);
   out.security_enabled = in.security_enabled;
+  out.queue_dropped = in.queue_dropped;
+  out.duplicates = in.duplicates;
+  out.foreign_schema = in.foreign_schema;
+  return validate(out);
+}
+
+void to_wire(const EventReport& in, poinsot_EventReport& out) {
+  out.schema_version = in.schema_version;
+  put(in.component_name, out.component_name);
+  put(in.instance_name, out.instance_name);
+  switch (in.severity) {
+    case EventSeverity::info:
+      out.severity = poinsot_SEVERITY_INFO;
+      break;
+    case EventSeverity::warning:
+      out.severity = poinsot_SEVERITY_WARNING;
+      break;
+    case EventSeverity::error:
+      out.severity = poinsot_SEVERITY_ERROR;
+      break;
+  }
+  out.event_id = in.event_id;
+  put(in.event_name, out.event_name);
+  put(in.text, out.text);
+  out.time_s = in.time_s;
+  out.event_sequence = in.event_sequence;
+}
+
+Status from_wire(const poinsot_EventReport& in, EventReport& out) {
+  out.schema_version = in.schema_version;
+  out.component_name = get(in.component_name);
+  out.instance_name = get(in.instance_name);
+  // Raw bits, as for ManeuverStatus::code: a value outside the C enum's range must not be loaded as the enum.
+  static_assert(sizeof(in.severity) == sizeof(std::uint32_t));
+  std::uint32_t raw = 0;
+  std::memcpy(&raw, &in.severity, sizeof raw);
+  switch (raw) {
+    case static_cast<std::uint32_t>(poinsot_SEVERITY_INFO):
+      out.severity = EventSeverity::info;
+      break;
+    case static_cast<std::uint32_t>(poinsot_SEVERITY_WARNING):
+      out.severity = EventSeverity::warning;
+      break;
+    case static_cast<std::uint32_t>(poinsot_SEVERITY_ERROR):
+      out.severity = EventSeverity::error;
+      break;
+    default:
+      return Error(ErrorCode::invalid_value, "unknown EventSeverity " + std::to_string(raw));
+  }
+  out.event_id = in.event_id;
+  out.event_name = get(in.event_name);
+  out.text = get(in.text);
+  out.time_s = in.time_s;
+  out.event_sequence = in.event_sequence;
   return validate(out);
 }
 

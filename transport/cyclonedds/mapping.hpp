@@ -33,6 +33,7 @@ POINSOT_CYCLONE_VENDOR(ManeuverStatus, NoStorage);
 POINSOT_CYCLONE_VENDOR(ReferenceProfile, std::vector<poinsot_ProfileSample>);
 POINSOT_CYCLONE_VENDOR(AttitudeTelemetry, NoStorage);
 POINSOT_CYCLONE_VENDOR(Heartbeat, NoStorage);
+POINSOT_CYCLONE_VENDOR(EventReport, NoStorage);
 #undef POINSOT_CYCLONE_VENDOR
 
 void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out);
@@ -41,11 +42,13 @@ void to_wire(const ManeuverStatus& in, poinsot_ManeuverStatus& out);
 void to_wire(const ReferenceProfile& in, poinsot_ReferenceProfile& out, std::vector<poinsot_ProfileSample>& storage);
 void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out);
 void to_wire(const Heartbeat& in, poinsot_Heartbeat& out);
+void to_wire(const EventReport& in, poinsot_EventReport& out);
 
 [[nodiscard]] Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out);
 [[nodiscard]] Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out);
 [[nodiscard]] Status from_wire(const poinsot_ReferenceProfile& in, ReferenceProfile& out);
 [[nodiscard]] Status from_wire(const poinsot_AttitudeTelemetry& in, AttitudeTelemetry& out);
 [[nodiscard]] Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out);
+[[nodiscard]] Status from_wire(const poinsot_EventReport& in, EventReport& out);
 
 }  // namespace poinsot::transport::cyclonedds

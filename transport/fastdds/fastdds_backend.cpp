@@ -194,7 +194,7 @@ class ReaderListener final : public dds::DataReaderListener {
       if (!info.valid_data) continue;  // dispose / unregister notifications carry no message
       Domain msg;
       if (Status s = fastdds::from_wire(wire, msg); !s) {
-        sink_->emit(make_event(EventKind::invalid_sample, topic_, 0, 1, s.error().message()));
+        sink_->emit(make_event(received_failure_kind(msg), topic_, 0, 1, s.error().message()));
         continue;
       }
       invoke_user_callback(callback_, &msg, *sink_, topic_);

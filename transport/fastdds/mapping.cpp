@@ -4,6 +4,9 @@
 
 namespace poinsot::transport::fastdds {
 
+static_assert(::poinsot::SCHEMA_VERSION == kSchemaVersion,
+              "idl/poinsot.idl SCHEMA_VERSION != messages.hpp kSchemaVersion");
+
 void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out) {
   out.schema_version() = in.schema_version;
   out.spacecraft_id() = in.spacecraft_id;
@@ -174,6 +177,9 @@ void to_wire(const Heartbeat& in, ::poinsot::Heartbeat& out) {
   out.solve_time_max_us() = in.solve_time_max_us;
   out.transport() = in.transport;
   out.security_enabled() = in.security_enabled;
+  out.queue_dropped() = in.queue_dropped;
+  out.duplicates() = in.duplicates;
+  out.foreign_schema() = in.foreign_schema;
 }
 
 Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out) {
@@ -194,6 +200,57 @@ Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out) {
   out.solve_time_max_us = in.solve_time_max_us();
   out.transport = in.transport().to_string();
   out.security_enabled = in.security_enabled();
+  out.queue_dropped = in.queue_dropped();
+  out.duplicates = in.duplicates();
+  out.foreign_schema = in.foreign_schema();
+  return validate(out);
+}
+
+void to_wire(const EventReport& in, ::poinsot::EventReport& out) {
+  out.schema_version() = in.schema_version;
+  out.component_name() = in.component_name;
+  out.instance_name() = in.instance_name;
+  switch (in.severity) {
+    case EventSeverity::info:
+      out.severity() = ::poinsot::SEVERITY_INFO;
+      break;
+    case EventSeverity::warning:
+      out.severity() = ::poinsot::SEVERITY_WARNING;
+      break;
+    case EventSeverity::error:
+      out.severity() = ::poinsot::SEVERITY_ERROR;
+      break;
+  }
+  out.event_id() = in.event_id;
+  out.event_name() = in.event_name;
+  out.text() = in.text;
+  out.time_s() = in.time_s;
+  out.event_sequence() = in.event_sequence;
+}
+
+Status from_wire(const ::poinsot::EventReport& in, EventReport& out) {
+  out.schema_version = in.schema_version();
+  out.component_name = in.component_name().to_string();
+  out.instance_name = in.instance_name().to_string();
+  switch (in.severity()) {
+    case ::poinsot::SEVERITY_INFO:
+      out.severity = EventSeverity::info;
+      break;
+    case ::poinsot::SEVERITY_WARNING:
+      out.severity = EventSeverity::warning;
+      break;
+    case ::poinsot::SEVERITY_ERROR:
+      out.severity = EventSeverity::error;
+      break;
+    default:
+      return Error(ErrorCode::invalid_value,
+                   "unknown EventSeverity " + std::to_string(static_cast<unsigned>(in.severity())));
+  }
+  out.event_id = in.event_id();
+  out.event_name = in.event_name().to_string();
+  out.text = in.text().to_string();
+  out.time_s = in.time_s();
+  out.event_sequence = in.event_sequence();
   return validate(out);
 }
 

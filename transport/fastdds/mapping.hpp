@@ -27,6 +27,7 @@ POINSOT_FASTDDS_VENDOR(ManeuverStatus);
 POINSOT_FASTDDS_VENDOR(ReferenceProfile);
 POINSOT_FASTDDS_VENDOR(AttitudeTelemetry);
 POINSOT_FASTDDS_VENDOR(Heartbeat);
+POINSOT_FASTDDS_VENDOR(EventReport);
 #undef POINSOT_FASTDDS_VENDOR
 
 void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out);
@@ -34,11 +35,13 @@ void to_wire(const ManeuverStatus& in, ::poinsot::ManeuverStatus& out);
 void to_wire(const ReferenceProfile& in, ::poinsot::ReferenceProfile& out);
 void to_wire(const AttitudeTelemetry& in, ::poinsot::AttitudeTelemetry& out);
 void to_wire(const Heartbeat& in, ::poinsot::Heartbeat& out);
+void to_wire(const EventReport& in, ::poinsot::EventReport& out);
 
 [[nodiscard]] Status from_wire(const ::poinsot::ManeuverRequest& in, ManeuverRequest& out);
 [[nodiscard]] Status from_wire(const ::poinsot::ManeuverStatus& in, ManeuverStatus& out);
 [[nodiscard]] Status from_wire(const ::poinsot::ReferenceProfile& in, ReferenceProfile& out);
 [[nodiscard]] Status from_wire(const ::poinsot::AttitudeTelemetry& in, AttitudeTelemetry& out);
 [[nodiscard]] Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out);
+[[nodiscard]] Status from_wire(const ::poinsot::EventReport& in, EventReport& out);
 
 }  // namespace poinsot::transport::fastdds

@@ -35,6 +35,13 @@ class EventSink {
   return {};
 }
 
+/// What a received sample that failed from_wire() is: foreign_schema when its schema_version is not this build's
+/// (from_wire sets schema_version before anything else), else invalid_sample (an enum value, a bound, a NUL).
+template <class T>
+[[nodiscard]] EventKind received_failure_kind(const T& msg) noexcept {
+  return msg.schema_version != kSchemaVersion ? EventKind::foreign_schema : EventKind::invalid_sample;
+}
+
 /// Calls a user data callback; an exception is caught and reported as callback_failed (never into vendor code).
 void invoke_user_callback(const ErasedCallback& cb, const void* msg, EventSink& sink, TopicId topic) noexcept;
 

@@ -48,6 +48,18 @@ std::string_view to_string(StatusCode code) noexcept {
   return "unknown";
 }
 
+std::string_view to_string(EventSeverity s) noexcept {
+  switch (s) {
+    case EventSeverity::info:
+      return "info";
+    case EventSeverity::warning:
+      return "warning";
+    case EventSeverity::error:
+      return "error";
+  }
+  return "unknown";
+}
+
 Status validate(const ManeuverRequest& m) {
   return first_error(check_schema(m.schema_version), check_string(m.spacecraft_id, kMaxIdLength, "spacecraft_id"),
                      check_string(m.request_id, kMaxIdLength, "request_id"),
@@ -95,6 +107,17 @@ Status validate(const Heartbeat& m) {
                      check_string(m.instance_name, kMaxIdLength, "instance_name"),
                      check_string(m.lifecycle_state, kMaxShortNameLength, "lifecycle_state"),
                      check_string(m.transport, kMaxShortNameLength, "transport"));
+}
+
+Status validate(const EventReport& m) {
+  Status s = first_error(check_schema(m.schema_version), check_string(m.component_name, kMaxIdLength, "component_name"),
+                         check_string(m.instance_name, kMaxIdLength, "instance_name"),
+                         check_string(m.event_name, kMaxIdLength, "event_name"),
+                         check_string(m.text, kMaxEventTextLength, "text"));
+  if (s && static_cast<unsigned>(m.severity) > static_cast<unsigned>(EventSeverity::error)) {
+    return Error(ErrorCode::invalid_value, "severity " + std::to_string(static_cast<unsigned>(m.severity)));
+  }
+  return s;
 }
 
 }  // namespace poinsot::transport

@@ -77,6 +77,8 @@ std::string_view to_string(EventKind k) noexcept {
       return "invalid_sample";
     case EventKind::callback_failed:
       return "callback_failed";
+    case EventKind::foreign_schema:
+      return "foreign_schema";
   }
   return "unknown";
 }

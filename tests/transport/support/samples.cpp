@@ -120,6 +120,23 @@ Heartbeat make_sample<Heartbeat>(int i) {
   m.solve_time_max_us = 419.5 + value(i, 2);
   m.transport = filled("cyclonedds", i, kMaxShortNameLength);
   m.security_enabled = i % 2 == 1;
+  m.queue_dropped = 8 + static_cast<std::uint64_t>(i);
+  m.duplicates = 1ULL << 50 | static_cast<std::uint64_t>(i);
+  m.foreign_schema = 9;
+  return m;
+}
+
+template <>
+EventReport make_sample<EventReport>(int i) {
+  EventReport m;
+  m.component_name = filled("planner", i % 2, kMaxIdLength);
+  m.instance_name = filled("inst", i, kMaxIdLength);
+  m.severity = static_cast<EventSeverity>(i % 3);
+  m.event_id = 0xFFFFFF00U + static_cast<std::uint32_t>(i);
+  m.event_name = filled("request_rejected", i, kMaxIdLength);
+  m.text = filled("text", i, kMaxEventTextLength);
+  m.time_s = 1.7e9 + value(i, 0);
+  m.event_sequence = 0xFFFFFFFFFFFFFFF0ULL + static_cast<std::uint64_t>(i);
   return m;
 }
 
@@ -197,7 +214,22 @@ nlohmann::json to_json(const Heartbeat& m) {
           {"solve_time_mean_us", m.solve_time_mean_us},
           {"solve_time_max_us", m.solve_time_max_us},
           {"transport", m.transport},
-          {"security_enabled", m.security_enabled}};
+          {"security_enabled", m.security_enabled},
+          {"queue_dropped", m.queue_dropped},
+          {"duplicates", m.duplicates},
+          {"foreign_schema", m.foreign_schema}};
+}
+
+nlohmann::json to_json(const EventReport& m) {
+  return {{"schema_version", m.schema_version},
+          {"component_name", m.component_name},
+          {"instance_name", m.instance_name},
+          {"severity", std::string(to_string(m.severity))},
+          {"event_id", m.event_id},
+          {"event_name", m.event_name},
+          {"text", m.text},
+          {"time_s", m.time_s},
+          {"event_sequence", m.event_sequence}};
 }
 
 nlohmann::json sample_json(TopicId topic, int index) {

@@ -19,6 +19,7 @@ template <class T>
 [[nodiscard]] nlohmann::json to_json(const ReferenceProfile& m);
 [[nodiscard]] nlohmann::json to_json(const AttitudeTelemetry& m);
 [[nodiscard]] nlohmann::json to_json(const Heartbeat& m);
+[[nodiscard]] nlohmann::json to_json(const EventReport& m);
 
 /// to_json(make_sample<T>(index)) for the message type of `topic`.
 [[nodiscard]] nlohmann::json sample_json(TopicId topic, int index);

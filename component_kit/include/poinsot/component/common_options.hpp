@@ -47,6 +47,8 @@ struct CommonOptions {
 /// The `security:` section (dir, identity, log_file, identity_ca, identity_cert, private_key, permissions_ca,
 /// governance, permissions) and its flags (--security-dir, --security-identity, --security-log).
 [[nodiscard]] ParameterTable security_parameters(CommonOptions& common);
+/// A check for names carried in bounded IDL strings (instance, spacecraft ids): 1..max_length characters.
+[[nodiscard]] CLI::Validator bounded_name(std::size_t max_length);
 /// POINSOT_TRANSPORT, when set, over the file's transport (flags come later and win).
 void apply_transport_env(CommonOptions& common);
 /// Registers --config (already consumed by load_component_config; registered so that --help lists it).

@@ -17,7 +17,8 @@
 namespace poinsot::component {
 
 /// The part of a heartbeat every component fills alike: identity, lifecycle state, uptime, the participant's
-/// event counts (participant may be null before configure), transport and security. The caller adds its counters.
+/// event counts (participant may be null before configure: incompatible QoS, deadlines, liveliness, foreign-schema
+/// samples), transport and security. The caller adds its counters.
 [[nodiscard]] transport::Heartbeat base_heartbeat(const char* component_name, const CommonOptions& common,
                                                   std::string lifecycle_state,
                                                   std::chrono::steady_clock::time_point started,

@@ -47,6 +47,10 @@ class ParameterTable {
   [[nodiscard]] const std::string& section() const noexcept { return section_; }
   /// One Markdown row per parameter: | key | flag | type | default | doc |.
   [[nodiscard]] std::string markdown() const;
+  /// The values in force, one line: "<section>: key=value, key=value, ..." (the configuration event at start).
+  [[nodiscard]] std::string effective() const;
+  /// Every key for --help: "  <section>.<key> (<flag> | YAML only) <type>, default <default>: <doc>", one per line.
+  [[nodiscard]] std::string help_text() const;
 
  private:
   struct Entry {
@@ -54,14 +58,16 @@ class ParameterTable {
     std::optional<CLI::Validator> check;
     int expected = 0;  ///< for lists: how many values the flag takes (0 = any)
     std::function<void(const YAML::Node&)> from_yaml;
+    std::function<std::string()> value_text;  ///< the bound field's value now
     std::function<CLI::Option*(CLI::App&, const Entry&)> to_flag;
   };
   std::string section_;
   std::vector<Entry> entries_;
 };
 
-/// Refuses keys no table declares: top-level sections other than the tables' and, inside each, undeclared keys.
-/// Throws std::runtime_error listing them.
+/// Refuses keys no table declares: top-level sections other than the tables' and, inside each, undeclared keys;
+/// also a file that is not a mapping of sections, or a section that is not a mapping of keys (their keys would
+/// otherwise be ignored). Throws std::runtime_error naming them.
 void check_known_keys(const YAML::Node& root, const std::vector<const ParameterTable*>& tables);
 
 namespace detail {
@@ -155,6 +161,7 @@ ParameterTable& ParameterTable::add(std::string key, std::string flag, T& field,
       detail::fail(section, key, "not a " + std::string(detail::ParamType<T>::name) + " (" + ex.what() + ")");
     }
   };
+  e.value_text = [&field] { return detail::to_text(field); };
   e.to_flag = [&field](CLI::App& app, const Entry& self) -> CLI::Option* {
     if constexpr (std::is_same_v<T, bool>) {
       return app.add_flag(self.flag, field, self.doc);

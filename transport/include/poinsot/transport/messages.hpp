@@ -21,8 +21,10 @@
 
 namespace poinsot::transport {
 
-/// Incremented on any change to idl/poinsot.idl; readers drop samples with another value (counted as invalid_sample).
-inline constexpr std::uint16_t kSchemaVersion = 2;  // 2: Heartbeat solve-time statistics
+/// idl/poinsot.idl's SCHEMA_VERSION (both vendors' mappings static_assert that they agree), incremented on any change
+/// to the IDL. Readers do not deliver samples with another value: counted as EventKind::foreign_schema.
+/// 2: Heartbeat solve-time statistics; 3: Heartbeat queue_dropped / duplicates / foreign_schema, EventReport.
+inline constexpr std::uint16_t kSchemaVersion = 3;
 
 // Bounds, identical to idl/poinsot.idl (string bounds count characters, without the terminating NUL).
 inline constexpr std::size_t kMaxIdLength = 64;         ///< spacecraft_id, request_id, requester, component, instance
@@ -32,6 +34,7 @@ inline constexpr std::size_t kMaxErrorMessageLength = 192;  ///< ManeuverStatus:
 inline constexpr std::size_t kMaxShortNameLength = 16;      ///< Heartbeat::lifecycle_state, Heartbeat::transport
 inline constexpr std::size_t kMaxLawParameters = 16;        ///< ReferenceProfile::law_parameters
 inline constexpr std::size_t kMaxProfileSamples = 1024;     ///< ReferenceProfile::samples
+inline constexpr std::size_t kMaxEventTextLength = 512;     ///< EventReport::text
 
 using Quaternion = std::array<double, 4>;  ///< scalar-first
 using Vector3 = std::array<double, 3>;
@@ -128,7 +131,27 @@ struct Heartbeat {
   double solve_time_max_us = 0.0;   ///< planner: slowest solver call [µs]
   std::string transport;
   bool security_enabled = false;
+  std::uint64_t queue_dropped = 0;   ///< planner: requests dropped unanswered, queue full
+  std::uint64_t duplicates = 0;      ///< planner: re-sent request ids not answered again
+  std::uint64_t foreign_schema = 0;  ///< samples received with another schema_version (not delivered)
   bool operator==(const Heartbeat&) const = default;
+};
+
+/// EventReport::severity (IDL enum EventSeverity).
+enum class EventSeverity : std::uint8_t { info = 0, warning = 1, error = 2 };
+
+/// One operator event (topic poinsot/event); ids and names: docs/events.md (poinsot::component::EventId).
+struct EventReport {
+  std::uint16_t schema_version = kSchemaVersion;
+  std::string component_name;  ///< key
+  std::string instance_name;   ///< key
+  EventSeverity severity = EventSeverity::info;
+  std::uint32_t event_id = 0;
+  std::string event_name;            ///< <= kMaxIdLength
+  std::string text;                  ///< <= kMaxEventTextLength
+  double time_s = 0.0;               ///< [s] UNIX time when raised
+  std::uint64_t event_sequence = 0;  ///< 1, 2, ... per component instance
+  bool operator==(const EventReport&) const = default;
 };
 
 /// Checks every bound and enumerated value; an over-long field is an error (bound_exceeded), never truncated.
@@ -137,7 +160,9 @@ struct Heartbeat {
 [[nodiscard]] Status validate(const ReferenceProfile& m);
 [[nodiscard]] Status validate(const AttitudeTelemetry& m);
 [[nodiscard]] Status validate(const Heartbeat& m);
+[[nodiscard]] Status validate(const EventReport& m);
 
 [[nodiscard]] std::string_view to_string(StatusCode code) noexcept;
+[[nodiscard]] std::string_view to_string(EventSeverity s) noexcept;  ///< "info", "warning", "error"
 
 }  // namespace poinsot::transport

@@ -18,6 +18,8 @@
 //  - profiles: transient-local keep-last 1 per spacecraft: a late joiner gets the current plan, never an old one.
 //  - telemetry: best-effort, newest wins; a 1 s deadline makes a silent simulator visible.
 //  - heartbeat: deadline 2 s for a 1 Hz heartbeat, automatic liveliness with a 3 s lease.
+//  - events: reliable, transient-local, keep-last 100 per (component, instance): a monitor that starts later still
+//    gets each component's recent events, including its configuration at start (raised before anyone listens).
 //
 // Contract: constant data; all functions are thread-safe, non-blocking and allocation-free (instance_key allocates).
 #pragma once
@@ -42,7 +44,8 @@ enum class TopicId : std::uint8_t {
   maneuver_status,
   reference_profile,
   attitude_telemetry,
-  heartbeat
+  heartbeat,
+  event
 };
 
 enum class Reliability : std::uint8_t { best_effort, reliable };
@@ -84,6 +87,8 @@ inline constexpr QosSpec kStream{
 inline constexpr QosSpec kHeartbeat{
     Reliability::reliable, Durability::volatile_durability, 1, milliseconds{2000}, milliseconds{3000},
     milliseconds{100}};
+inline constexpr QosSpec kEventLog{Reliability::reliable, Durability::transient_local, 100, std::nullopt, std::nullopt,
+                                   milliseconds{100}};
 }  // namespace qos_detail
 
 template <>
@@ -121,11 +126,19 @@ struct TopicTraits<Heartbeat> {
                                   qos_detail::kHeartbeat};
   static constexpr auto key = std::tuple{&Heartbeat::component_name, &Heartbeat::instance_name};
 };
+template <>
+struct TopicTraits<EventReport> {
+  static constexpr TopicSpec spec{TopicId::event,         "event",         "poinsot/event",
+                                  "poinsot::EventReport", "poinsot.event", "component_name, instance_name",
+                                  qos_detail::kEventLog};
+  static constexpr auto key = std::tuple{&EventReport::component_name, &EventReport::instance_name};
+};
 
 template <class... Ts>
 struct TypeList {};
 /// Every topic's message type, in TopicId order: what the backends instantiate their generic code for.
-using TopicTypes = TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat>;
+using TopicTypes =
+    TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat, EventReport>;
 
 namespace detail {
 template <class... Ts>

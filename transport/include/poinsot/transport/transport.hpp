@@ -56,8 +56,9 @@ enum class EventKind : std::uint8_t {
   sample_rejected,             ///< the middleware rejected a sample (resource limits)
   invalid_sample,              ///< a received sample failed the mapping checks (schema_version, enum, bounds)
   callback_failed,             ///< a user callback threw; the exception was caught at the middleware boundary
+  foreign_schema,  ///< a received sample had another schema_version (not delivered; invalid_sample no longer counts it)
 };
-inline constexpr std::size_t kEventKindCount = 12;
+inline constexpr std::size_t kEventKindCount = 13;
 [[nodiscard]] std::string_view to_string(EventKind k) noexcept;
 
 struct Event {
