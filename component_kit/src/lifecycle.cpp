@@ -30,7 +30,7 @@ void ComponentBase::on_event(const tp::Event& /*e*/) {}
 void ComponentBase::dispatch_event(const tp::Event& e) {
   const auto topic = static_cast<std::size_t>(e.topic);
   const auto first = [&](auto& flags) { return topic < flags.size() && !flags[topic].exchange(true); };
-  const std::string where = std::string(tp::to_string(e.topic)) + ": " + e.detail;
+  const std::string where = std::string(tp::to_string(e.topic)) + (e.detail.empty() ? "" : ": " + e.detail);
   switch (e.kind) {
     case tp::EventKind::foreign_schema:
       // Once per topic: a peer of another build sends every sample so; the heartbeat counts them all.
@@ -48,6 +48,11 @@ void ComponentBase::dispatch_event(const tp::Event& e) {
       break;
     case tp::EventKind::liveliness_lost:
       raise(EventId::liveliness_lost, where);
+      break;
+    case tp::EventKind::sample_lost:
+    case tp::EventKind::sample_rejected:
+      // Once per topic: best-effort telemetry loses samples by design; the participant counts every one.
+      if (first(lost_raised_)) raise(EventId::sample_lost, std::string(tp::to_string(e.kind)) + " on " + where);
       break;
     default:
       break;

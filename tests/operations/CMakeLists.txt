@@ -13,7 +13,7 @@ target_include_directories(test_operations SYSTEM PRIVATE ${POINSOT_ROOT}/transp
 target_link_libraries(test_operations PRIVATE poinsot::transport CycloneDDS::ddsc GTest::gtest GTest::gtest_main
                       nlohmann_json::nlohmann_json poinsot::warnings)
 target_compile_definitions(test_operations PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-                           POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+                           POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out" POINSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_operations poinsot-planner poinsot-sim poinsot-monitor poinsot_cyclone_idl_generate)
 
 function(poinsot_operations_test name)
@@ -27,5 +27,6 @@ poinsot_operations_test(ForeignSchemaCountedAndRaisedOnceCyclonedds)   # 123
 poinsot_operations_test(UnknownYamlKeyStopsEachComponentAtStartUp)     # 124 (refused before any participant)
 poinsot_operations_test(YamlOutOfRangeValueRejectedLikeTheFlag)        # 125 (likewise)
 poinsot_operations_test(LateMonitorPrintsConfigurationAndRejectionEvents)  # 126 (Cyclone components, Fast monitor)
+poinsot_operations_test(PagesHelpAndConfigFilesListExactlyTheDeclaredKeys)  # no DDS (--help)
 set_tests_properties(operations.ForeignSchemaCountedAndRaisedOnceFastdds
                      operations.LateMonitorPrintsConfigurationAndRejectionEvents PROPERTIES LABELS "operations;interop")

@@ -418,6 +418,64 @@ TEST_F(Operations, YamlOutOfRangeValueRejectedLikeTheFlag) {
   }
 }
 
+// One declaration per parameter, and everything that lists them says the same: for each component, the keys in
+// `--help` (the table's own listing, with each key's flag) are exactly the rows of its docs page's parameter table,
+// with the same flag; config/<role>.yaml holds only declared keys and names, for each, exactly the flag `--help`
+// gives it (or "YAML only"). Running `--help` with the shipped file also proves the file passes every check.
+TEST_F(Operations, PagesHelpAndConfigFilesListExactlyTheDeclaredKeys) {
+  const std::string dir = test_dir("PagesHelpAndConfigFilesListExactlyTheDeclaredKeys");
+  const std::regex help_row(R"(^  (\w+\.\w+) \((--[\w-]+|YAML only)[^)]*\) )");
+  const std::regex doc_row(R"(^\| `(\w+\.[\w*]+)` \| ([^|]*) \|)");
+  const std::regex first_flag(R"((--[\w-]+|YAML only))");
+  const std::regex yaml_section(R"(^(\w+):\s*$)");
+  const std::regex yaml_key(R"(^  (\w+): .*# (--[\w-]+|YAML only))");
+  for (const std::string role : {"planner", "sim", "monitor"}) {
+    SCOPED_TRACE(role);
+    Process help("help-" + role, bin("poinsot-" + role),
+                 {"--config", std::string(POINSOT_SOURCE_DIR) + "/config/" + role + ".yaml", "--help"}, dir);
+    const auto st = help.wait(20s);
+    ASSERT_TRUE(st && st->exited && st->code == 0) << help.stderr_text();
+    std::map<std::string, std::string> declared;  // key -> first flag or "YAML only"
+    for (const auto& line : lines(help.stdout_text())) {
+      std::smatch m;
+      if (std::regex_search(line, m, help_row)) declared[m[1]] = m[2];
+    }
+    ASSERT_GT(declared.size(), 15U) << help.stdout_text();
+
+    std::map<std::string, std::string> documented;
+    for (const auto& line : lines(read_file(std::string(POINSOT_SOURCE_DIR) + "/docs/" + role + ".md"))) {
+      std::smatch m, f;
+      if (!std::regex_search(line, m, doc_row)) continue;
+      const std::string cell = m[2];
+      std::string flag = std::regex_search(cell, f, first_flag) ? f[1].str() : "";
+      if (m[1] == "security.*") {  // one row for the section: its flagged keys named in the flag cell
+        for (const auto& [key, kflag] : declared) {
+          if (key.starts_with("security.")) documented[key] = kflag;
+        }
+        continue;
+      }
+      documented[m[1]] = flag;
+    }
+    EXPECT_EQ(documented, declared) << "docs/" << role << ".md against --help";
+
+    std::string section;
+    std::map<std::string, std::string> in_file;
+    std::size_t key_lines = 0;
+    for (const auto& line : lines(read_file(std::string(POINSOT_SOURCE_DIR) + "/config/" + role + ".yaml"))) {
+      std::smatch m;
+      if (std::regex_search(line, m, yaml_section)) section = m[1];
+      if (std::regex_search(line, std::regex(R"(^  \w+:)"))) ++key_lines;
+      if (std::regex_search(line, m, yaml_key)) in_file[section + "." + m[1].str()] = m[2];
+    }
+    ASSERT_GT(in_file.size(), 10U);
+    EXPECT_EQ(in_file.size(), key_lines) << "every key in config/" << role << ".yaml names its flag or YAML only";
+    for (const auto& [key, flag] : in_file) {
+      ASSERT_TRUE(declared.contains(key)) << "config/" << role << ".yaml: " << key << " is not declared";
+      EXPECT_EQ(flag, declared.at(key)) << "config/" << role << ".yaml: " << key;
+    }
+  }
+}
+
 // A monitor that starts after the planner and the sim still gets their configuration events (transient-local),
 // across vendors (Cyclone components, Fast DDS monitor), with the values in force (a flag's, a file's, a default);
 // a rejected request raises exactly one request_rejected event with its code, printed once by the monitor.

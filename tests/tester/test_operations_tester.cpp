@@ -16,6 +16,8 @@
 #include <string>
 #include <thread>
 
+#include <spdlog/spdlog.h>
+
 #include "planner.hpp"
 #include "poinsot/component/events.hpp"
 #include "poinsot/component/parameters.hpp"
@@ -95,7 +97,10 @@ TEST(OperationsTester, EventMessageIsNumberedBoundedAndValid) {
 
   // Raised before a writer exists: numbered and kept, up to the capacity; the rest counted as dropped.
   pc::EventLog log("planner", "p-1");
+  const auto level = spdlog::get_level();
+  spdlog::set_level(spdlog::level::err);  // a thousand warnings in the test's output say nothing
   for (std::size_t i = 0; i < pc::kEventQueueCapacity + 5; ++i) log.raise(pc::EventId::request_dropped, "x");
+  spdlog::set_level(level);
   EXPECT_EQ(log.raised(), pc::kEventQueueCapacity);
   EXPECT_EQ(log.dropped(), 5U);
 }

@@ -40,6 +40,7 @@ enum class EventId : std::uint32_t {
   incompatible_qos = 32,  ///< an endpoint met a peer with incompatible QoS
   callback_failed = 33,   ///< the first exception thrown by a reader callback on a topic
   liveliness_lost = 34,   ///< one of this component's writers failed to assert its liveliness
+  sample_lost = 35,       ///< the first sample the middleware reports lost or rejected on a topic (all are counted)
   degraded = 40,          ///< the watchdog: work pending and not finished within the watchdog period
   recovered = 41,         ///< back to active after degraded
   peer_lost = 50,         ///< monitor: a component's heartbeat stopped without "finalized"
@@ -57,7 +58,7 @@ struct EventInfo {
 };
 
 using transport::EventSeverity;
-inline constexpr std::array<EventInfo, 19> kEventTable{{
+inline constexpr std::array<EventInfo, 20> kEventTable{{
     {EventId::configuration, "configuration", EventSeverity::info, "effective parameters at start, one per section"},
     {EventId::activated, "activated", EventSeverity::info, "the component is active"},
     {EventId::finalized, "finalized", EventSeverity::info, "the component is shutting down cleanly"},
@@ -74,6 +75,8 @@ inline constexpr std::array<EventInfo, 19> kEventTable{{
     {EventId::incompatible_qos, "incompatible_qos", EventSeverity::error, "an endpoint met incompatible QoS"},
     {EventId::callback_failed, "callback_failed", EventSeverity::error, "first exception of a reader callback"},
     {EventId::liveliness_lost, "liveliness_lost", EventSeverity::error, "a writer failed to assert liveliness"},
+    {EventId::sample_lost, "sample_lost", EventSeverity::warning,
+     "first sample reported lost or rejected by the middleware on a topic"},
     {EventId::degraded, "degraded", EventSeverity::error, "pending work not finished within the watchdog period"},
     {EventId::recovered, "recovered", EventSeverity::info, "back to active after degraded"},
     {EventId::peer_lost, "peer_lost", EventSeverity::error, "monitor: a component's heartbeat stopped"},

@@ -82,8 +82,9 @@ class ComponentBase {
   virtual void on_release() {}
   /// Adds the component's counters to a heartbeat already filled with the common part. Heartbeat thread.
   virtual void fill_heartbeat(transport::Heartbeat& hb) const = 0;
-  /// Participant events (middleware thread), after the base has raised what an operator must see (foreign-schema and
-  /// invalid samples and failed callbacks the first time per topic, every incompatible QoS and lost liveliness).
+  /// Participant events (middleware thread), after the base has raised what an operator must see (foreign-schema,
+  /// invalid and lost samples and failed callbacks the first time per topic, every incompatible QoS and lost
+  /// liveliness).
   /// The default logs nothing more.
   virtual void on_event(const transport::Event& e);
 
@@ -121,7 +122,8 @@ class ComponentBase {
   std::vector<std::string> configuration_;
   std::mutex health_m_;  ///< serialises set_degraded()
   /// Per topic: whether the first foreign-schema / invalid sample / failed callback was already raised.
-  std::array<std::atomic<bool>, transport::kTopicCount> foreign_raised_{}, invalid_raised_{}, callback_raised_{};
+  std::array<std::atomic<bool>, transport::kTopicCount> foreign_raised_{}, invalid_raised_{}, callback_raised_{},
+      lost_raised_{};
 };
 
 }  // namespace poinsot::component
