@@ -46,7 +46,9 @@ int component_main(int argc, char** argv, const ComponentInfo& info, const Param
 
   setup_logging(info.role, common.log_level);
   // Read before make() moves `common` (the tables are bound to it).
-  std::vector<std::string> configuration{common_params.effective(), security_params.effective(), params.effective()};
+  std::vector<std::string> configuration{common_params.effective(),
+                                         security_enabled(common) ? security_params.effective() : "security: off",
+                                         params.effective()};
   std::unique_ptr<ComponentBase> c = make(std::move(common));
   c->set_configuration(std::move(configuration));
   if (!c->configure() || !c->activate()) {
