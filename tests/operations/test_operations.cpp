@@ -347,7 +347,7 @@ Refusal start_refused(const std::string& dir, const std::string& name, const std
 }
 
 std::string write_yaml(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name + ".yaml";
+  std::string path = dir + "/" + name + ".yaml";
   std::ofstream(path) << text;
   return path;
 }

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -156,7 +157,7 @@ namespace {
 template <class R>
 auto take(R&& r) {
   if (!r) throw std::runtime_error(r.error().message());
-  return std::move(r).value();
+  return std::forward<R>(r).value();
 }
 
 // The planner on the inproc bus with its ports recorded: heartbeats and events out, statuses out.
