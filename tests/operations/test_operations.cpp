@@ -88,6 +88,17 @@ struct Console {
     status_reader.emplace(std::move(*sr));
     writer.emplace(std::move(*w));
   }
+  // Readers first: after a Reader is destroyed its callback is never called again, so none can reach the members
+  // below while they are destroyed.
+  ~Console() {
+    heartbeat_reader.reset();
+    event_reader.reset();
+    status_reader.reset();
+    writer.reset();
+    participant.reset();
+  }
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
   template <class Pred>
   bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
     const auto end = Clock::now() + timeout;
@@ -145,7 +156,9 @@ void stuck_worker(const std::string& name, int domain, const std::string& vendor
   Process planner("planner", bin("poinsot-planner"),
                   {"--domain", d, "--watchdog-period", "1", "--inject-delay-ms", "3000", "--heartbeat-period", "1"},
                   dir, on(vendor));
-  Process monitor("monitor", bin("poinsot-monitor"), {"--domain", d, "--output-dir", ""}, dir, on(vendor));
+  // The monitor's status timeout above the 3 s stall: a slow answer is not a missing one here.
+  Process monitor("monitor", bin("poinsot-monitor"), {"--domain", d, "--output-dir", "", "--status-timeout", "10"}, dir,
+                  on(vendor));
   Console c(domain, *tp::backend_from_string(vendor));
   ASSERT_TRUE(c.wait_for([&] { return c.last("planner") && c.last("monitor"); }, 30s)) << planner.stderr_text();
   // Warm-up with a request refused before the solve (unknown method: no injected delay), so that the planner is
@@ -179,7 +192,7 @@ void stuck_worker(const std::string& name, int domain, const std::string& vendor
 
   const double t_degraded = since(t0, *degraded_at);
   const double t_active = since(t0, *active_again_at);
-  std::lock_guard lock(c.m);
+  std::unique_lock lock(c.m);
   const auto& [status_at, status] = c.statuses.at("held");
   const double t_status = since(t0, status_at);
   std::printf("%s: degraded after %.3f s (watchdog 1 s), answered after %.3f s (stall 3 s), active after %.3f s\n",
@@ -219,6 +232,7 @@ void stuck_worker(const std::string& name, int domain, const std::string& vendor
   EXPECT_EQ(count_of(out, "planner/planner-1 degraded\n"), 1U) << out;
   EXPECT_EQ(count_of(out, "planner/planner-1 active again\n"), 1U) << out;
   EXPECT_EQ(count_of(out, "#53 peer_degraded: planner/planner-1 reports degraded"), 1U) << out;
+  lock.unlock();  // the middleware's callbacks must not wait while the processes stop
   const ExitStatus p = planner.terminate();
   EXPECT_TRUE(p.exited && p.code == 0) << p.code;
   const ExitStatus mo = monitor.terminate();
@@ -299,7 +313,7 @@ void foreign_schema(const std::string& name, int domain, const std::string& vend
   ASSERT_TRUE(wait_for_count(monitor, "#30 foreign_schema", 2, 10s)) << monitor.stdout_text();
   std::this_thread::sleep_for(1s);  // room for a wrong second event to show
 
-  std::lock_guard lock(c.m);
+  std::unique_lock lock(c.m);
   for (const char* component : {"planner", "monitor"}) {
     SCOPED_TRACE(component);
     const auto e = c.events_of(component, 30);
@@ -321,6 +335,7 @@ void foreign_schema(const std::string& name, int domain, const std::string& vend
   EXPECT_EQ(count_of(out, "EVENT error monitor/monitor-1 #30 foreign_schema: maneuver_request: schema_version 99"), 1U)
       << out;
   EXPECT_EQ(count_of(out, "#30 foreign_schema"), 2U) << out;
+  lock.unlock();
   const ExitStatus p = planner.terminate();
   EXPECT_TRUE(p.exited && p.code == 0) << p.code;
   const ExitStatus mo = monitor.terminate();
@@ -511,7 +526,7 @@ TEST_F(Operations, LateMonitorPrintsConfigurationAndRejectionEvents) {
       << out;
   EXPECT_EQ(count_of(out, "#10 request_rejected"), 1U) << "re-sends are duplicates: " << out;
   // Each component's events are numbered from 1 without a gap: 3 configuration, activated, ...
-  std::lock_guard lock(c.m);
+  std::unique_lock lock(c.m);
   std::map<std::string, std::uint64_t> next;
   for (const auto& e : c.events) {
     if (e.component_name == "monitor") continue;  // it may still be starting
@@ -519,6 +534,7 @@ TEST_F(Operations, LateMonitorPrintsConfigurationAndRejectionEvents) {
   }
   EXPECT_EQ(c.events_of("planner", 1).size(), 3U);
   EXPECT_EQ(c.events_of("sim", 1).size(), 3U);
+  lock.unlock();
   EXPECT_EQ(planner.terminate().code, 0);
   EXPECT_EQ(sim.terminate().code, 0);
   EXPECT_EQ(monitor.terminate().code, 0);
