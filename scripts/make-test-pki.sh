@@ -10,13 +10,14 @@
 #   OUT_DIR/foreign/  an unrelated CA "Foreign Test CA" with identities request and monitor, same grants, so the
 #                     only thing wrong with them is who signed them
 # EC P-256 keys, SHA-256 signatures; governance and permissions are S/MIME-signed by the CA (openssl smime -sign).
-# Idempotent: an existing OUT_DIR/.complete-v2 skips the work (delete OUT_DIR to start over).
+# Idempotent: an existing OUT_DIR/.complete-3 skips the work (delete OUT_DIR to start over). The marker names the
+# grants' version (3: poinsot/maneuver_command, poinsot/clock, poinsot/event), so that a directory made for older
+# grants is made again.
 set -euo pipefail
 [ $# -eq 1 ] || { echo "usage: $0 OUT_DIR" >&2; exit 2; }
 OUT=$1
 TEMPLATES="$(cd "$(dirname "$0")/.." && pwd)/config/security"
-# The marker names the grants' version: a tree made for fewer topics is made again.
-[ -f "$OUT/.complete-v2" ] && exit 0
+[ -f "$OUT/.complete-3" ] && exit 0
 command -v openssl >/dev/null || { echo "make-test-pki.sh: openssl not found" >&2; exit 1; }
 umask 077
 mkdir -p "$OUT"
@@ -28,6 +29,7 @@ T_TELEMETRY=poinsot/attitude_telemetry
 T_HEARTBEAT=poinsot/heartbeat
 T_COMMAND=poinsot/maneuver_command
 T_CLOCK=poinsot/clock
+T_EVENT=poinsot/event
 
 # Validity of certificates and grants: from yesterday (clock skew between hosts) for ten years.
 NOT_BEFORE=$(date -u -d 'yesterday' +%Y-%m-%dT%H:%M:%S)
@@ -81,15 +83,16 @@ make_identity() {  # dir name "publish topics" "subscribe topics"
   sign_doc "$d" "$d/$name.permissions.xml" "$d/$name.permissions.p7s"
 }
 
-# The role grants (docs/security.md). Every component publishes its own heartbeat. The sim also reads requests:
-# it takes the initial attitude from them (sim_component/src/sim.cpp). Commands (cancel, abort) go from requesters to
-# planner, sim and monitor; the sim publishes its clock, which a planner with use_sim_time reads.
+# The role grants (docs/security.md). Every component publishes its own heartbeat and events (docs/events.md); the
+# monitor reads them. The sim also reads requests: it takes the initial attitude from them (sim_component/src/sim.cpp).
+# Commands (cancel, abort) go from requesters to planner, sim and monitor; the sim publishes its clock, which a
+# planner with use_sim_time reads.
 grant_role() {  # dir role
   case $2 in
-    planner) make_identity "$1" planner "$T_STATUS $T_PROFILE $T_HEARTBEAT" "$T_REQ $T_COMMAND $T_CLOCK" ;;
-    sim) make_identity "$1" sim "$T_TELEMETRY $T_HEARTBEAT $T_CLOCK" "$T_REQ $T_PROFILE $T_COMMAND" ;;
-    monitor) make_identity "$1" monitor "$T_HEARTBEAT" \
-      "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT $T_COMMAND" ;;
+    planner) make_identity "$1" planner "$T_STATUS $T_PROFILE $T_HEARTBEAT $T_EVENT" "$T_REQ $T_COMMAND $T_CLOCK" ;;
+    sim) make_identity "$1" sim "$T_TELEMETRY $T_HEARTBEAT $T_CLOCK $T_EVENT" "$T_REQ $T_PROFILE $T_COMMAND" ;;
+    monitor) make_identity "$1" monitor "$T_HEARTBEAT $T_EVENT" \
+      "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT $T_COMMAND $T_EVENT" ;;
     request) make_identity "$1" request "$T_REQ $T_COMMAND" "$T_STATUS $T_PROFILE $T_TELEMETRY" ;;
     intruder) make_identity "$1" intruder "" \
       "$T_REQ $T_STATUS $T_PROFILE $T_TELEMETRY $T_HEARTBEAT $T_COMMAND $T_CLOCK" ;;
@@ -105,4 +108,4 @@ make_governance "$OUT/foreign"
 for role in request monitor; do grant_role "$OUT/foreign" "$role"; done
 
 chmod -R go-rwx "$OUT"
-touch "$OUT/.complete-v2"
+touch "$OUT/.complete-3"

@@ -7,6 +7,7 @@ if(TARGET poinsot-planner AND TARGET poinsot-sim AND TARGET poinsot-monitor)
   add_subdirectory(components)
   add_subdirectory(tester)
   add_subdirectory(integration)
+  add_subdirectory(operations)
   add_subdirectory(multihost)
   # The security tests run the components too (bench/run_solver_bench.sh configures without the transport).
   add_subdirectory(security)

@@ -102,7 +102,8 @@ void Sim::on_profile(const tp::ReferenceProfile& m) {
   auto profile = tp::to_solver_profile(m);
   if (!profile) {
     profiles_rejected_.fetch_add(1, std::memory_order_relaxed);
-    spdlog::error("profile {} refused: {}", m.request_id, profile.error().message());
+    raise(component::EventId::profile_refused,
+          "profile " + m.request_id + " refused: " + std::string(profile.error().message()));
     return;
   }
   Flight f{m, profile.value(), std::nullopt, std::nullopt, std::nullopt};
@@ -156,8 +157,10 @@ void Sim::publish(const Telemetry& t) {
 
 void Sim::report(const ManeuverReport& r) {
   if (!r.stopped_by.empty()) {
-    spdlog::info("{} stopped by {} at t = {:.3f} s after {} steps; holding", r.request_id, r.stopped_by, r.t_end_s,
-                 r.steps);
+    raise(component::EventId::flight_stopped,
+          fmt::format("{} stopped by {} at t = {:.3f} s after {} steps; holding q = [{:.9f}, {:.9f}, {:.9f}, {:.9f}]",
+                      r.request_id, r.stopped_by, r.t_end_s, r.steps, r.hold_q.w(), r.hold_q.x(), r.hold_q.y(),
+                      r.hold_q.z()));
     std::printf(
         "{\"request_id\":\"%s\",\"stopped_by\":\"%s\",\"t_end_s\":%.6f,\"hold_q\":[%.12f,%.12f,%.12f,%.12f],"
         "\"steps\":%llu,\"telemetry_samples\":%llu,\"wall_s\":%.6f}\n",

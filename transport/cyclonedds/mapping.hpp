@@ -35,6 +35,7 @@ POINSOT_CYCLONE_VENDOR(AttitudeTelemetry, NoStorage);
 POINSOT_CYCLONE_VENDOR(Heartbeat, NoStorage);
 POINSOT_CYCLONE_VENDOR(ManeuverCommand, NoStorage);
 POINSOT_CYCLONE_VENDOR(ClockTick, NoStorage);
+POINSOT_CYCLONE_VENDOR(EventReport, NoStorage);
 #undef POINSOT_CYCLONE_VENDOR
 
 void to_wire(const ManeuverRequest& in, poinsot_ManeuverRequest& out);
@@ -45,6 +46,7 @@ void to_wire(const AttitudeTelemetry& in, poinsot_AttitudeTelemetry& out);
 void to_wire(const Heartbeat& in, poinsot_Heartbeat& out);
 void to_wire(const ManeuverCommand& in, poinsot_ManeuverCommand& out);
 void to_wire(const ClockTick& in, poinsot_ClockTick& out);
+void to_wire(const EventReport& in, poinsot_EventReport& out);
 
 [[nodiscard]] Status from_wire(const poinsot_ManeuverRequest& in, ManeuverRequest& out);
 [[nodiscard]] Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out);
@@ -53,5 +55,6 @@ void to_wire(const ClockTick& in, poinsot_ClockTick& out);
 [[nodiscard]] Status from_wire(const poinsot_Heartbeat& in, Heartbeat& out);
 [[nodiscard]] Status from_wire(const poinsot_ManeuverCommand& in, ManeuverCommand& out);
 [[nodiscard]] Status from_wire(const poinsot_ClockTick& in, ClockTick& out);
+[[nodiscard]] Status from_wire(const poinsot_EventReport& in, EventReport& out);
 
 }  // namespace poinsot::transport::cyclonedds

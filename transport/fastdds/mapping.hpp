@@ -29,6 +29,7 @@ POINSOT_FASTDDS_VENDOR(AttitudeTelemetry);
 POINSOT_FASTDDS_VENDOR(Heartbeat);
 POINSOT_FASTDDS_VENDOR(ManeuverCommand);
 POINSOT_FASTDDS_VENDOR(ClockTick);
+POINSOT_FASTDDS_VENDOR(EventReport);
 #undef POINSOT_FASTDDS_VENDOR
 
 void to_wire(const ManeuverRequest& in, ::poinsot::ManeuverRequest& out);
@@ -38,6 +39,7 @@ void to_wire(const AttitudeTelemetry& in, ::poinsot::AttitudeTelemetry& out);
 void to_wire(const Heartbeat& in, ::poinsot::Heartbeat& out);
 void to_wire(const ManeuverCommand& in, ::poinsot::ManeuverCommand& out);
 void to_wire(const ClockTick& in, ::poinsot::ClockTick& out);
+void to_wire(const EventReport& in, ::poinsot::EventReport& out);
 
 [[nodiscard]] Status from_wire(const ::poinsot::ManeuverRequest& in, ManeuverRequest& out);
 [[nodiscard]] Status from_wire(const ::poinsot::ManeuverStatus& in, ManeuverStatus& out);
@@ -46,5 +48,6 @@ void to_wire(const ClockTick& in, ::poinsot::ClockTick& out);
 [[nodiscard]] Status from_wire(const ::poinsot::Heartbeat& in, Heartbeat& out);
 [[nodiscard]] Status from_wire(const ::poinsot::ManeuverCommand& in, ManeuverCommand& out);
 [[nodiscard]] Status from_wire(const ::poinsot::ClockTick& in, ClockTick& out);
+[[nodiscard]] Status from_wire(const ::poinsot::EventReport& in, EventReport& out);
 
 }  // namespace poinsot::transport::fastdds

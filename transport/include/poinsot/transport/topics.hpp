@@ -22,6 +22,8 @@
 //    old cancel or abort).
 //  - clock: reliable keep-last 1, volatile: only the newest tick matters, and a late joiner waits for the next one
 //    (ticks come at least every 50 ms of wall time).
+//  - events: reliable, transient-local, keep-last 100 per (component, instance): a monitor that starts later still
+//    gets each component's recent events, including its configuration at start (raised before anyone listens).
 //
 // Contract: constant data; all functions are thread-safe, non-blocking and allocation-free (instance_key allocates).
 #pragma once
@@ -48,7 +50,8 @@ enum class TopicId : std::uint8_t {
   attitude_telemetry,
   heartbeat,
   maneuver_command,
-  clock
+  clock,
+  event
 };
 
 enum class Reliability : std::uint8_t { best_effort, reliable };
@@ -92,6 +95,8 @@ inline constexpr QosSpec kHeartbeat{
     milliseconds{100}};
 inline constexpr QosSpec kClock{Reliability::reliable, Durability::volatile_durability, 1, std::nullopt, std::nullopt,
                                 milliseconds{100}};
+inline constexpr QosSpec kEventLog{Reliability::reliable, Durability::transient_local, 100, std::nullopt, std::nullopt,
+                                   milliseconds{100}};
 }  // namespace qos_detail
 
 template <>
@@ -129,6 +134,13 @@ struct TopicTraits<Heartbeat> {
                                   qos_detail::kHeartbeat};
   static constexpr auto key = std::tuple{&Heartbeat::component_name, &Heartbeat::instance_name};
 };
+template <>
+struct TopicTraits<EventReport> {
+  static constexpr TopicSpec spec{TopicId::event,         "event",         "poinsot/event",
+                                  "poinsot::EventReport", "poinsot.event", "component_name, instance_name",
+                                  qos_detail::kEventLog};
+  static constexpr auto key = std::tuple{&EventReport::component_name, &EventReport::instance_name};
+};
 
 template <>
 struct TopicTraits<ManeuverCommand> {
@@ -148,7 +160,7 @@ template <class... Ts>
 struct TypeList {};
 /// Every topic's message type, in TopicId order: what the backends instantiate their generic code for.
 using TopicTypes = TypeList<ManeuverRequest, ManeuverStatus, ReferenceProfile, AttitudeTelemetry, Heartbeat,
-                            ManeuverCommand, ClockTick>;
+                            ManeuverCommand, ClockTick, EventReport>;
 
 namespace detail {
 template <class... Ts>
