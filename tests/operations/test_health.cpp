@@ -77,6 +77,7 @@ struct Console {
       events.push_back(e);
     });
     auto sr = participant->create_reader<tp::ManeuverStatus>([this](const tp::ManeuverStatus& s) {
+      if (!tp::is_final(s.code)) return;  // `accepted` comes before each answer
       const auto now = Clock::now();
       std::lock_guard lock(m);
       statuses.try_emplace(s.request_id, now, s);
@@ -143,7 +144,7 @@ struct Console {
   std::mutex m;
   std::map<std::string, std::vector<Beat>> beats;  // by component name
   std::vector<tp::EventReport> events;
-  std::map<std::string, std::pair<Clock::time_point, tp::ManeuverStatus>> statuses;  // first one per id
+  std::map<std::string, std::pair<Clock::time_point, tp::ManeuverStatus>> statuses;  // first final one per id
 };
 
 // A stuck worker (fault injection: inject_delay_ms 3000 against watchdog_period_s 1): the planner's heartbeat says
@@ -511,6 +512,7 @@ TEST_F(Operations, LateMonitorPrintsConfigurationAndRejectionEvents) {
   EXPECT_EQ(count_of(out,
                      "EVENT info planner/planner-1 #1 configuration: planner: spacecraft=[], "
                      "queue_capacity=10000, dedup_capacity=100000, default_method=auto, status_retention=10000, "
+                     "epoch_lead_s=0.5, max_epoch_age_s=1, max_epoch_lead_s=86400, use_sim_time=false, "
                      "watchdog_period_s=7.5, inject_delay_ms=0\n"),
             1U)
       << out;
