@@ -64,13 +64,13 @@ class Planner final : public component::ComponentBase {
   std::mutex queue_m_;
   std::condition_variable queue_cv_;
   std::deque<transport::ManeuverRequest> queue_;
-  std::deque<transport::ManeuverCommand> commands_;  ///< served before queued requests (a cancel must not wait)
+  std::deque<transport::ManeuverCommand> commands_;      ///< served before queued requests (a cancel must not wait)
   std::deque<StageTiming::Clock::time_point> taken_at_;  // parallel to queue_: when the callback received each
   bool stopping_ = false;
   std::thread worker_;
   std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
 
-  StageTiming timing_;  // per-stage latency histograms (stage_timing.hpp)
+  StageTiming timing_;     // per-stage latency histograms (stage_timing.hpp)
   bool dropping_ = false;  ///< under queue_m_: the last request found the queue full (one event per run of drops)
 
   component::Watchdog watchdog_;

@@ -34,7 +34,8 @@ int run(int argc, char** argv) {
            std::nullopt, 3)
       .add("seed", "--seed", c.seed, "noise seed")
       .add("exit_after", "--exit-after", c.exit_after,
-           "exit after N manoeuvres completed or stopped by a command (0 = until a signal)", CLI::Range(0, 1'000'000'000))
+           "exit after N manoeuvres completed or stopped by a command (0 = until a signal)",
+           CLI::Range(0, 1'000'000'000))
       .add("afap_publish_pause_us", "", c.afap_publish_pause_us,
            "afap: pause per telemetry sample so best-effort readers keep up [us]", CLI::Range(0, 1'000'000))
       .add("final_sample_repeats", "", c.final_sample_repeats,

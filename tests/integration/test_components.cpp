@@ -197,8 +197,8 @@ void fly_rigid_min_T(const std::string& test, int domain, const std::string& pla
     law_peak = std::max(law_peak, l["law_peak_torque_Nm"][k].get<double>());
     flown_peak = std::max(flown_peak, l["flown_peak_torque_Nm"][k].get<double>());
   }
-  EXPECT_NEAR(law_peak, peak, 1e-9);             // the monitor's own dense check of the decoded law
-  EXPECT_LE(flown_peak, kTorqueLimitNm);         // commanded by the sim, at the telemetry samples
+  EXPECT_NEAR(law_peak, peak, 1e-9);      // the monitor's own dense check of the decoded law
+  EXPECT_LE(flown_peak, kTorqueLimitNm);  // commanded by the sim, at the telemetry samples
   // 10 Hz samples of a smooth torque whose peak is at an end of the manoeuvre: telemetry is best effort, so under
   // load the first few samples can be lost (measured once: 0.4873 for a law peak of 0.4996).
   EXPECT_GT(flown_peak, 0.95 * kTorqueLimitNm);

@@ -357,7 +357,8 @@ TEST(OptimalFast, RegularPrecessionAtFastRatesIsTheClosedForm) {
   ASSERT_TRUE(r.ok()) << r.error().message();
   // The lowest extremal found is at most the precession's cost (another extremal may be cheaper still).
   EXPECT_LE(r->J, beta * beta * gamma * gamma * (1.0 + 1e-9));
-  const Result<VerifiedProfile> exact = solve(test::to_spec(bc, 10.0), SolveOptions{.method = Method::regular_precession});
+  const Result<VerifiedProfile> exact =
+      solve(test::to_spec(bc, 10.0), SolveOptions{.method = Method::regular_precession});
   ASSERT_TRUE(exact.ok()) << exact.error().message();
   EXPECT_NEAR(exact->J_nd(), beta * beta * gamma * gamma, 1e-9 * 2916.0);
 }

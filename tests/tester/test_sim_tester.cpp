@@ -34,8 +34,8 @@ solver::Vec3 vec(const std::array<double, 3>& a) {
 
 // As the sim's profile callback builds it: the decoded profile plus the request's states.
 Flight flight_for(const tp::ManeuverRequest& r) {
-  auto msg = tp::make_reference_profile(solver::solve(tp::spec_of(r)).value(), r.spacecraft_id,
-                                        r.request_id, r.epoch_s, 0.0);
+  auto msg =
+      tp::make_reference_profile(solver::solve(tp::spec_of(r)).value(), r.spacecraft_id, r.request_id, r.epoch_s, 0.0);
   Flight f{msg.value(), tp::to_solver_profile(msg.value()).value(), std::nullopt, std::nullopt, std::nullopt};
   f.initial = State{solver::from_wxyz(r.q0).normalized(), vec(r.w0_rad_s)};
   f.qT = solver::from_wxyz(r.qT).normalized();

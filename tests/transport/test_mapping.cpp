@@ -102,9 +102,9 @@ struct Types<pt::ClockTick> {
 
 template <class T>
 class Mapping : public ::testing::Test {};
-using MessageTypes = ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile,
-                                      pt::AttitudeTelemetry, pt::Heartbeat, pt::ManeuverCommand, pt::ClockTick,
-                                      pt::EventReport>;
+using MessageTypes =
+    ::testing::Types<pt::ManeuverRequest, pt::ManeuverStatus, pt::ReferenceProfile, pt::AttitudeTelemetry,
+                     pt::Heartbeat, pt::ManeuverCommand, pt::ClockTick, pt::EventReport>;
 TYPED_TEST_SUITE(Mapping, MessageTypes);
 
 template <class T>

@@ -27,26 +27,26 @@ namespace poinsot::component {
 
 /// Event ids. Numbers are stable: a new event gets a new number, an old number is never reused.
 enum class EventId : std::uint32_t {
-  configuration = 1,      ///< the effective parameters at start, one event per section
-  activated = 2,          ///< the component is active
-  finalized = 3,          ///< the component is shutting down cleanly
-  request_rejected = 10,  ///< planner: a request answered rejected (code and message)
-  request_failed = 11,    ///< planner: a request answered failed
-  request_dropped = 12,   ///< planner: the queue was full, requests dropped unanswered (first drop of a run of drops)
-  publish_failed = 13,    ///< a profile, status or telemetry sample could not be written
-  profile_refused = 20,   ///< sim: a profile whose law cannot be flown
-  foreign_schema = 30,    ///< the first sample on a topic with another schema_version (all are counted)
-  invalid_sample = 31,    ///< the first sample on a topic that failed the mapping checks (enum value, bound)
-  incompatible_qos = 32,  ///< an endpoint met a peer with incompatible QoS
-  callback_failed = 33,   ///< the first exception thrown by a reader callback on a topic
-  liveliness_lost = 34,   ///< one of this component's writers failed to assert its liveliness
-  sample_lost = 35,       ///< the first sample the middleware reports lost or rejected on a topic (all are counted)
-  degraded = 40,          ///< the watchdog: work pending and not finished within the watchdog period
-  recovered = 41,         ///< back to active after degraded
-  peer_lost = 50,         ///< monitor: a component's heartbeat stopped without "finalized"
-  peer_alive = 51,        ///< monitor: that component is heard again
-  missing_answer = 52,    ///< monitor: a request without a status after status_timeout_s
-  peer_degraded = 53,     ///< monitor: a component's heartbeat says "degraded"
+  configuration = 1,       ///< the effective parameters at start, one event per section
+  activated = 2,           ///< the component is active
+  finalized = 3,           ///< the component is shutting down cleanly
+  request_rejected = 10,   ///< planner: a request answered rejected (code and message)
+  request_failed = 11,     ///< planner: a request answered failed
+  request_dropped = 12,    ///< planner: the queue was full, requests dropped unanswered (first drop of a run of drops)
+  publish_failed = 13,     ///< a profile, status or telemetry sample could not be written
+  profile_refused = 20,    ///< sim: a profile whose law cannot be flown
+  foreign_schema = 30,     ///< the first sample on a topic with another schema_version (all are counted)
+  invalid_sample = 31,     ///< the first sample on a topic that failed the mapping checks (enum value, bound)
+  incompatible_qos = 32,   ///< an endpoint met a peer with incompatible QoS
+  callback_failed = 33,    ///< the first exception thrown by a reader callback on a topic
+  liveliness_lost = 34,    ///< one of this component's writers failed to assert its liveliness
+  sample_lost = 35,        ///< the first sample the middleware reports lost or rejected on a topic (all are counted)
+  degraded = 40,           ///< the watchdog: work pending and not finished within the watchdog period
+  recovered = 41,          ///< back to active after degraded
+  peer_lost = 50,          ///< monitor: a component's heartbeat stopped without "finalized"
+  peer_alive = 51,         ///< monitor: that component is heard again
+  missing_answer = 52,     ///< monitor: a request without a status after status_timeout_s
+  peer_degraded = 53,      ///< monitor: a component's heartbeat says "degraded"
   request_cancelled = 60,  ///< planner: a planned request marked cancelled by a cancel or abort command
   flight_stopped = 61,     ///< sim: a flight stopped by a command; the spacecraft holds its attitude
 };

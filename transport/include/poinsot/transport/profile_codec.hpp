@@ -38,9 +38,9 @@ struct PlanContext {
 /// a verified profile can be published.
 /// With a vehicle (in `context`, or the torque law's own): inertia_kg_m2, J_torque_N2m2s and the torque peaks
 /// (solver::torque_summary, over the whole profile).
-[[nodiscard]] Result<ReferenceProfile> make_reference_profile(const solver::VerifiedProfile& profile, std::string spacecraft_id,
-                                                              std::string request_id, double epoch_s,
-                                                              double sample_period_s = 0.0,
+[[nodiscard]] Result<ReferenceProfile> make_reference_profile(const solver::VerifiedProfile& profile,
+                                                              std::string spacecraft_id, std::string request_id,
+                                                              double epoch_s, double sample_period_s = 0.0,
                                                               const PlanContext& context = {});
 
 /// The vehicle an inertia field names: all zero = none; otherwise the tensor as given (the solver validates it).
