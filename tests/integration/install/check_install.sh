@@ -50,7 +50,8 @@ run)
   prefix=$scratch/prefix
   etc=$prefix/etc/poinsot
   # The configuration an administrator would edit: another domain and instance name in the installed file.
-  sed -i -e 's/^  domain_id: 0$/  domain_id: 230/' -e 's/^  instance: planner-1$/  instance: staged-planner/' \
+  sed -i -e 's/^  domain_id: 0\( .*\)\{0,1\}$/  domain_id: 230/' \
+    -e 's/^  instance: planner-1\( .*\)\{0,1\}$/  instance: staged-planner/' \
     "$etc/planner.yaml"
   grep -q "instance: staged-planner" "$etc/planner.yaml" || fail "could not edit $etc/planner.yaml"
   unit=$prefix/lib/systemd/system/poinsot-planner@.service
