@@ -29,7 +29,7 @@ ManeuverSpec with_vehicle(const BoundaryConditions& bc, double T_s, const Vec3& 
   return s;
 }
 
-Profile solved(const ManeuverSpec& spec, Method m) {
+VerifiedProfile solved(const ManeuverSpec& spec, Method m) {
   const Result<VerifiedProfile> r = solve(spec, SolveOptions{.method = m});
   EXPECT_TRUE(r.ok()) << to_string(m) << ": " << (r.ok() ? "" : r.error().message());
   if (!r.ok()) std::abort();
@@ -88,7 +88,7 @@ TEST(Torque, JTorqueQuadratureMatchesTheSeriesAndTheClosedForm) {
   // Gauss–Legendre from q, ω, ε alone. Physical units: I in kg·m², T = 60 s.
   const Vec3 I = 1000.0 * kTask[2];
   const double T = 60.0;
-  const Profile p = solved(with_vehicle(test::paper_case(), T, I), Method::optimal_torque);
+  const VerifiedProfile p = solved(with_vehicle(test::paper_case(), T, I), Method::optimal_torque);
   const auto& law = std::get<TorqueLaw>(p.law());
   const double scale = I.sum() / 3.0;
   const double series = law.J * scale * scale / (T * T * T);
@@ -97,7 +97,7 @@ TEST(Torque, JTorqueQuadratureMatchesTheSeriesAndTheClosedForm) {
   // Plane rotation about a principal axis from rest to rest: M = I3·θ'' exactly, J = I3²·12Φ²/T³ (NOTES.md §3).
   const double phi = 1.2;
   const BoundaryConditions plane{test::paper_q0(), Vec3::Zero(), test::paper_q0() * exp_axis(2, phi), Vec3::Zero()};
-  const Profile e = solved(with_vehicle(plane, T, I), Method::eigenaxis);
+  const VerifiedProfile e = solved(with_vehicle(plane, T, I), Method::eigenaxis);
   EXPECT_NEAR(torque_summary(e, vehicle(I)).J_torque / (I.z() * I.z() * 12.0 * phi * phi / (T * T * T)), 1.0, 1e-12);
   // Its peak torque is at the ends, |M3| = I3·6Φ/T².
   EXPECT_NEAR(torque_summary(e, vehicle(I)).peak_axis_Nm.z() / (I.z() * 6.0 * phi / (T * T)), 1.0, 1e-12);
@@ -107,7 +107,7 @@ TEST(Torque, LawTorqueEqualsEulerAtEverySample) {
   // The TorqueLaw carries M as a state; Profile::at gives q, ω, ε. M = I·ε + ω × Iω to 1e-12 at every sample.
   const Vec3 I = 50.0 * kTask[3];
   const double T = 120.0;
-  const Profile p = solved(with_vehicle(test::case_6_8(), T, I), Method::optimal_torque);
+  const VerifiedProfile p = solved(with_vehicle(test::case_6_8(), T, I), Method::optimal_torque);
   const auto& law = std::get<TorqueLaw>(p.law());
   const double scale = I.sum() / 3.0;
   const TorqueSummary sum = torque_summary(p, vehicle(I));
@@ -130,8 +130,8 @@ TEST(OptimalTorque, SphericalInertiaIsTheKinematicOptimum) {
   const double T = 40.0;
   for (const BoundaryConditions& bc : {test::paper_case(), test::case_6_8(), test::table6_case(120)}) {
     const ManeuverSpec spec = with_vehicle(bc, T, {k, k, k});
-    const Profile dyn = solved(spec, Method::optimal_torque);
-    const Profile kin = solved(spec, Method::optimal);
+    const VerifiedProfile dyn = solved(spec, Method::optimal_torque);
+    const VerifiedProfile kin = solved(spec, Method::optimal);
     EXPECT_NEAR(dyn.J() / kin.J(), 1.0, 1e-10);
     EXPECT_NEAR(torque_summary(dyn, vehicle({k, k, k})).J_torque / (k * k * kin.J()), 1.0, 1e-10);
     for (int i = 0; i <= 20; ++i) {
@@ -262,7 +262,7 @@ TEST(OptimalTorque, ShuttleRestToRestTurnIsMuchCheaper) {
   const double dyn = torque_cost(solved(spec, Method::optimal_torque), vehicle(I));
   const double kin = torque_cost(solved(spec, Method::optimal), vehicle(I));
   EXPECT_LT(dyn, 0.62 * kin);  // measured 0.595
-  const Profile a = solved(spec, Method::auto_select);
+  const VerifiedProfile a = solved(spec, Method::auto_select);
   EXPECT_EQ(a.method(), Method::optimal_torque);
   EXPECT_NEAR(torque_cost(a, vehicle(I)) / dyn, 1.0, 1e-12);
 }
@@ -273,7 +273,7 @@ TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
   const Vec3 I{0.197, 1.217, 1.217};
   const double phi = test::deg(130);
   const BoundaryConditions bc{test::paper_q0(), Vec3::Zero(), test::paper_q0() * exp_axis(1, phi), Vec3::Zero()};
-  const Profile p = solved(with_vehicle(bc, 1.0, I), Method::optimal_torque);
+  const VerifiedProfile p = solved(with_vehicle(bc, 1.0, I), Method::optimal_torque);
   EXPECT_NEAR(torque_cost(p, vehicle(I)) / (I.y() * I.y() * 12.0 * phi * phi), 1.0, 1e-9);
 }
 
@@ -291,9 +291,13 @@ Mat3 shuttle_nd() {
 }
 
 TEST(OptimalTorque, SameRequestSameBitsUnderLoad) {
-  // The work is bounded by Taylor steps, not by the clock: solved idle and with every core busy, the same bits.
+  // The work is bounded by Taylor steps, not by the clock: solved idle and with every core busy, the same bits. The
+  // wall-clock guard is lifted: under a sanitizer with every core busy the hard case can take longer than 10 s.
+  OptimalTorqueOptions o;
+  o.time_budget_s = 1e6;
+  o.kinematic.time_budget_s = 1e6;
   OptimalTorqueReport idle_rep, busy_rep;
-  const Result<TorqueLaw> idle = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &idle_rep);
+  const Result<TorqueLaw> idle = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &idle_rep);
   ASSERT_TRUE(idle.ok()) << idle.error().message();
   EXPECT_GT(idle_rep.seeds_tried, 1);  // the hard path, not the direct seed
   std::atomic<bool> stop{false};
@@ -305,7 +309,7 @@ TEST(OptimalTorque, SameRequestSameBitsUnderLoad) {
       while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
     });
   }
-  const Result<TorqueLaw> busy = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), {}, &busy_rep);
+  const Result<TorqueLaw> busy = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &busy_rep);
   stop = true;
   for (std::thread& t : load) t.join();
   ASSERT_TRUE(busy.ok()) << busy.error().message();
@@ -354,7 +358,7 @@ TEST(OptimalTorque, IndependentCheckAndParametersRoundTrip) {
 
 TEST(Limits, ViolatedFixedTIsLimitExceeded) {
   ManeuverSpec s = with_vehicle(test::paper_case(), 10.0, {100, 120, 80});
-  const Profile p = solved(s, Method::optimal);
+  const VerifiedProfile p = solved(s, Method::optimal);
   const TorqueSummary t = torque_summary(p, *s.vehicle);
   s.actuator_limits.torque_Nm = Vec3::Constant(0.9 * t.peak_axis_Nm.maxCoeff());
   Result<VerifiedProfile> r = solve(s, SolveOptions{.method = Method::optimal});

@@ -213,12 +213,10 @@ struct EventReport {
 [[nodiscard]] Status validate(const Heartbeat& m);
 [[nodiscard]] Status validate(const ManeuverCommand& m);
 [[nodiscard]] Status validate(const ClockTick& m);
-
-[[nodiscard]] std::string_view to_string(StatusCode code) noexcept;
-[[nodiscard]] std::string_view to_string(CommandKind kind) noexcept;
 [[nodiscard]] Status validate(const EventReport& m);
 
 [[nodiscard]] std::string_view to_string(StatusCode code) noexcept;
+[[nodiscard]] std::string_view to_string(CommandKind kind) noexcept;
 [[nodiscard]] std::string_view to_string(EventSeverity s) noexcept;  ///< "info", "warning", "error"
 
 }  // namespace poinsot::transport
