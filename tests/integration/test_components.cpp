@@ -149,8 +149,10 @@ void fly_rigid_min_T(const std::string& test, int domain, const std::string& pla
               with_domain(domain, {"--time-mode", "afap", "--exit-after", "1", "--dynamics", "rigid_body"}), dir,
               on(sim_backend));
   Process monitor("monitor", bin("poinsot-monitor"),
+                  // The minimum-T search is 88 optimal_torque solves: under ASan it takes longer than the default
+                  // 3 s status timeout, which would count it as a missing answer.
                   with_domain(domain, {"--exit-after", "1", "--timeout", "90", "--output-dir", dir, "--summary",
-                                       dir + "/monitor-summary.json", "--bound", "0.001"}),
+                                       dir + "/monitor-summary.json", "--bound", "0.001", "--status-timeout", "60"}),
                   dir, on(monitor_backend));
   Process request("request", bin("poinsot"),
                   with_domain(domain, {"request", "--json", kRigidRequest, "--timeout", "60"}), dir,
