@@ -2,7 +2,11 @@
 // are Λ0 ∘ exp{e φ/2} with e the normalised axis (9.1) — the printed 4–5 digit quaternions are too coarse.
 #pragma once
 
+#include <algorithm>
+#include <atomic>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "poinsot/solver/maneuver_spec.hpp"
 #include "poinsot/solver/quaternion.hpp"
@@ -60,6 +64,24 @@ inline BoundaryConditions case_6_8() {
 /// Physical-units spec of dimensionless boundary conditions flown in T_s seconds.
 inline solver::ManeuverSpec to_spec(const BoundaryConditions& bc, double T_s) {
   return {bc.q0, bc.w0 / T_s, bc.qT, bc.wT / T_s, T_s};
+}
+
+/// f() while every core spins: for the tests that a bounded amount of work gives the same bits under load.
+template <class F>
+auto with_every_core_busy(F&& f) {
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < cores; ++i) {
+    load.emplace_back([&stop] {
+      volatile double x = 1.0;
+      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+    });
+  }
+  auto result = f();
+  stop = true;
+  for (std::thread& t : load) t.join();
+  return result;
 }
 
 }  // namespace poinsot::test

@@ -300,18 +300,8 @@ TEST(OptimalTorque, SameRequestSameBitsUnderLoad) {
   const Result<TorqueLaw> idle = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &idle_rep);
   ASSERT_TRUE(idle.ok()) << idle.error().message();
   EXPECT_GT(idle_rep.seeds_tried, 1);  // the hard path, not the direct seed
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> load;
-  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
-  for (unsigned i = 0; i < cores; ++i) {
-    load.emplace_back([&stop] {
-      volatile double x = 1.0;
-      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
-    });
-  }
-  const Result<TorqueLaw> busy = solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &busy_rep);
-  stop = true;
-  for (std::thread& t : load) t.join();
+  const Result<TorqueLaw> busy =
+      test::with_every_core_busy([&] { return solve_optimal_torque(hard_shuttle_case(), shuttle_nd(), o, &busy_rep); });
   ASSERT_TRUE(busy.ok()) << busy.error().message();
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   for (int i = 0; i < 3; ++i) {

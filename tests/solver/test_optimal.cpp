@@ -395,18 +395,7 @@ TEST(OptimalFast, SameRequestSameBitsUnderLoad) {
   const BoundaryConditions bc = random_fast_case(rng, 15.0);
   const Result<ExtremalLaw> idle = solve_optimal(bc, untimed());
   ASSERT_TRUE(idle.ok()) << idle.error().message();
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> load;
-  const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
-  for (unsigned i = 0; i < cores; ++i) {
-    load.emplace_back([&stop] {
-      volatile double x = 1.0;
-      while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
-    });
-  }
-  const Result<ExtremalLaw> busy = solve_optimal(bc, untimed());
-  stop = true;
-  for (std::thread& t : load) t.join();
+  const Result<ExtremalLaw> busy = test::with_every_core_busy([&] { return solve_optimal(bc, untimed()); });
   ASSERT_TRUE(busy.ok()) << busy.error().message();
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   for (int i = 0; i < 3; ++i) {
