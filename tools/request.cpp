@@ -325,7 +325,9 @@ std::optional<PlanFrom> plan_from_telemetry(const RequestArgs& a, client::Reques
     error = "cannot create the telemetry and profile readers";
     return std::nullopt;
   }
-  // Two samples apart: the newest profile (transient-local) has arrived by then, and the sample is current.
+  // Two samples apart, so that the sample is current, and the profile it flies in hand: the profile is the
+  // planner's transient-local history, which reaches a late reader on its own schedule (a Fast DDS writer sends it
+  // after the reader's first acknack, later than the simulator's next telemetry sample).
   const auto deadline = Clock::now() + seconds(a.wait_planner_s);
   int seen = 0;
   double first_t = 0.0;
@@ -336,7 +338,8 @@ std::optional<PlanFrom> plan_from_telemetry(const RequestArgs& a, client::Reques
         first_t = latest->t_s;
         seen = 1;
       }
-      if (latest && seen == 1 && latest->t_s > first_t) break;
+      const bool current = latest && seen == 1 && latest->t_s > first_t;
+      if (current && (latest->request_id.empty() || profiles.count(latest->request_id) != 0)) break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -354,7 +357,8 @@ std::optional<PlanFrom> plan_from_telemetry(const RequestArgs& a, client::Reques
   if (!latest->request_id.empty()) {
     const auto it = profiles.find(latest->request_id);
     if (it == profiles.end()) {
-      error = "telemetry flies " + latest->request_id + " but its profile was not received";
+      error = "telemetry flies " + latest->request_id + " but its profile was not received within " +
+              std::to_string(a.wait_planner_s) + " s";
       return std::nullopt;
     }
     auto law = tp::to_solver_profile(it->second);
