@@ -206,6 +206,7 @@ TEST(MappingChecks, UnknownStatusCodeFromTheWireIsRejected) {
   const pt::Status s2 = pt::cyclonedds::from_wire(cyc, out);
   ASSERT_FALSE(s2.ok());
   EXPECT_EQ(s2.error().code(), pt::ErrorCode::invalid_value);
+  EXPECT_EQ(s2.error().message(), "unknown StatusCode 256");
 }
 
 TEST(MappingChecks, OtherSchemaVersionFromTheWireIsRejected) {
@@ -238,7 +239,28 @@ TEST(MappingChecks, UnknownEventSeverityFromTheWireIsRejected) {
   const pt::Status s = pt::cyclonedds::from_wire(cyc, out);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().code(), pt::ErrorCode::invalid_value);
+  EXPECT_EQ(s.error().message(), "unknown EventSeverity 3");
   EXPECT_EQ(static_cast<int>(::poinsot::SEVERITY_ERROR), static_cast<int>(poinsot_SEVERITY_ERROR));
+}
+
+TEST(MappingChecks, UnknownCommandKindFromTheWireIsRejectedAndKnownOnesDecode) {
+  poinsot_ManeuverCommand cyc{};
+  pt::cyclonedds::to_wire(make_sample<pt::ManeuverCommand>(0), cyc);
+  pt::ManeuverCommand out;
+  for (const pt::CommandKind kind : {pt::CommandKind::cancel, pt::CommandKind::abort}) {
+    pt::ManeuverCommand c = make_sample<pt::ManeuverCommand>(0);
+    c.kind = kind;
+    pt::cyclonedds::to_wire(c, cyc);
+    ASSERT_TRUE(pt::cyclonedds::from_wire(cyc, out).ok());
+    EXPECT_EQ(out.kind, kind);
+  }
+  const std::int32_t bad = -1;  // every bit set: no C enum value, and no careless cast may make it one
+  static_assert(sizeof cyc.kind == sizeof bad);
+  std::memcpy(&cyc.kind, &bad, sizeof bad);
+  const pt::Status s = pt::cyclonedds::from_wire(cyc, out);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code(), pt::ErrorCode::invalid_value);
+  EXPECT_EQ(s.error().message(), "unknown CommandKind 4294967295");
 }
 
 TEST(MappingChecks, StatusCodeEnumValuesAgreeAcrossGenerators) {

@@ -1,9 +1,11 @@
 #include "mapping.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 
 namespace poinsot::transport::cyclonedds {
 
@@ -34,6 +36,23 @@ std::array<double, N> get(const double (&in)[N]) {
   std::array<double, N> a{};
   std::copy(in, in + N, a.begin());
   return a;
+}
+
+// The wire may carry any 32-bit value in an enum field, but loading one outside a C enum's range is undefined
+// behaviour in C++ (UBSan: "load of value 256"), so an enum is decoded from its raw bits, against the table of the
+// values it may take.
+template <class Wire, class Ours, std::size_t N>
+Status get_enum(const Wire& in, const std::pair<Wire, Ours> (&table)[N], const char* type, Ours& out) {
+  static_assert(sizeof(Wire) == sizeof(std::uint32_t));
+  std::uint32_t raw = 0;
+  std::memcpy(&raw, &in, sizeof raw);
+  for (const auto& [wire, ours] : table) {
+    if (raw == static_cast<std::uint32_t>(wire)) {
+      out = ours;
+      return {};
+    }
+  }
+  return Error(ErrorCode::invalid_value, std::string("unknown ") + type + " " + std::to_string(raw));
 }
 
 }  // namespace
@@ -111,30 +130,12 @@ Status from_wire(const poinsot_ManeuverStatus& in, ManeuverStatus& out) {
   out.schema_version = in.schema_version;
   out.spacecraft_id = get(in.spacecraft_id);
   out.request_id = get(in.request_id);
-  // The wire may carry any 32-bit value, but loading one outside a C enum's range is undefined behaviour in C++
-  // (UBSan: "load of value 256"), so the raw bits are read instead of the enum.
-  static_assert(sizeof(in.code) == sizeof(std::uint32_t));
-  std::uint32_t raw_code = 0;
-  std::memcpy(&raw_code, &in.code, sizeof raw_code);
-  switch (raw_code) {
-    case static_cast<std::uint32_t>(poinsot_STATUS_OK):
-      out.code = StatusCode::ok;
-      break;
-    case static_cast<std::uint32_t>(poinsot_STATUS_REJECTED):
-      out.code = StatusCode::rejected;
-      break;
-    case static_cast<std::uint32_t>(poinsot_STATUS_FAILED):
-      out.code = StatusCode::failed;
-      break;
-    case static_cast<std::uint32_t>(poinsot_STATUS_ACCEPTED):
-      out.code = StatusCode::accepted;
-      break;
-    case static_cast<std::uint32_t>(poinsot_STATUS_CANCELLED):
-      out.code = StatusCode::cancelled;
-      break;
-    default:
-      return Error(ErrorCode::invalid_value, "unknown StatusCode " + std::to_string(raw_code));
-  }
+  constexpr std::pair<poinsot_StatusCode, StatusCode> kCodes[] = {{poinsot_STATUS_OK, StatusCode::ok},
+                                                                  {poinsot_STATUS_REJECTED, StatusCode::rejected},
+                                                                  {poinsot_STATUS_FAILED, StatusCode::failed},
+                                                                  {poinsot_STATUS_ACCEPTED, StatusCode::accepted},
+                                                                  {poinsot_STATUS_CANCELLED, StatusCode::cancelled}};
+  if (Status st = get_enum(in.code, kCodes, "StatusCode", out.code); !st) return st;
   out.error_code = get(in.error_code);
   out.error_message = get(in.error_message);
   out.solve_time_us = in.solve_time_us;
@@ -314,23 +315,11 @@ Status from_wire(const poinsot_EventReport& in, EventReport& out) {
   out.schema_version = in.schema_version;
   out.component_name = get(in.component_name);
   out.instance_name = get(in.instance_name);
-  // Raw bits, as for ManeuverStatus::code: a value outside the C enum's range must not be loaded as the enum.
-  static_assert(sizeof(in.severity) == sizeof(std::uint32_t));
-  std::uint32_t raw = 0;
-  std::memcpy(&raw, &in.severity, sizeof raw);
-  switch (raw) {
-    case static_cast<std::uint32_t>(poinsot_SEVERITY_INFO):
-      out.severity = EventSeverity::info;
-      break;
-    case static_cast<std::uint32_t>(poinsot_SEVERITY_WARNING):
-      out.severity = EventSeverity::warning;
-      break;
-    case static_cast<std::uint32_t>(poinsot_SEVERITY_ERROR):
-      out.severity = EventSeverity::error;
-      break;
-    default:
-      return Error(ErrorCode::invalid_value, "unknown EventSeverity " + std::to_string(raw));
-  }
+  constexpr std::pair<poinsot_EventSeverity, EventSeverity> kSeverities[] = {
+      {poinsot_SEVERITY_INFO, EventSeverity::info},
+      {poinsot_SEVERITY_WARNING, EventSeverity::warning},
+      {poinsot_SEVERITY_ERROR, EventSeverity::error}};
+  if (Status st = get_enum(in.severity, kSeverities, "EventSeverity", out.severity); !st) return st;
   out.event_id = in.event_id;
   out.event_name = get(in.event_name);
   out.text = get(in.text);
@@ -354,20 +343,9 @@ Status from_wire(const poinsot_ManeuverCommand& in, ManeuverCommand& out) {
   out.spacecraft_id = get(in.spacecraft_id);
   out.command_id = get(in.command_id);
   out.requester = get(in.requester);
-  // Raw bits, not the C enum: a value outside its range is undefined behaviour to load (as for StatusCode).
-  static_assert(sizeof(in.kind) == sizeof(std::uint32_t));
-  std::uint32_t raw_kind = 0;
-  std::memcpy(&raw_kind, &in.kind, sizeof raw_kind);
-  switch (raw_kind) {
-    case static_cast<std::uint32_t>(poinsot_COMMAND_CANCEL):
-      out.kind = CommandKind::cancel;
-      break;
-    case static_cast<std::uint32_t>(poinsot_COMMAND_ABORT):
-      out.kind = CommandKind::abort;
-      break;
-    default:
-      return Error(ErrorCode::invalid_value, "unknown CommandKind " + std::to_string(raw_kind));
-  }
+  constexpr std::pair<poinsot_CommandKind, CommandKind> kKinds[] = {{poinsot_COMMAND_CANCEL, CommandKind::cancel},
+                                                                    {poinsot_COMMAND_ABORT, CommandKind::abort}};
+  if (Status st = get_enum(in.kind, kKinds, "CommandKind", out.kind); !st) return st;
   out.target_request_id = get(in.target_request_id);
   out.issued_s = in.issued_s;
   return validate(out);
