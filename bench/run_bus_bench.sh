@@ -2,30 +2,38 @@
 # Regenerates the "Bus" section of bench/RESULTS.md (issue 6, item 2): request -> status latency through the real
 # planner for each vendor pairing, next to a raw ping-pong of the same pairing and sample size in the same run
 # (bench_raw_pingpong; Cyclone's ddsperf as a cross-check), sustained requests per second with zero loss, resident
-# memory of each component, 100 spacecraft at 1 Hz each against one planner per vendor (bench_fleet_load, planner
-# CPU and RSS), and "Faults under load": the planner SIGKILLed and restarted while the fleet load runs. Other
-# sections of RESULTS.md are kept.
+# memory of each component, a fleet (1000 spacecraft at 1 Hz each by default) against one planner per vendor
+# (bench_fleet_load, planner CPU and RSS), "Faults under load": the planner SIGKILLed and restarted while a fleet
+# load runs, and issue 15's targets judged on the figures of the same run. Other sections of RESULTS.md are kept.
 #
 # Uses an existing build (BUILD_DIR, default build/; needs bin/poinsot, poinsot-planner, poinsot-sim,
 # poinsot-monitor, bench_raw_pingpong, bench_fleet_load). Every DDS process uses the project's loopback-only
 # configuration: the components and bench_fleet_load load config/fastdds_profiles.xml / config/cyclonedds.xml by
 # default (the user's FASTRTPS_DEFAULT_PROFILES_FILE / CYCLONEDDS_URI are unset here), bench_raw_pingpong loads the
 # same files itself before its participant, ddsperf gets CYCLONEDDS_URI=file://config/cyclonedds.xml. Domains
-# 196..199 only. Every process started here is stopped by its pid (SIGTERM, so that Fast DDS cleans /dev/shm);
-# the only SIGKILL is the fault run's planner, on Cyclone DDS by default (no /dev/shm files).
+# DOMAIN_BASE..DOMAIN_BASE+3 only (196..199 by default). Every process started here is stopped by its pid
+# (SIGTERM, so that Fast DDS cleans /dev/shm); the only SIGKILL is the fault run's planner, on Cyclone DDS by
+# default (no /dev/shm files).
 #
 # Knobs (environment; the defaults took 4.5 minutes on the shared 2-core machine at load average ~5):
 #   BUILD_DIR=build      build tree to use
 #   N_SEQ=30             sequential single requests per pairing (one `poinsot request` process each)
 #   N_BURST=2000         requests of the burst (one requester, all at once)
 #   N_RAW=10000          measured raw ping-pong round trips per pairing (after RAW_WARMUP=1000)
-#   FLEET_SPACECRAFT=100 FLEET_RATE_HZ=1 FLEET_DURATION_S=30   the fleet load (requests per second per spacecraft)
+#   N_RAW_PACED=200      and again paced as the steady load, 1/STEADY_RATE_HZ apart (both sides idle between)
+#   METHOD=quasi_optimal the requests' method for the latency rows (sequential, burst, steady; the fleet and fault
+#                        loads keep the planner's default, auto, as an operator would send)
+#   STEADY_RATE_HZ=20 STEADY_DURATION_S=10   steady: one spacecraft, one requester that stays matched, a request
+#                        every 1/STEADY_RATE_HZ s: request -> status on a live connection, per vendor pairing
+#   FLEET_SPACECRAFT=1000 FLEET_RATE_HZ=1 FLEET_DURATION_S=30  the fleet load (requests per second per spacecraft)
+#   FAULT_SPACECRAFT=100 the fault run's fleet
 #   FLEET_VENDORS="fastdds cyclonedds"                           planner (and generator, monitor) vendor per fleet run
 #   FAULT_VENDORS=cyclonedds  planners to SIGKILL under load; adding fastdds runs `fastdds shm clean` afterwards (a
 #                        killed Fast DDS process leaves /dev/shm files, and that also removes other processes' orphans)
 #   FAULT_DURATION_S=20 FAULT_KILL_AT_S=8 FAULT_RESTART_DELAY_S=2   fault run: load length, kill time after the
 #                        load started, and the pause before the new planner starts
 #   OUT=bench/RESULTS.md
+#   DOMAIN_BASE=196      the four DDS domains used are DOMAIN_BASE .. DOMAIN_BASE + 3
 #
 #   BUILD_DIR=build-busbench bench/run_bus_bench.sh
 set -euo pipefail
@@ -37,7 +45,12 @@ N_SEQ=${N_SEQ:-30}        # sequential single requests (one `poinsot request` pr
 N_BURST=${N_BURST:-2000}  # one requester, all at once: throughput and latency under load
 N_RAW=${N_RAW:-10000}
 RAW_WARMUP=${RAW_WARMUP:-1000}
-FLEET_SPACECRAFT=${FLEET_SPACECRAFT:-100}
+N_RAW_PACED=${N_RAW_PACED:-200}
+METHOD=${METHOD:-quasi_optimal}
+STEADY_RATE_HZ=${STEADY_RATE_HZ:-20}
+STEADY_DURATION_S=${STEADY_DURATION_S:-10}
+FLEET_SPACECRAFT=${FLEET_SPACECRAFT:-1000}
+FAULT_SPACECRAFT=${FAULT_SPACECRAFT:-100}
 FLEET_RATE_HZ=${FLEET_RATE_HZ:-1}
 FLEET_DURATION_S=${FLEET_DURATION_S:-30}
 FLEET_VENDORS=${FLEET_VENDORS:-fastdds cyclonedds}
@@ -46,6 +59,8 @@ FAULT_DURATION_S=${FAULT_DURATION_S:-20}
 FAULT_KILL_AT_S=${FAULT_KILL_AT_S:-8}
 FAULT_RESTART_DELAY_S=${FAULT_RESTART_DELAY_S:-2}
 OUT=${OUT:-$ROOT/bench/RESULTS.md}
+DOMAIN_BASE=${DOMAIN_BASE:-196}
+D1=$DOMAIN_BASE D2=$((DOMAIN_BASE + 1)) D3=$((DOMAIN_BASE + 2)) D4=$((DOMAIN_BASE + 3))
 unset FASTRTPS_DEFAULT_PROFILES_FILE CYCLONEDDS_URI
 for exe in poinsot poinsot-planner poinsot-sim poinsot-monitor bench_raw_pingpong bench_fleet_load; do
   [ -x "$BIN/$exe" ] || { echo "missing $BIN/$exe (build first)" >&2; exit 2; }
@@ -65,7 +80,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-REQ_BASE='"q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],"w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],"qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],"wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"auto"'
+REQ_BASE='"q0":[0.79509256194387445,0.2980972113136322,-0.39749628143968069,0.34779674637665642],"w0_rad_s":[0.0045649999999999996,-0.00398,-0.0050000000000000001],"qT":[0.84436290552569382,0.39839012480118052,-0.32601353643525854,0.14849837135162386],"wT_rad_s":[0,0,-0.0098333333333333328],"T_s":60,"method":"'"$METHOD"'"'
 
 rss_kb() { awk '/^VmRSS/ {print $2}' "/proc/$1/status" 2>/dev/null || echo "?"; }
 forget() {  # drop a pid that has exited from PIDS, so that cleanup never signals a reused pid
@@ -122,36 +137,48 @@ run_pair() {  # name planner_backend requester_backend domain
   loss=$((sent - ok))
   echo "| $name | $pb | $rb | $seq_ok/$N_SEQ ($multi re-sent) | $s50 / $s99 / $smax | $o50 / $omax | $ok/$sent, $tmo timeouts, $resends re-sends, $dup duplicates | $b50 / $b99 / $bmax | $rps | $loss |" >>"$ROWS"
   echo "| $name | $rss_idle_pl | $(rss_kb "$pl") | $(rss_kb "$sim") | $(rss_kb "$mon") |" >>"$RSS_ROWS"
+  # Steady: one requester that stays matched, one request at a time (20 Hz against sub-ms answers), so that the
+  # latency is the path itself with no discovery race in it.
+  POINSOT_TRANSPORT=$rb timeout $((STEADY_DURATION_S + 60)) "$BIN/bench_fleet_load" --domain "$dom" --spacecraft 1 \
+    --prefix steady- --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
+    >"$dir/steady.json" 2>"$dir/steady.err" || echo "steady load $name: exit $? ($(tail -1 "$dir/steady.err"))" >&2
+  echo "$rps $loss" >"$dir/burst_rate"
   stop "$mon"; stop "$sim"; stop "$pl"
 }
 
 : >"$ROWS"; : >"$RSS_ROWS"
-run_pair fastdds fastdds fastdds 196
-run_pair cyclonedds cyclonedds cyclonedds 197
-run_pair mixed-C-planner cyclonedds fastdds 198
-run_pair mixed-F-planner fastdds cyclonedds 199
+run_pair fastdds fastdds fastdds "$D1"
+run_pair cyclonedds cyclonedds cyclonedds "$D2"
+run_pair mixed-C-planner cyclonedds fastdds "$D3"
+run_pair mixed-F-planner fastdds cyclonedds "$D4"
 
 # Raw ping-pong per pairing, same run: the requester's vendor pings, the planner's vendor pongs. Samples exactly as
 # large on the wire as a ManeuverRequest (bench_raw_pingpong sizes them with the project's Fast DDS type).
 RAW_ROWS=$WORK/raw.md
 : >"$RAW_ROWS"
 RAW_BYTES=""
-run_raw() {  # pair_name ping_vendor pong_vendor domain
-  local name=$1 pv=$2 qv=$3 dom=$4 dir=$WORK/raw-$1
-  mkdir -p "$dir"
+raw_pingpong() {  # ping_vendor pong_vendor domain out_json round_trips pause_ms
+  local pv=$1 qv=$2 dom=$3 out=$4 n=$5 pause=$6
   "$BIN/bench_raw_pingpong" --vendor "$qv" --role pong --domain "$dom" --max-seconds 240 \
-    >"$dir/pong.out" 2>"$dir/pong.err" &
+    >"$out.pong.out" 2>"$out.pong.err" &
   local pong=$!; PIDS+=("$pong")
-  timeout 240 "$BIN/bench_raw_pingpong" --vendor "$pv" --role ping --domain "$dom" --round-trips "$N_RAW" \
-    --warmup "$RAW_WARMUP" >"$dir/ping.json" 2>"$dir/ping.err" || echo "raw ping-pong $name failed: $(cat "$dir/ping.err")" >&2
+  timeout 240 "$BIN/bench_raw_pingpong" --vendor "$pv" --role ping --domain "$dom" --round-trips "$n" \
+    --warmup "$RAW_WARMUP" --pause-ms "$pause" >"$out" 2>"$out.err" || echo "raw ping-pong $out failed: $(cat "$out.err")" >&2
   # the pong leaves on the ping's stop sample; stop() only if it did not
   timeout 10 tail --pid="$pong" -f /dev/null 2>/dev/null || true
   stop "$pong"
+}
+run_raw() {  # pair_name ping_vendor pong_vendor domain
+  local name=$1 pv=$2 qv=$3 dom=$4 dir=$WORK/raw-$1
+  mkdir -p "$dir"
+  raw_pingpong "$pv" "$qv" "$dom" "$dir/ping.json" "$N_RAW" 0
+  # Paced as the steady load is: both sides idle between round trips, as the planner and its requester are.
+  raw_pingpong "$pv" "$qv" "$dom" "$dir/paced.json" "$N_RAW_PACED" "$(awk -v r="$STEADY_RATE_HZ" 'BEGIN {print 1000 / r}')"
   [ -s "$dir/ping.json" ] && RAW_BYTES=$(jq .sample_bytes "$dir/ping.json")
   echo "$pv $qv" >"$dir/vendors"
 }
 # One row per pairing, written after the fleet runs: the planner's figures are the sequential sent-once median
-# and, for one-vendor pairs, the median of the 100-spacecraft load (thousands of requests, no discovery race).
+# and, for one-vendor pairs, the median of the fleet load (thousands of requests, no discovery race).
 raw_row() {  # pair_name fleet_vendor|-
   local name=$1 fv=$2 dir=$WORK/raw-$1 pv qv
   read -r pv qv <"$dir/vendors"
@@ -170,10 +197,10 @@ raw_row() {  # pair_name fleet_vendor|-
   ratio=$(ratio_of "$planner_ms"); ratio_fleet=$(ratio_of "$fleet_ms")
   echo "| $name | $pv → $qv | $rb / $sb | $md / $m99 / $mx | $n ($tmo timeouts) | $planner_ms | $fleet_ms | $solve_us | $ratio / $ratio_fleet |" >>"$RAW_ROWS"
 }
-run_raw fastdds fastdds fastdds 196
-run_raw cyclonedds cyclonedds cyclonedds 197
-run_raw mixed-C-planner fastdds cyclonedds 198
-run_raw mixed-F-planner cyclonedds fastdds 199
+run_raw fastdds fastdds fastdds "$D1"
+run_raw cyclonedds cyclonedds cyclonedds "$D2"
+run_raw mixed-C-planner fastdds cyclonedds "$D3"
+run_raw mixed-F-planner cyclonedds fastdds "$D4"
 
 # Cross-check: Cyclone's own ddsperf ping-pong, same machine, same run, KS samples of the same size.
 RAW=$WORK/ddsperf
@@ -182,9 +209,9 @@ DDSPERF_SIZE=${RAW_BYTES:-200}
 PING_SUMMARY="not run (ddsperf not installed)"
 if command -v ddsperf >/dev/null; then
   export CYCLONEDDS_URI=file://$ROOT/config/cyclonedds.xml
-  timeout 20 ddsperf -i 197 -D 12 pong >"$RAW/pong.out" 2>&1 &
+  timeout 20 ddsperf -i "$D2" -D 12 pong >"$RAW/pong.out" 2>&1 &
   PONG=$!; PIDS+=("$PONG")
-  timeout 20 ddsperf -i 197 -D 10 -Qminmatch:1 -Qinitwait:5 ping size "$DDSPERF_SIZE" >"$RAW/ping.out" 2>&1 || true
+  timeout 20 ddsperf -i "$D2" -D 10 -Qminmatch:1 -Qinitwait:5 ping size "$DDSPERF_SIZE" >"$RAW/ping.out" 2>&1 || true
   stop "$PONG"
   unset CYCLONEDDS_URI
   # per-second lines: "... size N mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N"
@@ -198,6 +225,7 @@ for line in open(sys.argv[1]):
 if not p50:
     print("no ping-pong result")
 else:
+    open(sys.argv[1] + ".median_us", "w").write(f"{statistics.median(p50):.1f}\n")
     print(f"round trip median of per-second medians {statistics.median(p50):.1f} us, worst per-second p99 "
           f"{max(p99):.1f} us, max {max(mx):.1f} us, {cnt} round trips in {len(p50)} s")
 PY
@@ -217,7 +245,7 @@ start_monitor() {  # vendor domain dir -> pid in $MONITOR; its stdout lines get 
   MONITOR=$!; PIDS+=("$MONITOR")
 }
 
-# 100 spacecraft at 1 Hz each against one planner per vendor (planner + monitor only: the sim flies one spacecraft).
+# FLEET_SPACECRAFT at FLEET_RATE_HZ each against one planner per vendor (planner + monitor only: the sim flies one spacecraft).
 FLEET_ROWS=$WORK/fleet.md
 : >"$FLEET_ROWS"
 run_fleet() {  # vendor domain
@@ -245,8 +273,8 @@ run_fleet() {  # vendor domain
 }
 for v in $FLEET_VENDORS; do
   case $v in
-    fastdds) run_fleet fastdds 196 ;;
-    cyclonedds) run_fleet cyclonedds 197 ;;
+    fastdds) run_fleet fastdds "$D1" ;;
+    cyclonedds) run_fleet cyclonedds "$D2" ;;
     *) echo "FLEET_VENDORS: unknown vendor $v" >&2; exit 2 ;;
   esac
 done
@@ -268,7 +296,7 @@ run_fault() {  # vendor domain
   start_monitor "$v" "$dom" "$dir"; local mon=$MONITOR
   sleep 3
   POINSOT_TRANSPORT=$v timeout $((FAULT_DURATION_S + 120)) "$BIN/bench_fleet_load" --domain "$dom" \
-    --spacecraft "$FLEET_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FAULT_DURATION_S" \
+    --spacecraft "$FAULT_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FAULT_DURATION_S" \
     --answers-log "$dir/answers.log" >"$dir/load.json" 2>"$dir/load.err" &
   local load=$!; PIDS+=("$load")
   local load_t=$EPOCHREALTIME
@@ -317,7 +345,7 @@ run_fault() {  # vendor domain
     mon_txt="$mon_txt, alive again at +$(awk -v a="$kill_t" -v b="${alive_line%% *}" 'BEGIN {printf "%.2f", b-a}') s"
   fi
   mon_txt="$mon_txt; $missing 'missing answer' alarms"
-  echo "| $v | $FLEET_SPACECRAFT × $FLEET_RATE_HZ Hz, $FAULT_DURATION_S s; kill at +$(awk -v a="$load_t" -v b="$kill_t" 'BEGIN {printf "%.1f", b-a}') s, restart +$FAULT_RESTART_DELAY_S s | $(jq .sent "$j") | $(jq .answered "$j") | $(jq .lost "$j") | $(jq .duplicates "$j") | $(jq -r '"\(.resent_requests) (\(.resends))"' "$j") | $k2a / $r2a | $l2a | $(jq -r '.latency_ms_max|round' "$j") | $mon_txt |" >>"$FAULT_ROWS"
+  echo "| $v | $FAULT_SPACECRAFT × $FLEET_RATE_HZ Hz, $FAULT_DURATION_S s; kill at +$(awk -v a="$load_t" -v b="$kill_t" 'BEGIN {printf "%.1f", b-a}') s, restart +$FAULT_RESTART_DELAY_S s | $(jq .sent "$j") | $(jq .answered "$j") | $(jq .lost "$j") | $(jq .duplicates "$j") | $(jq -r '"\(.resent_requests) (\(.resends))"' "$j") | $k2a / $r2a | $l2a | $(jq -r '.latency_ms_max|round' "$j") | $mon_txt |" >>"$FAULT_ROWS"
   {
     echo "- $v monitor lines about the planner (seconds after the kill):"
     grep -E 'planner/' "$dir/monitor.out" | awk -v a="$kill_t" '{t=$1; $1=""; printf "  `%+.2f s%s`\n", t-a, $0}' | head -6
@@ -325,11 +353,81 @@ run_fault() {  # vendor domain
 }
 for v in $FAULT_VENDORS; do
   case $v in
-    cyclonedds) run_fault cyclonedds 198 ;;
-    fastdds) run_fault fastdds 199 ;;
+    cyclonedds) run_fault cyclonedds "$D3" ;;
+    fastdds) run_fault fastdds "$D4" ;;
     *) echo "FAULT_VENDORS: unknown vendor $v" >&2; exit 2 ;;
   esac
 done
+
+# Issue 15's targets, each judged on figures of this run only.
+TARGETS=$WORK/targets.md
+python3 - "$WORK" "$FLEET_VENDORS" >"$TARGETS" <<'PY'
+import json, os, sys
+work, fleet_vendors = sys.argv[1], sys.argv[2].split()
+def load(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+def number(path):
+    try:
+        return float(open(path).read().split()[0])
+    except (OSError, ValueError, IndexError):
+        return None
+def verdict(ok):
+    return "–" if ok is None else ("met" if ok else "**not met**")
+print("| pairing (planner / requester) | raw round trip median, back to back / paced (µs) | solve median (µs) "
+      "| target: k × paced raw + solve (µs) | steady request → status median (µs) | median target "
+      "| steady / back-to-back raw | steady p99 (µs), target ≤ 1000 | p99 target "
+      "| burst requests/s (lost), target ≥ 10,000, 0 lost | burst target |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+pairs = [("cyclonedds", "cyclonedds / cyclonedds", 2), ("fastdds", "fastdds / fastdds", 3),
+         ("mixed-C-planner", "cyclonedds / fastdds", 3), ("mixed-F-planner", "fastdds / cyclonedds", 3)]
+for name, label, k in pairs:
+    raw = load(f"{work}/raw-{name}/ping.json")
+    b2b_us = raw["rtt_us_median"] if raw else None
+    paced = load(f"{work}/raw-{name}/paced.json")
+    raw_us = paced["rtt_us_median"] if paced else None
+    solve_us = number(f"{work}/{name}/solve_median_us")
+    steady = load(f"{work}/{name}/steady.json")
+    bound = k * raw_us + solve_us if raw_us is not None and solve_us is not None else None
+    med = steady["latency_ms_p50"] * 1000 if steady else None
+    p99 = steady["latency_ms_p99"] * 1000 if steady else None
+    lost = steady["lost"] if steady else None
+    burst = number(f"{work}/{name}/burst_rate")
+    burst_lost = None
+    try:
+        burst_lost = int(open(f"{work}/{name}/burst_rate").read().split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    fmt = lambda x, d=0: "–" if x is None else f"{x:.{d}f}"
+    med_ok = None if med is None or bound is None else (med <= bound and lost == 0)
+    p99_ok = None if p99 is None else (p99 <= 1000 and lost == 0)
+    burst_ok = None if burst is None or burst_lost is None else (burst >= 10000 and burst_lost == 0)
+    ratio = "–" if med is None or not b2b_us else f"{med / b2b_us:.0f}×"
+    print(f"| {label} | {fmt(b2b_us, 1)} / {fmt(raw_us, 1)} | {fmt(solve_us, 1)} | {k} × {fmt(raw_us, 1)} + "
+          f"{fmt(solve_us, 1)} = {fmt(bound)} | {fmt(med)} ({'–' if lost is None else lost} lost) | {verdict(med_ok)} "
+          f"| {ratio} | {fmt(p99)} "
+          f"| {verdict(p99_ok)} | {fmt(burst)} ({'–' if burst_lost is None else burst_lost}) | {verdict(burst_ok)} |")
+print()
+raw = load(f"{work}/raw-cyclonedds/ping.json")
+perf = number(f"{work}/ddsperf/ping.out.median_us")
+if raw and perf:
+    r = raw["rtt_us_median"] / perf
+    print(f"- The project's raw Cyclone ping-pong within 1.5× of `ddsperf`: {raw['rtt_us_median']:.1f} µs against "
+          f"{perf:.1f} µs, {r:.2f}×: {verdict(r <= 1.5)}.")
+else:
+    print("- The project's raw Cyclone ping-pong within 1.5× of `ddsperf`: not measured (a run failed).")
+for v in fleet_vendors:
+    j = load(f"{work}/fleet-{v}/load.json")
+    if not j:
+        print(f"- Fleet on {v}: not measured (the run failed).")
+        continue
+    ok = j["latency_ms_p99"] <= 10 and j["lost"] == 0 and j["answered"] == j["sent"]
+    print(f"- Fleet on {v}, {j['sent']} requests: p99 {j['latency_ms_p99']:.2f} ms (target ≤ 10 ms), lost {j['lost']} "
+          f"(target 0): {verdict(ok)}.")
+PY
 
 ver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }
 SECTION=$WORK/section.md
@@ -337,7 +435,7 @@ SECTION=$WORK/section.md
   echo "<!-- bus:begin (generated by bench/run_bus_bench.sh; do not edit by hand) -->"
   echo "## Bus"
   echo
-  echo "Request → status latency through the real planner (paper case, quasi_optimal, one worker thread), with an idle"
+  echo "Request → status latency through the real planner (paper case, $METHOD, one worker thread), with an idle"
   echo "sim and a monitor on the same domain (the monitor reads every status, as in flight). Latency is the"
   echo "requester's first write → first status sample (\`latency_ms\` of \`poinsot request\`; the profile is written"
   echo "before the status). *Sequential*: $N_SEQ requests, one \`poinsot request\` process each (discovery excluded: it"
@@ -352,8 +450,23 @@ SECTION=$WORK/section.md
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
   echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- planner_component sim_component monitor_component component_kit transport tools solver bench/raw_pingpong bench/fleet_load config || echo " (working tree with uncommitted changes)"), Fast DDS $(ver libfastrtps-dev) (fastrtps), Cyclone DDS $(ver cyclonedds-dev) (ddsperf $(ver cyclonedds-tools)), $(g++ --version | head -1)"
-  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FAULT_VENDORS=\"$FAULT_VENDORS\" bench/run_bus_bench.sh\`"
+  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FAULT_SPACECRAFT=$FAULT_SPACECRAFT FAULT_VENDORS=\"$FAULT_VENDORS\" METHOD=$METHOD STEADY_RATE_HZ=$STEADY_RATE_HZ STEADY_DURATION_S=$STEADY_DURATION_S bench/run_bus_bench.sh\`"
   echo "- Date: $(date -u +%Y-%m-%dT%H:%MZ)"
+  echo
+  echo "### Targets (issue 15), judged on this run"
+  echo
+  echo "*Steady*: one requester that stays matched sends one request at a time ($STEADY_RATE_HZ Hz for"
+  echo "$STEADY_DURATION_S s, \`bench_fleet_load --spacecraft 1\`, the requester's vendor) to the planner of the"
+  echo "pairing, with its idle sim and monitor: request → status on a live connection, no discovery race. Raw round"
+  echo "trip: \`bench_raw_pingpong\` of the same pairing and sample size (below), back to back and *paced*:"
+  echo "$N_RAW_PACED round trips $(awk -v r="$STEADY_RATE_HZ" 'BEGIN {print 1000 / r}') ms apart, the steady load's spacing. The target is judged against"
+  echo "the paced round trip, because a request every $(awk -v r="$STEADY_RATE_HZ" 'BEGIN {print 1000 / r}') ms finds every thread on its path asleep, and"
+  echo "waking them (on this VM, an idle vCPU too) costs far more than the wire: the same raw ping-pong is an order"
+  echo "of magnitude slower paced than back to back, measured here. The back-to-back ratio is printed beside it."
+  echo "k = 2 on Cyclone DDS, 3 on Fast DDS and mixed. Burst: the burst column below. The machine is the shared"
+  echo "2-core one: a p99 \"not met\" under load says as much about the load average printed below as about the path."
+  echo
+  cat "$TARGETS"
   echo
   echo "| run | planner (+sim, monitor) | requester | sequential answered | sequential median / p99 / max | sent once: median / max | burst answered | burst median / p99 / max | burst requests/s | lost |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
@@ -369,7 +482,7 @@ SECTION=$WORK/section.md
   echo "\`poinsot_participant\` and \`poinsot.maneuver_request.*\` profiles, SHM + UDP on 127.0.0.1, so Fast ↔ Fast"
   echo "goes over shared memory as the components do; Cyclone: \`dds_create_domain\` with config/cyclonedds.xml)."
   echo "The ping side is the requester's vendor, the pong side the planner's. \"Through the planner\" is the"
-  echo "sequential requests' sent-once median above, and for one-vendor pairs the median of the 100-spacecraft load"
+  echo "sequential requests' sent-once median above, and for one-vendor pairs the median of the fleet load"
   echo "below (request → planner → status is also a round trip, plus \`poinsot::transport\`, the planner's queue and"
   echo "worker thread, the solve and the profile written before the status); the solve-time median is the planner's"
   echo "own figure (\`solve_time_us\`) for the sequential requests."
@@ -378,7 +491,7 @@ SECTION=$WORK/section.md
   echo "|---|---|---|---|---|---|---|---|---|"
   cat "$RAW_ROWS"
   echo
-  echo "Cross-check, Cyclone \`ddsperf -i 197 ping size $DDSPERF_SIZE\` ↔ \`ddsperf pong\` (reliable, keep-last 1,"
+  echo "Cross-check, Cyclone \`ddsperf -i $D2 ping size $DDSPERF_SIZE\` ↔ \`ddsperf pong\` (reliable, keep-last 1,"
   echo "loopback config): $PING_SUMMARY."
   echo
   echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the sequential and"
@@ -406,7 +519,7 @@ SECTION=$WORK/section.md
   echo
   echo "### Faults under load"
   echo
-  echo "The same fleet load for $FAULT_DURATION_S s against a planner and a monitor; $FAULT_KILL_AT_S s after the"
+  echo "A fleet load of $FAULT_SPACECRAFT spacecraft for $FAULT_DURATION_S s against a planner and a monitor; $FAULT_KILL_AT_S s after the"
   echo "generator started, the planner is SIGKILLed (its queue and de-duplication memory die with it), and a new"
   echo "planner starts $FAULT_RESTART_DELAY_S s later. The generator re-sends every unanswered request with the same"
   echo "id each second; lost must be 0. \"Kill / restart → first answer\": from the SIGKILL or the new planner's start"

@@ -49,18 +49,19 @@ struct Args {
   double wait_planner_s = 10.0;
   double settle_s = 1.0;
   std::string prefix = "sc-";
+  std::string method = "auto";
   std::string answers_log;
 };
 
 // The paper's manoeuvre (6.6)-(6.7), T = 60 s, the same request as bench/run_bus_bench.sh's REQ_BASE.
-tp::ManeuverRequest paper_request() {
+tp::ManeuverRequest paper_request(const std::string& method) {
   tp::ManeuverRequest r;
   r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
   r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
   r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
   r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
   r.T_s = 60.0;
-  r.method = "auto";
+  r.method = method;
   return r;
 }
 
@@ -102,7 +103,7 @@ int run(const Args& a) {
 
   // Every request is registered up front, in due order (handle i = the i-th due).
   const std::string requester = "fleet-" + std::to_string(getpid());
-  const tp::ManeuverRequest base = paper_request();
+  const tp::ManeuverRequest base = paper_request(a.method);
   const auto n = static_cast<std::size_t>(total);
   for (long k = 0; k < rounds; ++k) {
     for (int s = 0; s < a.spacecraft; ++s) {
@@ -275,6 +276,7 @@ static int run_main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--prefix", a.prefix, "spacecraft ids are <prefix>000, <prefix>001, ...")->capture_default_str();
+  app.add_option("--method", a.method, "the requests' method (the planner checks it)")->capture_default_str();
   app.add_option("--answers-log", a.answers_log, "write one line per answered request here");
   try {
     app.parse(argc, argv);

@@ -56,6 +56,7 @@ struct Args {
   double rtt_timeout_s = 1.0;
   int max_timeouts = 10;
   double max_seconds = 300.0;  ///< pong: leave after this long even without the stop sample
+  double pause_ms = 0.0;       ///< ping: idle time between measured round trips (0 = back to back)
 };
 
 std::string default_config_dir() {
@@ -212,11 +213,15 @@ int run_ping(const Args& a) {
   int timeouts = 0;
   bool interrupted = false;
   const auto start = Clock::now();
+  const auto pause = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(a.pause_ms));
   for (int i = 0; i < a.round_trips; ++i) {
     if (signalled()) {
       interrupted = true;
       break;
     }
+    // With a pause both sides go idle between round trips, as a planner between requests does: the round trip
+    // then pays the wake-ups (threads, and on a VM the idle vCPU) that a back-to-back loop never sees.
+    if (i > 0 && pause > Clock::duration::zero()) std::this_thread::sleep_for(pause);
     if (auto t = round_trip(rtt_timeout)) {
       rtt_us.push_back(*t);
     } else if (++timeouts > a.max_timeouts) {
@@ -242,6 +247,7 @@ int run_ping(const Args& a) {
                               {"round_trips", sorted.size()},
                               {"requested_round_trips", a.round_trips},
                               {"warmup", a.warmup},
+                              {"pause_ms", a.pause_ms},
                               {"timeouts", timeouts},
                               {"request_bytes", request_bytes},
                               {"sample_bytes", sample_bytes},
@@ -295,6 +301,9 @@ static int run_main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--max-timeouts", a.max_timeouts, "stop after more lost round trips than this")->capture_default_str();
+  app.add_option("--pause-ms", a.pause_ms, "ping: idle this long between measured round trips [ms]")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
   app.add_option("--max-seconds", a.max_seconds, "pong: leave after this long regardless [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
