@@ -8,6 +8,11 @@
   - Unicast discovery to 127.0.0.1 only (no multicast): Cyclone peers found in ~0.25 s instead of 6-7 s.
   - Reliable heartbeat 100 ms: with the 3 s default, acknowledgements from Cyclone readers time out.
   - Resource limits 0 = unlimited: Fast's default of 10 instances would break the per-request instances.
+  - Shared memory 4 MiB a segment, 4096 descriptors a port queue, UDP socket buffers 4 MiB (default 512 KiB, 512,
+    and the kernel's 208 KiB): a burst of 2,000 requests makes 6,000 samples (accepted, profile, answer) from one
+    writer in ~0.1 s; with the defaults the queues overflowed, the dropped samples waited for the next 100 ms
+    heartbeat to be repaired, and the burst ran at ~3,000-4,500 answers/s against ~6,000-9,000 with these
+    (bench/RESULTS.md, Bus). The kernel caps the socket buffers at net.core.[rw]mem_max.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -16,6 +21,8 @@
         <transport_id>poinsot_udp_loopback</transport_id>
         <type>UDPv4</type>
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
@@ -23,6 +30,8 @@
       <transport_descriptor>
         <transport_id>poinsot_shm</transport_id>
         <type>SHM</type>
+        <segment_size>4194304</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
     </transport_descriptors>
 
