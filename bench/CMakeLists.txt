@@ -6,6 +6,11 @@ add_executable(bench_quasi_optimal bench_quasi_optimal.cpp)
 target_include_directories(bench_quasi_optimal PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
 target_link_libraries(bench_quasi_optimal PRIVATE poinsot::solver benchmark::benchmark poinsot::warnings)
 
+# Issue 15's solver targets on 1000 random cases, and the seed study (bench/run_solver_bench.sh).
+add_executable(bench_solver_targets solver_targets.cpp)
+target_include_directories(bench_solver_targets PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
+target_link_libraries(bench_solver_targets PRIVATE poinsot::solver poinsot::warnings)
+
 # optimal next to quasi_optimal on the same cases (bench/README.md, section "optimal").
 add_executable(bench_optimal bench_optimal.cpp)
 target_include_directories(bench_optimal PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)

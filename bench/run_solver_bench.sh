@@ -13,13 +13,16 @@ OUT=${OUT:-$ROOT/bench/RESULTS.md}
 scripts/install-deps.sh
 [ -f "$BUILD_DIR/CMakeCache.txt" ] || cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOINSOT_WERROR=ON -DPOINSOT_BUILD_TRANSPORT=OFF \
   -DPOINSOT_BUILD_BENCH=ON -DPOINSOT_BUILD_TESTS=ON >/dev/null
-cmake --build "$BUILD_DIR" -j 2 --target bench_peer test_ipopt_peer
+cmake --build "$BUILD_DIR" -j 2 --target bench_peer test_ipopt_peer bench_solver_targets
 "$BUILD_DIR/bin/test_ipopt_peer" --gtest_brief=1
 
 CMD="bench_peer --benchmark_min_time=$MIN_TIME"
 RAW=$(mktemp)
 trap 'rm -f "$RAW"' EXIT
 "$BUILD_DIR/bin/bench_peer" --benchmark_min_time="$MIN_TIME" >"$RAW"
+TARGETS=$(mktemp)
+trap 'rm -f "$RAW" "$TARGETS"' EXIT
+"$BUILD_DIR/bin/bench_solver_targets" >"$TARGETS"
 
 ver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }
 SECTION=$(mktemp)
@@ -48,6 +51,15 @@ SECTION=$(mktemp)
   echo '```'
   sed -n '/<!-- google-benchmark -->/,$p' "$RAW" | grep -v 'google-benchmark' | grep -v '^\*\*\*WARNING'
   echo '```'
+  echo
+  echo "### Targets (issue 15), \`bench_solver_targets\`"
+  echo
+  cat "$TARGETS"
+  echo
+  echo "Root finding is a search for the lowest-J root, not for a root: the consistency equations have several"
+  echo "isolated roots (in pairs) and Newton from one seed finds the nearest, which is not the cheapest in the share"
+  echo "of cases shown in the last row. The default tries at least \`min_seeds\` seeds, and that, not the Newton"
+  echo "step, is what keeps the median above the 4 µs that a single-seed prototype reaches."
   echo "<!-- solver-vs-ipopt:end -->"
 } >"$SECTION"
 
