@@ -45,6 +45,7 @@ target_link_libraries(test_faults PRIVATE poinsot::client GTest::gtest GTest::gt
                       poinsot::transport poinsot::warnings)
 target_compile_definitions(test_faults PRIVATE POINSOT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            POINSOT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+target_include_directories(test_faults PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(test_faults poinsot poinsot-planner poinsot-sim poinsot-monitor)
 function(poinsot_fault_test name labels)
   add_test(NAME integration.${name} COMMAND test_faults --gtest_filter=Faults.${name})

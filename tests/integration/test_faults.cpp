@@ -25,6 +25,7 @@
 #include "dds_test.hpp"
 #include "poinsot/client/requester.hpp"
 #include "poinsot/transport/transport.hpp"
+#include "poll.hpp"
 #include "process.hpp"
 
 namespace poinsot::itest {
@@ -85,16 +86,7 @@ struct Requester {
   }
   template <class Pred>
   bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
-    const auto end = Clock::now() + timeout;
-    while (Clock::now() < end) {
-      {
-        std::lock_guard lock(m);
-        if (pred()) return true;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    std::lock_guard lock(m);
-    return pred();
+    return poinsot::test::poll_under(m, pred, timeout, 20ms);
   }
   std::unique_ptr<tp::Participant> participant;
   std::optional<tp::Reader<tp::ManeuverStatus>> status_reader;

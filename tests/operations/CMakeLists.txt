@@ -7,7 +7,7 @@ find_package(CycloneDDS REQUIRED)
 # The test process is a DDS participant (poinsot::transport) and, for the foreign-schema tests, a raw Cyclone writer:
 # hence the Cyclone backend's private mapping header and generated types, as the mapping unit tests use them.
 add_executable(test_health test_health.cpp ${PROJECT_SOURCE_DIR}/tests/integration/process.cpp)
-target_include_directories(test_health PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
+target_include_directories(test_health PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration ${PROJECT_SOURCE_DIR}/tests/support)
 target_include_directories(test_health SYSTEM PRIVATE ${POINSOT_ROOT}/transport
                            $<TARGET_PROPERTY:poinsot_transport_cyclonedds,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(test_health PRIVATE poinsot::transport CycloneDDS::ddsc GTest::gtest GTest::gtest_main

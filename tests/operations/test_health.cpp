@@ -22,6 +22,7 @@
 #include "cyclonedds/mapping.hpp"
 #include "dds_test.hpp"
 #include "poinsot/transport/transport.hpp"
+#include "poll.hpp"
 #include "process.hpp"
 
 namespace poinsot::itest {
@@ -102,15 +103,7 @@ struct Console {
   Console& operator=(const Console&) = delete;
   template <class Pred>
   bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
-    const auto end = Clock::now() + timeout;
-    for (;;) {
-      {
-        std::lock_guard lock(m);
-        if (pred()) return true;
-      }
-      if (Clock::now() >= end) return false;
-      std::this_thread::sleep_for(5ms);
-    }
+    return poinsot::test::poll_under(m, pred, timeout);
   }
   /// Under m: the newest heartbeat of `component`, if any.
   const tp::Heartbeat* last(const std::string& component) {

@@ -21,7 +21,7 @@ set_tests_properties(tester.sim PROPERTIES LABELS "unit;tester" TIMEOUT 300)
 # Operations (issue 13 items 3-5): watchdog, event table (against docs/events.md), event log, parameter checks, and
 # the planner on the inproc bus turning degraded and back. Inproc domains 31, 32 (no DDS).
 add_executable(test_operations_tester test_operations_tester.cpp)
-target_include_directories(test_operations_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_operations_tester PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_operations_tester PRIVATE POINSOT_EVENTS_DOC="${PROJECT_SOURCE_DIR}/docs/events.md")
 target_link_libraries(test_operations_tester PRIVATE poinsot_planner_component GTest::gtest_main poinsot::warnings)
 add_test(NAME tester.operations COMMAND test_operations_tester)

@@ -24,6 +24,7 @@
 #include "poinsot/component/parameters.hpp"
 #include "poinsot/component/watchdog.hpp"
 #include "poinsot/transport/transport.hpp"
+#include "poll.hpp"
 #include "tester.hpp"
 
 namespace pc = poinsot::component;
@@ -194,15 +195,7 @@ struct PlannerOnInproc {
   PlannerOnInproc& operator=(const PlannerOnInproc&) = delete;
   template <class Pred>
   bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
-    const auto end = Clock::now() + timeout;
-    for (;;) {
-      {
-        std::lock_guard lock(m);
-        if (pred()) return true;
-      }
-      if (Clock::now() > end) return false;
-      std::this_thread::sleep_for(5ms);
-    }
+    return poinsot::test::poll_under(m, pred, timeout);
   }
   std::size_t count(pc::EventId id) {
     std::lock_guard lock(m);
