@@ -214,20 +214,23 @@ if command -v ddsperf >/dev/null; then
   timeout 20 ddsperf -i "$D2" -D 10 -Qminmatch:1 -Qinitwait:5 ping size "$DDSPERF_SIZE" >"$RAW/ping.out" 2>&1 || true
   stop "$PONG"
   unset CYCLONEDDS_URI
-  # per-second lines: "... size N mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N"
+  # per-second lines: "... size N mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N". ddsperf records half
+  # the round trip, (now - the ping's source timestamp) / 2 in its pong handler (src/tools/ddsperf/ddsperf.c,
+  # process_pong): a one-way estimate. Doubled here, to compare round trip with round trip.
   PING_SUMMARY=$(python3 - "$RAW/ping.out" <<'PY'
 import re, statistics, sys
 p50, p99, mx, cnt = [], [], [], 0
 for line in open(sys.argv[1]):
     m = re.search(r' size \d+ mean \S+ min \S+ 50% ([\d.]+)us 90% \S+ 99% ([\d.]+)us max ([\d.]+)us cnt (\d+)', line)
     if m:
-        p50.append(float(m[1])); p99.append(float(m[2])); mx.append(float(m[3])); cnt += int(m[4])
+        p50.append(2 * float(m[1])); p99.append(2 * float(m[2])); mx.append(2 * float(m[3])); cnt += int(m[4])
 if not p50:
     print("no ping-pong result")
 else:
     open(sys.argv[1] + ".median_us", "w").write(f"{statistics.median(p50):.1f}\n")
-    print(f"round trip median of per-second medians {statistics.median(p50):.1f} us, worst per-second p99 "
-          f"{max(p99):.1f} us, max {max(mx):.1f} us, {cnt} round trips in {len(p50)} s")
+    print(f"round trip (twice the one-way figure ddsperf prints) median of per-second medians "
+          f"{statistics.median(p50):.1f} us, worst per-second p99 {max(p99):.1f} us, max {max(mx):.1f} us, {cnt} round "
+          f"trips in {len(p50)} s")
 PY
 )
 fi
@@ -416,7 +419,7 @@ perf = number(f"{work}/ddsperf/ping.out.median_us")
 if raw and perf:
     r = raw["rtt_us_median"] / perf
     print(f"- The project's raw Cyclone ping-pong within 1.5× of `ddsperf`: {raw['rtt_us_median']:.1f} µs against "
-          f"{perf:.1f} µs, {r:.2f}×: {verdict(r <= 1.5)}.")
+          f"{perf:.1f} µs round trip (ddsperf prints half of it), {r:.2f}×: {verdict(r <= 1.5)}.")
 else:
     print("- The project's raw Cyclone ping-pong within 1.5× of `ddsperf`: not measured (a run failed).")
 for v in fleet_vendors:
