@@ -31,8 +31,9 @@ ver() { dpkg-query -W -f='${Version}' "$1" 2>/dev/null || echo "?"; }
   echo
   echo "bench/bench_dynamics.cpp: the paper's boundary conditions (6.6)–(6.7) and (6.8) with the inertias of the paper's"
   echo "tasks 1–5 (×1e4 kg·m², T = 60 s), and the minimum-T search (rest to rest by 90°, 5 N·m per axis and 0.05 rad/s)."
-  echo "Medians of the repetitions, wall time per call. The machine is shared and noisy: read the ratios, each against a"
-  echo "baseline measured in the same run (\`optimal\` on the same case), not the absolute times."
+  echo "Medians of the repetitions per call: CPU time of the benchmark thread (the computation's cost, what issue 11's"
+  echo "≤ 2 ms is judged on) and wall time (which on the shared machine adds the time the thread waited for a CPU)."
+  echo "Read the ratios against a baseline measured in the same run (\`optimal\` on the same case)."
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $LOAD_START at the start, $LOAD_END at the end"
   echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- solver bench/bench_dynamics.cpp || echo ' (solver/ with uncommitted changes)'), $(g++ --version | head -1), build type $(grep -m1 CMAKE_BUILD_TYPE: "$BUILD_DIR/CMakeCache.txt" | cut -d= -f2), Google Benchmark $(ver libbenchmark-dev), Eigen $(ver libeigen3-dev)"
@@ -49,40 +50,48 @@ for b in runs:
     if b.get("aggregate_name") != "median":
         continue
     unit = {"us": 1e-3, "ms": 1.0, "ns": 1e-6}[b["time_unit"]]
-    med[b["run_name"].split("/repeats:")[0]] = (b["real_time"] * unit, b.get("solves"))
+    med[b["run_name"].split("/repeats:")[0]] = (b["real_time"] * unit, b.get("solves"), b["cpu_time"] * unit)
 inertia = ["task 1", "task 2", "task 3", "task 4 (Shuttle-like)", "task 5"]
 print("### optimal_torque's shooting alone (`solve_optimal_torque`)")
 print()
-print("| boundary conditions | inertia | median ms |")
-print("|---|---|---|")
+print("| boundary conditions | inertia | median CPU ms | median wall ms |")
+print("|---|---|---|---|")
 for bc, name in ((0, "(6.6)–(6.7)"), (1, "(6.8)")):
     for t in range(5):
         key = f"OptimalTorque_Shooting/{bc}/{t}"
         if key in med:
-            print(f"| {name} | {inertia[t]} | {med[key][0]:.3f} |")
+            print(f"| {name} | {inertia[t]} | {med[key][2]:.3f} | {med[key][0]:.3f} |")
 print()
 print("### `solve()` with the vehicle, plus the torque summary, (6.6)–(6.7)")
 print()
-print("| inertia | method | median ms | vs `optimal` |")
-print("|---|---|---|---|")
+print("| inertia | method | median CPU ms | median wall ms | CPU vs `optimal` |")
+print("|---|---|---|---|---|")
+torque_cpu = []
 for t in (0, 2):
     base = med.get(f"Solve_WithVehicle/0/{t}")
     for m, name in ((0, "optimal"), (1, "optimal_torque"), (2, "auto")):
         key = f"Solve_WithVehicle/{m}/{t}"
         if key in med and base:
-            print(f"| {inertia[t]} | `{name}` | {med[key][0]:.3f} | {med[key][0] / base[0]:.2f}× |")
+            if m == 1:
+                torque_cpu.append(med[key][2])
+            print(f"| {inertia[t]} | `{name}` | {med[key][2]:.3f} | {med[key][0]:.3f} | {med[key][2] / base[2]:.2f}× |")
+if torque_cpu:
+    worst = max(torque_cpu)
+    print()
+    print(f"Issue 11's target, `optimal_torque` ≤ 2 ms median: the whole `solve()` at most {worst:.3f} ms CPU on these "
+          f"cases: {'met' if worst <= 2.0 else '**not met**'}.")
 print()
 print("### Minimum T (`\"T_s\": \"min\"`), torque and rate limits")
 print()
-print("| method | median ms | solves | ms per solve | vs `optimal`'s search |")
-print("|---|---|---|---|---|")
+print("| method | median CPU ms | median wall ms | solves | CPU ms per solve | CPU vs `optimal`'s search |")
+print("|---|---|---|---|---|---|")
 base = med.get("MinT_TorqueLimit/0")
 for m, name in ((0, "optimal"), (1, "optimal_torque")):
     key = f"MinT_TorqueLimit/{m}"
     if key in med and base:
-        ms, solves = med[key]
-        per = f"{ms / solves:.3f}" if solves else "–"
-        print(f"| `{name}` | {ms:.1f} | {solves:.0f} | {per} | {ms / base[0]:.2f}× |")
+        ms, solves, cpu = med[key]
+        per = f"{cpu / solves:.3f}" if solves else "–"
+        print(f"| `{name}` | {cpu:.1f} | {ms:.1f} | {solves:.0f} | {per} | {cpu / base[2]:.2f}× |")
 EOF
   echo "<!-- dynamics:end -->"
 } >"$SECTION"
