@@ -123,7 +123,15 @@ Requester::Handle Requester::add(tp::ManeuverRequest request) {
 }
 
 bool Requester::wait_for_planner(Clock::duration timeout) const {
-  return writer_->wait_for_matched(1, std::chrono::duration_cast<std::chrono::milliseconds>(timeout));
+  // Both directions: the request writer matched by a planner's reader, and this process' status and profile
+  // readers matched to a planner's writers. A request written before the answer's path exists is answered all the
+  // same (the status is transient-local), but its answer then waits for discovery and the writer's heartbeat.
+  const auto end = Clock::now() + timeout;
+  const auto left = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::max(Clock::duration::zero(), end - Clock::now()));
+  };
+  return writer_->wait_for_matched(1, left()) && status_reader_->wait_for_matched(1, left()) &&
+         profile_reader_->wait_for_matched(1, left());
 }
 
 void Requester::send(Handle h) {

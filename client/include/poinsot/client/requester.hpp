@@ -2,7 +2,7 @@
 //
 // Delivery (docs/planner.md): requests are volatile, so one written while no planner listens, or to a planner that
 // is killed before answering, is lost. A Requester therefore
-//  - waits for the planner's reader to match its writer (wait_for_planner);
+//  - waits for the planner to match its writer and its readers (wait_for_planner);
 //  - probes (probe): a writer can report the match before the planner's reader has matched it back, and samples
 //    written in that window are dropped by the planner's volatile reader (Fast DDS drops them all, Cyclone mostly
 //    not). Nothing observable closes that window, so the first request is re-sent with a doubling period (20 ms up
@@ -112,7 +112,8 @@ class Requester {
 
   /// Registers a request (not sent). Requests added under the same (spacecraft_id, request_id) share the answer.
   Handle add(transport::ManeuverRequest request);
-  /// Blocks (polling) until a planner's reader matched the request writer; false on timeout.
+  /// Blocks (polling) until a planner's reader matched the request writer and planner writers matched the status
+  /// and profile readers; false on timeout.
   [[nodiscard]] bool wait_for_planner(Clock::duration timeout) const;
   /// Writes the request now (a re-send when already sent).
   void send(Handle h);
