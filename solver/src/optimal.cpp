@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "extremal_taylor.hpp"
+#include "multiple_shooting.hpp"
 #include "poinsot/solver/quasi_optimal.hpp"
 
 namespace poinsot::solver {
@@ -238,12 +239,13 @@ bool quasi_seed(const BoundaryConditions& bc, const ConicalLaw& law, Vec6& z) no
 // follow from the segments' Jacobians), so each iteration solves one 6×6 system; it is exact Newton on the whole
 // multiple-shooting system. The converged ε(0), p(0) are then polished by single shooting.
 
-using Vec13 = Eigen::Matrix<double, 13, 1>;
-using Mat13 = Eigen::Matrix<double, 13, 13>;
-using Mat13x6 = Eigen::Matrix<double, 13, 6>;
-using Mat6x13 = Eigen::Matrix<double, 6, 13>;
+using multiple_shooting::kMaxSegments;
+using multiple_shooting::Mat13;
+using multiple_shooting::Mat13x6;
+using multiple_shooting::MsEvaluation;
+using multiple_shooting::MsIterate;
+using multiple_shooting::Vec13;
 
-constexpr int kMaxSegments = 16;
 constexpr double kSegmentTolerance = 1e-9;  // defects (max-norm) at which the polish by single shooting takes over
 
 // A guess of the whole extremal: its state (Λ, ω, ε, p; p in body axes) at a dimensionless time.
@@ -259,25 +261,6 @@ Vec13 pack13(const TrajectoryState& s) noexcept {
   v << s.q.w(), s.q.x(), s.q.y(), s.q.z(), s.w, s.eps, s.p;
   return v;
 }
-
-struct MsIterate {
-  Vec6 z = Vec6::Zero();                    // ε(0), p(0) of the first segment
-  std::array<Vec13, kMaxSegments> start{};  // start states of segments 1..n−1
-  Vec13 weight = Vec13::Ones();             // 1/scale of each state component in the line search's merit
-  int n = 1;
-  int max_steps = kMaxShootSteps;  // per segment: a trial that needs more has left the guess's neighbourhood
-};
-
-struct MsEvaluation {
-  bool ok = false;
-  Mat13x6 G0 = Mat13x6::Zero();                            // ∂(end of segment 0)/∂z
-  std::array<Mat13, kMaxSegments> G{};                     // ∂(end of segment k)/∂(start of segment k), k ≥ 1
-  std::array<Vec13, kMaxSegments> defect{};                // end of segment k − start of segment k + 1, k < n − 1
-  Vec6 F = Vec6::Zero();                                   // terminal residuals
-  Mat6x13 C = Mat6x13::Zero();                             // ∂F/∂(end state of the last segment)
-  double merit = std::numeric_limits<double>::infinity();  // sum of squares of every residual
-  double norm = std::numeric_limits<double>::infinity();   // their max-norm
-};
 
 template <int D>
 bool integrate_segment(const Vec13& start, double span, int max_steps, Budget& budget, Vec13& end,
@@ -339,118 +322,29 @@ MsEvaluation evaluate_segments(const BoundaryConditions& bc, const MsIterate& it
   return e;
 }
 
-// The Newton correction of every unknown, condensed onto the first segment's six (see the section comment).
-bool ms_step(const MsEvaluation& e, int n, MsIterate& step) noexcept {
-  // Δs_1 = d_0 + G_0 Δz; Δs_{k+1} = d_k + G_k Δs_k; the terminal residual is linear in the last segment's end.
-  std::array<Vec13, kMaxSegments> a{};
-  std::array<Mat13x6, kMaxSegments> B{};
-  Mat6 M;
-  Vec6 rhs;
-  if (n == 1) {
-    M = e.C * e.G0;
-    rhs = -e.F;
-  } else {
-    a[1] = e.defect[0];
-    B[1] = e.G0;
-    for (int k = 1; k + 1 < n; ++k) {
-      const auto ks = static_cast<std::size_t>(k);
-      a[ks + 1] = e.defect[ks] + e.G[ks] * a[ks];
-      B[ks + 1] = e.G[ks] * B[ks];
-    }
-    const auto last = static_cast<std::size_t>(n - 1);
-    M = e.C * e.G[last] * B[last];
-    rhs = -e.F - e.C * (e.G[last] * a[last]);
-  }
-  const Eigen::FullPivLU<Mat6> lu(M);
-  if (!lu.isInvertible()) return false;
-  step.n = n;
-  step.z = lu.solve(rhs);
-  for (int k = 1; k < n; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    step.start[ks] = a[ks] + B[ks] * step.z;
-  }
-  return step.z.allFinite();
-}
-
-MsIterate ms_add(const MsIterate& x, const MsIterate& dx, double lambda) noexcept {
-  // x's weights are kept: dx carries none.
-  MsIterate r = x;
-  r.z += lambda * dx.z;
-  for (int k = 1; k < x.n; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    r.start[ks] += lambda * dx.start[ks];
-  }
-  return r;
-}
-
-MsIterate ms_difference(const MsIterate& a, const MsIterate& b) noexcept {
-  MsIterate d = a;
-  d.z -= b.z;
-  for (int k = 1; k < a.n; ++k) {
-    const auto ks = static_cast<std::size_t>(k);
-    d.start[ks] -= b.start[ks];
-  }
-  return d;
-}
-
-double ms_size(const MsIterate& x) noexcept {
-  double m = x.z.norm();
-  for (int k = 1; k < x.n; ++k) m = std::max(m, x.start[static_cast<std::size_t>(k)].norm());
-  return m;
-}
-
 // Newton on the multiple-shooting system from `x`; on convergence x.z holds ε(0), p(0).
 Outcome ms_newton(const BoundaryConditions& bc, MsIterate& x, int max_iterations, Budget& budget,
                   int& iterations) noexcept {
-  MsEvaluation e = evaluate_segments(bc, x, budget);
-  if (!e.ok) return Outcome::failed;
-  for (int it = 0;; ++it) {
-    if (e.norm <= kSegmentTolerance) return Outcome::converged;
-    if (it >= max_iterations) return Outcome::iteration_limit;
-    if (budget.exhausted()) return exhausted_outcome(budget);
-    ++iterations;
-    MsIterate dx;
-    if (!ms_step(e, x.n, dx)) return Outcome::failed;
-    double lambda = 1.0;
-    bool accepted = false;
-    MsEvaluation trial;
-    MsIterate candidate;
-    for (int h = 0; h <= kMaxHalvings; ++h, lambda *= 0.5) {
-      if (h > 0 && budget.exhausted()) return exhausted_outcome(budget);
-      candidate = ms_add(x, dx, lambda);
-      trial = evaluate_segments(bc, candidate, budget);
-      if (trial.ok && trial.merit < (1.0 - 1e-4 * lambda) * e.merit) {
-        accepted = true;
-        break;
-      }
-    }
-    if (!accepted) return Outcome::failed;
-    x = candidate;
-    if (!(ms_size(x) < kDivergence)) return Outcome::failed;
-    e = trial;
+  using multiple_shooting::MsOutcome;
+  const MsOutcome o = multiple_shooting::ms_newton([&](const MsIterate& y) { return evaluate_segments(bc, y, budget); },
+                                                   [&] { return budget.exhausted(); }, x, kSegmentTolerance,
+                                                   max_iterations, iterations);
+  switch (o) {
+    case MsOutcome::converged:
+      return Outcome::converged;
+    case MsOutcome::iteration_limit:
+      return Outcome::iteration_limit;
+    case MsOutcome::exhausted:
+      return exhausted_outcome(budget);
+    case MsOutcome::failed:
+      break;
   }
+  return Outcome::failed;
 }
 
 // Segments for a trajectory whose rates reach `rate` (rad per manoeuvre time): about one radian of rotation each.
 int segments_for(double rate) noexcept {
   return std::clamp(static_cast<int>(std::ceil(rate / 1.5)), 2, kMaxSegments);
-}
-
-// Sets the line search's weights and the per-segment step cap from the iterate's own states: the merit weighs each
-// kind of defect by the trajectory's size of that quantity, so that the large costates of a fast manoeuvre do not
-// drown the attitude; an order-20 step at rounding level covers about 2.6/|ω| of time, and a trial reaching eight
-// times the trajectory's rates has left the neighbourhood Newton should search.
-void ms_scale(const BoundaryConditions& bc, MsIterate& x) noexcept {
-  double w = std::max(bc.w0.norm(), bc.wT.norm()), eps = x.z.head<3>().norm(), p = x.z.tail<3>().norm();
-  for (int k = 1; k < x.n; ++k) {
-    const Vec13& s = x.start[static_cast<std::size_t>(k)];
-    w = std::max(w, s.segment<3>(4).norm());
-    eps = std::max(eps, s.segment<3>(7).norm());
-    p = std::max(p, s.segment<3>(10).norm());
-  }
-  x.max_steps = std::min(kMaxShootSteps, 16 + static_cast<int>(std::ceil(8.0 * (1.0 + w) / (2.6 * x.n))));
-  x.weight << Eigen::Vector4d::Ones(), Vec3::Constant(1.0 / (1.0 + w)), Vec3::Constant(1.0 / (1.0 + eps)),
-      Vec3::Constant(1.0 / (1.0 + p));
 }
 
 template <class Guess>
