@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 
+#include "multiple_shooting.hpp"
 #include "torque_taylor.hpp"
 
 namespace poinsot::solver {
@@ -17,6 +18,9 @@ namespace {
 namespace tt = torque_taylor;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
+using multiple_shooting::MsEvaluation;
+using multiple_shooting::MsIterate;
+using multiple_shooting::Vec13;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kShootTolerance = 1e-16;
@@ -24,6 +28,15 @@ constexpr double kJacobianTolerance = 1e-10;
 constexpr int kMaxShootSteps = 4000;
 constexpr double kDivergence = 1e8;
 constexpr int kMaxHalvings = 12;
+constexpr double kSegmentTolerance = 1e-9;  // defects (max-norm) at which the polish by single shooting takes over
+// A Taylor step carrying derivatives along a whole state (13 directions) costs about five carrying six (measured,
+// 250 vs 50 µs): it is charged so to the work budget, which then bounds the time as before.
+constexpr int kWholeStateStepCost = 5;
+constexpr int kMaxTrajectoryIterations = 20;
+// The direct seed's Newton run: those that converge take at most 15 iterations on 98 % of the anisotropic sweeps;
+// beyond that multiple shooting is cheaper than iterating on.
+constexpr int kMaxDirectIterations = 15;
+constexpr int kMaxContinuationIterations = 6;
 // The independent check: RK4 with Richardson extrapolation; 60 steps per radian of the peak rate leave its own
 // error near 1e-12 on the paper's cases and the Shuttle-like turns, far below the 1e-9 it must certify.
 constexpr double kCheckStepsPerRadian = 60.0;
@@ -38,6 +51,9 @@ struct Budget {
   Clock::time_point deadline;
   long steps_left = 0;
   long steps_spent = 0;
+  // Steps one single-shooting integration may take (see solve_optimal_torque): a trial that needs more has reached
+  // rates far beyond the manoeuvre's and is rejected like a non-finite one (the line search shortens the step).
+  int max_shoot_steps = kMaxShootSteps;
   bool out_of_steps = false;
   bool out_of_time = false;
   void spend(int steps) noexcept {
@@ -68,7 +84,7 @@ Evaluation residuals(const BoundaryConditions& bc, const tt::Body& body, const V
   tt::Work<double> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   Evaluation e;
   int steps = 0;
-  e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, kMaxShootSteps, work, &steps);
+  e.ok = tt::integrate<double, false>(body, x, 1.0, kShootTolerance, budget.max_shoot_steps, work, &steps);
   budget.spend(steps);
   const Quat q1{x[tt::kQ], x[tt::kQ + 1], x[tt::kQ + 2], x[tt::kQ + 3]};
   e.F.head<3>() = vect(q1 * bc.qT.conjugate());
@@ -89,7 +105,7 @@ bool jacobian(const BoundaryConditions& bc, const tt::Body& body, const Vec6& z,
   for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(tt::kM + i)].d[static_cast<std::size_t>(i)] = 1.0;
   tt::Work<Dual> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
   int steps = 0;
-  const bool ok = tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, kMaxShootSteps, work, &steps);
+  const bool ok = tt::integrate<Dual, false>(body, x, 1.0, kJacobianTolerance, budget.max_shoot_steps, work, &steps);
   budget.spend(steps);
   if (!ok) return false;
   // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1): its derivative is the same map applied to δΛ(1).
@@ -160,18 +176,134 @@ NewtonResult newton(const BoundaryConditions& bc, const tt::Body& body, const Ve
   }
 }
 
-// The dynamic costates of the kinematic extremal (ε0, p0 = vect(Λ̃0 ∘ c ∘ Λ0)) for inertia I: M(0) = Iε + ω × Iω,
-// and μ(0) from M'(0) = Iε' + ε × Iω + ω × Iε with ε' = −p/4. Exact for I = k·E.
+// The dynamic state (Λ, ω, M, μ) that flying a kinematic extremal's state (Λ, ω, ε, ε' = −p/4 with
+// p = vect(Λ̃ ∘ c ∘ Λ)) with inertia I implies: M = Iε + ω × Iω, and μ from M' = Iε' + ε × Iω + ω × Iε through the
+// costate equation M' = I⁻¹((Iω) × M) − ω × M − ½ I⁻¹μ. Exact for I = k·E; elsewhere only the kinematic optimum's
+// torque history, which is feasible but not an extremal.
+Vec13 dynamic_state(const KinematicState& s, const Vec3& c_kin, const Mat3& I) noexcept {
+  const Vec3 deps = -0.25 * conj_sandwich(s.q, c_kin);
+  const Vec3 M = I * s.eps + s.w.cross(I * s.w);
+  const Vec3 dM = I * deps + s.eps.cross(I * s.w) + s.w.cross(I * s.eps);
+  const Vec3 mu = 2.0 * ((I * s.w).cross(M) - I * (s.w.cross(M) + dM));
+  Vec13 x;
+  x << s.q.w(), s.q.x(), s.q.y(), s.q.z(), s.w, M, mu;
+  return x;
+}
+
+// The dynamic costates at t = 0 of the kinematic extremal (M(0), μ(0)).
 Vec6 kinematic_seed(const BoundaryConditions& bc, const ExtremalLaw& kin, const Mat3& I) noexcept {
-  const Vec3 w = bc.w0;
-  const Vec3 eps = kin.eps0;
-  const Vec3 deps = -0.25 * conj_sandwich(bc.q0, kin.c);
-  const Vec3 M = I * eps + w.cross(I * w);
-  const Vec3 dM = I * deps + eps.cross(I * w) + w.cross(I * eps);
-  const Vec3 mu = 2.0 * ((I * w).cross(M) - I * (w.cross(M) + dM));
-  Vec6 z;
-  z << M, mu;
-  return z;
+  return dynamic_state(KinematicState{bc.q0, bc.w0, kin.eps0}, kin.c, I).tail<6>();
+}
+
+// ---- Multiple shooting (multiple_shooting.hpp) ------------------------------------------------------------------
+// Far from a sphere, or at fast rates, one integration over the whole manoeuvre is a strongly nonlinear map of
+// M(0), μ(0), and Newton from the kinematic costates wanders to dearer extremals or runs out of work. Seeded instead
+// with the kinematic optimum's whole trajectory (its Λ, ω at every node and the torque and costate it implies,
+// dynamic_state), each segment only corrects a short stretch of a feasible profile, and Newton stays near it. The
+// converged M(0), μ(0) are then polished by single shooting (the result is a single-shooting extremal, verified
+// as every other).
+
+template <int D>
+bool integrate_segment(const tt::Body& body, const Vec13& start, double span, int max_steps, Budget& budget, Vec13& end,
+                       Eigen::Matrix<double, 13, D>& G) noexcept {
+  using S = tt::DualN<D>;
+  tt::State<S> x{};
+  for (int i = 0; i < 13; ++i) x[static_cast<std::size_t>(i)].v = start[i];
+  // D = 13: identity on the whole state; D = 6: the first segment's unknowns M(0), μ(0).
+  for (int m = 0; m < D; ++m) {
+    x[static_cast<std::size_t>(D == 13 ? m : tt::kM + m)].d[static_cast<std::size_t>(m)] = 1.0;
+  }
+  tt::Work<S> work;  // NOLINT(cppcoreguidelines-pro-type-member-init): each coefficient is written before use
+  int steps = 0;
+  const bool ok = tt::integrate<S, false>(body, x, span, kShootTolerance, max_steps, work, &steps);
+  budget.spend(D == 13 ? kWholeStateStepCost * steps : steps);
+  if (!ok) return false;
+  for (int i = 0; i < 13; ++i) {
+    const auto is = static_cast<std::size_t>(i);
+    end[i] = x[is].v;
+    for (int m = 0; m < D; ++m) G(i, m) = x[is].d[static_cast<std::size_t>(m)];
+  }
+  return end.allFinite() && G.allFinite();
+}
+
+MsEvaluation evaluate_segments(const BoundaryConditions& bc, const tt::Body& body, const MsIterate& it,
+                               Budget& budget) noexcept {
+  MsEvaluation e;
+  const double span = 1.0 / it.n;
+  Vec13 start0;
+  start0 << bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z(), bc.w0, it.z;
+  Vec13 end;
+  if (!integrate_segment<6>(body, start0, span, it.max_steps, budget, end, e.G0)) return e;
+  double merit = 0.0, norm = 0.0;
+  for (int k = 1; k < it.n; ++k) {
+    const auto ks = static_cast<std::size_t>(k);
+    e.defect[ks - 1] = end - it.start[ks];
+    merit += e.defect[ks - 1].cwiseProduct(it.weight).squaredNorm();
+    norm = std::max(norm, e.defect[ks - 1].lpNorm<Eigen::Infinity>());
+    if (!integrate_segment<13>(body, it.start[ks], span, it.max_steps, budget, end, e.G[ks])) return e;
+  }
+  // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1) (see jacobian()); ω(1) − ωT.
+  const double b0 = bc.qT.w();
+  const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
+  Eigen::Matrix<double, 3, 4> A;
+  A.col(0) = b;
+  for (int i = 0; i < 3; ++i) A.col(1 + i) = b0 * Vec3::Unit(i) + Vec3::Unit(i).cross(b);
+  e.C.block<3, 4>(0, 0) = A;
+  e.C.block<3, 3>(3, 4).setIdentity();
+  e.F.head<3>() = A * end.head<4>();
+  e.F.tail<3>() = end.segment<3>(4) - bc.wT;
+  merit += e.F.head<3>().squaredNorm() + e.F.tail<3>().cwiseProduct(it.weight.segment<3>(4)).squaredNorm();
+  norm = std::max(norm, e.F.lpNorm<Eigen::Infinity>());
+  e.merit = merit;
+  e.norm = norm;
+  e.ok = std::isfinite(merit);
+  return e;
+}
+
+// The largest body rate on the kinematic optimum's knots (rad per manoeuvre time).
+double peak_rate(const ExtremalLaw& kin) noexcept {
+  double peak = 0.0;
+  for (const ExtremalState& k : kin.knots) peak = std::max(peak, k.w.norm());
+  return peak;
+}
+
+// Segments for the kinematic trajectory: at least 8, and about 0.2 rad of its peak rate each up to 16. Far fewer
+// (the kinematic solver's 1.5 rad each) converged in 2–5 % fewer cases of the anisotropic sweeps (docs/dynamics.md);
+// more than 8 changed little.
+int trajectory_segments(const ExtremalLaw& kin) noexcept {
+  return std::clamp(static_cast<int>(std::ceil(5.0 * peak_rate(kin))), 8, multiple_shooting::kMaxSegments);
+}
+
+// The kinematic optimum's trajectory as the multiple-shooting iterate for inertia I, n segments. With
+// `constant_costate`, μ at every node is vect(Λ̃ ∘ c ∘ Λ) with c the mean over the path of the inertial costate
+// vect(Λ ∘ μ ∘ Λ̃) that dynamic_state implies (an extremal holds it constant; one point of a non-extremal does not
+// say which): the defects are then in the torque's equation only, and Newton converged from it in 82 instead of 78 of
+// the 85 ISS-sweep cases that reach it. Without it (on the sphere, where dynamic_state is exact) the nodes are the
+// kinematic extremal itself.
+MsIterate trajectory_seed(const BoundaryConditions& bc, const ExtremalLaw& kin, const Mat3& I, int n,
+                          bool constant_costate) noexcept {
+  MsIterate x;
+  x.n = n;
+  x.z = kinematic_seed(bc, kin, I);
+  for (int k = 1; k < n; ++k) {
+    x.start[static_cast<std::size_t>(k)] = dynamic_state(kin.at(static_cast<double>(k) / n), kin.c, I);
+  }
+  if (constant_costate) {
+    constexpr int kSamples = 16;
+    Vec3 c = Vec3::Zero();
+    for (int i = 0; i < kSamples; ++i) {
+      const KinematicState s = kin.at((i + 0.5) / kSamples);
+      c += sandwich(s.q, Vec3(dynamic_state(s, kin.c, I).tail<3>()));
+    }
+    c /= kSamples;
+    x.z.tail<3>() = conj_sandwich(bc.q0, c);
+    for (int k = 1; k < n; ++k) {
+      Vec13& node = x.start[static_cast<std::size_t>(k)];
+      node.tail<3>() = conj_sandwich(Quat{node[0], node[1], node[2], node[3]}, c);
+    }
+  }
+  ms_scale(bc, x);
+  return x;
 }
 
 // ∫|Iε + ω × Iω|² of a kinematic extremal (8-node Gauss–Legendre per knot interval).
@@ -249,14 +381,76 @@ struct Search {
     }
   }
 
-  bool try_seed(const tt::Body& body, const Vec6& seed) noexcept {
+  bool try_seed(const tt::Body& body, const Vec6& seed, int max_iterations = -1) noexcept {
     ++rep.seeds_tried;
     const NewtonResult r =
-        newton(bc, body, seed, opt.residual_tolerance, opt.max_newton_iterations, budget, rep.newton_iterations);
+        newton(bc, body, seed, opt.residual_tolerance, max_iterations < 0 ? opt.max_newton_iterations : max_iterations,
+               budget, rep.newton_iterations);
     note(r.outcome);
     if (r.outcome != Outcome::converged) return false;
     accept(r.z, r.residual);
     return true;
+  }
+
+  // Multiple shooting from the kinematic optimum's whole trajectory, then single shooting from its M(0), μ(0); true
+  // if both converged.
+  bool try_trajectory(const tt::Body& body, const ExtremalLaw& kin, int segments) noexcept {
+    ++rep.seeds_tried;
+    ++rep.multiple_shooting_seeds;
+    MsIterate x = trajectory_seed(bc, kin, body.I, segments, true);
+    const multiple_shooting::MsOutcome o = multiple_shooting::ms_newton(
+        [&](const MsIterate& y) { return evaluate_segments(bc, body, y, budget); }, [&] { return budget.exhausted(); },
+        x, kSegmentTolerance, std::min(opt.max_newton_iterations, kMaxTrajectoryIterations), rep.newton_iterations);
+    if (o == multiple_shooting::MsOutcome::exhausted) note(budget.outcome());
+    if (o == multiple_shooting::MsOutcome::iteration_limit) hit_iteration_limit = true;
+    if (o != multiple_shooting::MsOutcome::converged) return false;
+    return try_seed(body, x.z);
+  }
+
+  // Continuation in the inertia by multiple shooting: from the sphere of the same trace, where the kinematic
+  // trajectory is the extremal, to the requested inertia, each step's Newton starting from the last converged
+  // trajectory, extrapolated; then single shooting from its M(0), μ(0).
+  bool ms_homotopy(const ExtremalLaw& kin, int segments) noexcept {
+    ++rep.seeds_tried;
+    ++rep.multiple_shooting_seeds;
+    const Mat3 sphere = Mat3::Identity() * (inertia.trace() / 3.0);
+    MsIterate x = trajectory_seed(bc, kin, sphere, segments, false), x_prev = x;
+    double s = 0.0, s_prev = 0.0, ds = 0.25;
+    bool have_prev = false;
+    for (int step = 0; step < opt.max_continuation_steps; ++step) {
+      if (budget.exhausted()) {
+        note(budget.outcome());
+        return false;
+      }
+      const double s_new = std::min(1.0, s + ds);
+      const Mat3 I = (1.0 - s_new) * sphere + s_new * inertia;
+      const tt::Body b{I, I.inverse()};
+      MsIterate trial = have_prev ? ms_add(x, ms_difference(x, x_prev), (s_new - s) / (s - s_prev)) : x;
+      ms_scale(bc, trial);
+      ++rep.continuation_steps;
+      // A step that needs more than a few iterations is too long: halving it is cheaper than iterating on.
+      const multiple_shooting::MsOutcome o = multiple_shooting::ms_newton(
+          [&](const MsIterate& y) { return evaluate_segments(bc, b, y, budget); }, [&] { return budget.exhausted(); },
+          trial, kSegmentTolerance, kMaxContinuationIterations, rep.newton_iterations);
+      if (o == multiple_shooting::MsOutcome::exhausted) {
+        note(budget.outcome());
+        return false;
+      }
+      if (o == multiple_shooting::MsOutcome::converged) {
+        x_prev = x;
+        s_prev = s;
+        x = trial;
+        s = s_new;
+        have_prev = true;
+        if (s >= 1.0) return try_seed(tt::Body{inertia, inertia.inverse()}, x.z);
+        ds = std::min(0.5, 1.5 * ds);
+      } else {
+        ds *= 0.5;
+        if (ds < 1.0 / 1024.0) return false;
+      }
+    }
+    hit_iteration_limit = true;
+    return false;
   }
 
   // From rest to rest at Λ0 (z = 0 is its extremal: no torque, no motion) to the requested conditions, with the
@@ -442,18 +636,28 @@ Result<TorqueLaw> solve_optimal_torque(const BoundaryConditions& bc, const Mat3&
                 .opt = opt,
                 .inertia = I,
                 .budget = Budget{.deadline = deadline, .steps_left = std::max(0L, opt.max_taylor_steps)}};
+  // About 2.6/|ω| of time per step at rounding level; a single-shooting trial reaching eight times the kinematic
+  // optimum's peak rate (plus 64 rad of headroom) has left the neighbourhood worth searching and is rejected like a
+  // non-finite one. Without this cap a failing seed spent up to 4000 steps a trial (most of the work of the cases
+  // that failed before multiple shooting).
+  search.budget.max_shoot_steps =
+      std::min(kMaxShootSteps, 64 + static_cast<int>(std::ceil((64.0 + 8.0 * peak_rate(kin.value())) / 2.6)));
   const tt::Body body{I, Iinv};
-  const bool direct = search.try_seed(body, kinematic_seed(bc, kin.value(), I));
+  search.try_seed(body, kinematic_seed(bc, kin.value(), I), std::min(opt.max_newton_iterations, kMaxDirectIterations));
 
   // The kinematic optimum flown by this body is a feasible profile: an extremal costing more is not the minimum,
-  // and far from a sphere the kinematic costates can lead Newton there. Then the inertia homotopy is tried too.
+  // and far from a sphere the kinematic costates can lead Newton there. Then multiple shooting from the kinematic
+  // trajectory, and the inertia homotopy, are tried too.
   const double kinematic_cost = torque_cost_of(kin.value(), I);
-  if (!direct || !search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9)) {
+  auto unsolved = [&] { return !search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9); };
+  if (unsolved()) search.try_trajectory(body, kin.value(), trajectory_segments(kin.value()));
+  if (unsolved()) search.ms_homotopy(kin.value(), trajectory_segments(kin.value()));
+  if (unsolved()) {
     const Mat3 sphere = Mat3::Identity() * (I.trace() / 3.0);
     search.homotopy(kinematic_seed(bc, kin.value(), sphere));
   }
   // Last resort: continuation in the boundary conditions, the short way and the long way round.
-  for (int way = 0; way < 2 && (!search.have_best || search.best.J > kinematic_cost * (1.0 + 1e-9)); ++way) {
+  for (int way = 0; way < 2 && unsolved(); ++way) {
     Quat rel = bc.q0.conjugate() * bc.qT;
     if (rel.w() < 0.0) rel.coeffs() = -rel.coeffs();
     const double sn = rel.vec().norm();

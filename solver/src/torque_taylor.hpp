@@ -12,7 +12,8 @@
 // For I = E this is the kinematic extremal with M = ε and μ = p/2. Every right-hand side is quadratic, so the
 // Taylor coefficients follow from Cauchy products as in extremal_taylor.hpp. The scalar type is a template
 // parameter: with Dual (value and six derivatives) the same code integrates the variational equations with respect
-// to the six unknowns M(0), μ(0), which is how the shooting Jacobian is formed.
+// to the six unknowns M(0), μ(0), which is how the shooting Jacobian is formed; with DualN<13>, with respect to a
+// whole state (a multiple-shooting segment's).
 //
 // Everything is fixed-size and allocation-free.
 #pragma once
@@ -30,35 +31,43 @@ constexpr int kMinOrder = 4;
 // Components: Λ (w, x, y, z), ω, M, μ, and the running cost J.
 constexpr int kQ = 0, kW = 4, kM = 7, kU = 10, kJ = 13, kDim = 14;
 
-/// A value with derivatives along six directions (forward-mode automatic differentiation).
-struct Dual {
+/// A value with derivatives along N directions (forward-mode automatic differentiation).
+template <int N>
+struct DualN {
   double v = 0.0;
-  std::array<double, 6> d{};
+  std::array<double, N> d{};
 };
-inline Dual operator+(const Dual& a, const Dual& b) noexcept {
-  Dual r{a.v + b.v, {}};
-  for (int i = 0; i < 6; ++i) r.d[i] = a.d[i] + b.d[i];
+/// The single-shooting Jacobian's: the six unknowns M(0), μ(0).
+using Dual = DualN<6>;
+template <int N>
+inline DualN<N> operator+(const DualN<N>& a, const DualN<N>& b) noexcept {
+  DualN<N> r{a.v + b.v, {}};
+  for (int i = 0; i < N; ++i) r.d[i] = a.d[i] + b.d[i];
   return r;
 }
-inline Dual operator-(const Dual& a, const Dual& b) noexcept {
-  Dual r{a.v - b.v, {}};
-  for (int i = 0; i < 6; ++i) r.d[i] = a.d[i] - b.d[i];
+template <int N>
+inline DualN<N> operator-(const DualN<N>& a, const DualN<N>& b) noexcept {
+  DualN<N> r{a.v - b.v, {}};
+  for (int i = 0; i < N; ++i) r.d[i] = a.d[i] - b.d[i];
   return r;
 }
-inline Dual operator*(const Dual& a, const Dual& b) noexcept {
-  Dual r{a.v * b.v, {}};
-  for (int i = 0; i < 6; ++i) r.d[i] = a.v * b.d[i] + b.v * a.d[i];
+template <int N>
+inline DualN<N> operator*(const DualN<N>& a, const DualN<N>& b) noexcept {
+  DualN<N> r{a.v * b.v, {}};
+  for (int i = 0; i < N; ++i) r.d[i] = a.v * b.d[i] + b.v * a.d[i];
   return r;
 }
-inline Dual operator*(double s, const Dual& a) noexcept {
-  Dual r{s * a.v, {}};
-  for (int i = 0; i < 6; ++i) r.d[i] = s * a.d[i];
+template <int N>
+inline DualN<N> operator*(double s, const DualN<N>& a) noexcept {
+  DualN<N> r{s * a.v, {}};
+  for (int i = 0; i < N; ++i) r.d[i] = s * a.d[i];
   return r;
 }
 inline double value(double x) noexcept {
   return x;
 }
-inline double value(const Dual& x) noexcept {
+template <int N>
+inline double value(const DualN<N>& x) noexcept {
   return x.v;
 }
 

@@ -278,7 +278,8 @@ TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
 }
 
 // A 170° turn of the Shuttle-like body with boundary rates of 1 rad per manoeuvre time: the kinematic seed lands
-// on a dearer extremal and the inertia homotopy is needed (about 27,000 Taylor steps, measured).
+// on a dearer extremal and multiple shooting from the kinematic trajectory is needed (about 3,100 Taylor steps,
+// measured; the single-shooting inertia homotopy that found the same extremal before took 27,000).
 BoundaryConditions hard_shuttle_case() {
   const Quat q0 = Quat(0.9, 0.1, -0.3, 0.2).normalized();
   return {q0, Vec3{1.0, 0.0, -1.0}, q0 * exp_unit(Vec3{1.0, 1.0, 0.0}.normalized(), test::deg(170)),
@@ -322,6 +323,74 @@ TEST(OptimalTorque, WorkBudgetIsADeterministicCodedFailure) {
   EXPECT_EQ(r.error().code(), ErrorCode::iteration_limit) << r.error().message();
   EXPECT_GE(rep.taylor_steps, 500);
   EXPECT_LT(rep.taylor_steps, 500 + 4000);  // stops within one integration of the budget
+}
+
+// Cases of the anisotropic sweeps of docs/dynamics.md (`poinsot compare --inertia ... --T-s 1 --rate-max 1.5
+// --seed 1`, index in the sweep) that failed before multiple shooting from the kinematic trajectory: "only extremals
+// dearer than the kinematic optimum" (no_convergence) or the work budget (iteration_limit). T = 1 s, so the
+// numbers are also the dimensionless boundary conditions. ISS 58 needs the multiple-shooting inertia homotopy.
+struct SweepCase {
+  const char* name;
+  Vec3 inertia;
+  BoundaryConditions bc;
+};
+
+const Vec3 kShuttle{0.197, 1.217, 1.217};
+const Vec3 kIss{0.2358, 1.1466, 1.2766};
+
+const std::array<SweepCase, 5> kFormerFailures{{
+    {"Shuttle 70 (156°, was no_convergence)",
+     kShuttle,
+     {Quat(0.76393488810402466, -0.024375802092470551, 0.12727166965029876, -0.63214810694509349),
+      Vec3{-0.79842738708680561, -1.0549546089170683, 0.6724408961343703},
+      Quat(0.37862546188829449, 0.85097095036905768, -0.36285530704965596, 0.028761560871386843),
+      Vec3{0.032654408238935791, -0.17331790817355242, 1.4132888936039878}}},
+    {"Shuttle 48 (173°, was iteration_limit)",
+     kShuttle,
+     {Quat(-0.79205838606978818, -0.44677972619738565, 0.41489191923174501, -0.029934673402439688),
+      Vec3{-0.89673866243413536, 0.54803543824857215, -0.68570113183414017},
+      Quat(0.44284832134775831, -0.48777901832640524, 0.51648001486697814, 0.54699669816462981),
+      Vec3{0.47686166616260484, 0.098101813122666665, 0.50615207175457144}}},
+    {"Shuttle 144 (102°, was no_convergence)",
+     kShuttle,
+     {Quat(0.040365041434833999, -0.62073375247353468, 0.49358651060107706, -0.60780969762150194),
+      Vec3{-0.56223347337809049, 0.12423687857220959, 1.2164096891823875},
+      Quat(0.31189202371646468, 0.16588466494329468, 0.46454276589165289, -0.81203796840814779),
+      Vec3{-0.53348099313153663, 0.079967523714293609, 0.0079087528423080356}}},
+    {"ISS 140 (113°, was no_convergence)",
+     kIss,
+     {Quat(0.57402791142155174, 0.27128847739024792, -0.34755324335007864, 0.690000914478476),
+      Vec3{0.71604222861329059, -1.1276733964278605, 0.467609419368539},
+      Quat(0.91433389437365464, -0.11652836896898286, 0.30634622511138676, 0.23783746379605264),
+      Vec3{0.014188116844353813, 0.002107121428411705, 0.015929321582358397}}},
+    {"ISS 58 (161°, was iteration_limit)",
+     kIss,
+     {Quat(-0.38534126103424726, 0.90156195171545461, 0.13072494816835128, -0.14700050234587067),
+      Vec3{-0.82492256926464258, -0.15575455494978541, -0.41054104100987604},
+      Quat(-0.091991137710667095, 0.289069013617064, -0.95035552631666331, 0.069290039316867391),
+      Vec3{0.058513747197930295, -0.24436802078469619, -0.0096377316876634263}}},
+}};
+
+TEST(OptimalTorque, FormerSweepFailuresConvergeBelowTheKinematicOptimum) {
+  for (const SweepCase& c : kFormerFailures) {
+    const double scale = c.inertia.sum() / 3.0;  // solve()'s dimensionless inertia (vehicle.hpp)
+    const Mat3 I = Mat3(c.inertia.asDiagonal()) / scale;
+    // The guard lifted as in SameRequestSameBitsUnderLoad (a sanitizer on a busy machine): the work budget decides.
+    OptimalTorqueOptions o;
+    o.time_budget_s = 1e6;
+    o.kinematic.time_budget_s = 1e6;
+    OptimalTorqueReport rep;
+    const Result<TorqueLaw> law = solve_optimal_torque(c.bc, I, o, &rep);
+    ASSERT_TRUE(law.ok()) << c.name << ": " << law.error().message();
+    EXPECT_GE(rep.multiple_shooting_seeds, 1) << c.name;  // the path this test is about
+    EXPECT_LE(check_dynamics(law.value(), c.bc).max(), 1e-9) << c.name;
+    // Below the kinematic optimum flown by the same body, as solve() gives it (physical units, T = 1 s): by at least
+    // 2 % in each of these cases.
+    const double kin = torque_cost(solved(with_vehicle(c.bc, 1.0, c.inertia), Method::optimal), vehicle(c.inertia));
+    const double J = law->J * scale * scale;
+    EXPECT_LT(J, 0.98 * kin) << c.name;
+    EXPECT_GT(J, 0.1 * kin) << c.name;
+  }
 }
 
 TEST(OptimalTorque, IndependentCheckAndParametersRoundTrip) {

@@ -5,9 +5,12 @@
 // Newton with line search, the Jacobian from forward-mode derivatives carried through the same Taylor steps.
 // Seeds: the kinematic optimum (solve_optimal) turned into the dynamic costates it implies (exact for I = k·E),
 // then, when that fails or lands on an extremal costing more than the kinematic optimum flown by the same body,
-// continuation in the inertia from the sphere of the same trace to I. Every extremal found is checked by an
-// independent RK4 integration of the kinematics and Euler's equations driven by the law's torque; the lowest
-// ∫|M|² is returned. Inertia and time dimensionless (inertia / (trace/3), t / T).
+// multiple shooting seeded by the kinematic optimum's whole trajectory (the torque and costate it implies at every
+// node), continuation in the inertia from the sphere of the same trace to I by multiple shooting and then by
+// single shooting, and continuation in the boundary conditions; multiple-shooting solutions are polished by single
+// shooting. Every extremal found is checked by an independent RK4 integration of the kinematics and Euler's
+// equations driven by the law's torque; the lowest ∫|M|² is returned. Inertia and time dimensionless
+// (inertia / (trace/3), t / T).
 #pragma once
 
 #include "poinsot/solver/error.hpp"
@@ -21,8 +24,9 @@ struct OptimalTorqueOptions {
   int max_newton_iterations = 40;   ///< per seed and per continuation step
   int max_continuation_steps = 48;  ///< along the inertia homotopy
   /// Taylor steps of the shooting integrator over the whole call (residuals and Jacobians, every seed, line-search
-  /// trial and continuation step): the deterministic work budget; spent → iteration_limit. The kinematic seed has
-  /// its own (kinematic.max_taylor_steps). Measured on sweeps: docs/dynamics.md.
+  /// trial and continuation step; a multiple-shooting step carrying derivatives along a whole state counts 5, its
+  /// cost): the deterministic work budget; spent → iteration_limit. The kinematic seed has its own
+  /// (kinematic.max_taylor_steps). Measured on sweeps: docs/dynamics.md.
   long max_taylor_steps = 120000;
   /// Last-resort wall-clock guard for the whole call (kinematic seed included); expired → time_budget. Far above
   /// what max_taylor_steps takes on an idle machine: results do not depend on load below it.
@@ -37,6 +41,7 @@ struct OptimalTorqueReport {
   int seeds_tried = 0;
   int extremals_found = 0;
   int continuation_steps = 0;
+  int multiple_shooting_seeds = 0;     ///< seeds solved by multiple shooting from the kinematic trajectory
   double residual = 0.0;               ///< Newton's terminal residual of the returned extremal (max-norm)
   double check_residual = 0.0;         ///< the independent check's terminal residual
   double kinematic_torque_cost = 0.0;  ///< ∫|M|² of the kinematic optimum flown by the same body (dimensionless)
