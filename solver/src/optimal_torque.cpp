@@ -29,9 +29,9 @@ constexpr int kMaxShootSteps = 4000;
 constexpr double kDivergence = 1e8;
 constexpr int kMaxHalvings = 12;
 constexpr double kSegmentTolerance = 1e-9;  // defects (max-norm) at which the polish by single shooting takes over
-// A Taylor step carrying derivatives along a whole state (13 directions) costs about five carrying six (measured,
-// 250 vs 50 µs): it is charged so to the work budget, which then bounds the time as before.
-constexpr int kWholeStateStepCost = 5;
+// A Taylor step carrying derivatives along a whole state (13 directions) costs about two carrying six (measured,
+// 50–60 vs 23–35 µs): it is charged so to the work budget, which then bounds the time as before.
+constexpr int kWholeStateStepCost = 2;
 constexpr int kMaxTrajectoryIterations = 20;
 // The direct seed's Newton run: those that converge take at most 15 iterations on 98 % of the anisotropic sweeps;
 // beyond that multiple shooting is cheaper than iterating on.

@@ -31,7 +31,10 @@ constexpr int kMinOrder = 4;
 // Components: Λ (w, x, y, z), ω, M, μ, and the running cost J.
 constexpr int kQ = 0, kW = 4, kM = 7, kU = 10, kJ = 13, kDim = 14;
 
-/// A value with derivatives along N directions (forward-mode automatic differentiation).
+/// A value with derivatives along N directions (forward-mode automatic differentiation). The loops over the
+/// directions are unrolled by request: at -O2 GCC 12 leaves them rolled and keeps every temporary in memory, which
+/// made a Taylor step 2–4× (N = 6) and 5–10× (N = 13) slower (bench on the 2 shared cores; the same bits either way,
+/// each direction's arithmetic is unchanged).
 template <int N>
 struct DualN {
   double v = 0.0;
@@ -42,24 +45,28 @@ using Dual = DualN<6>;
 template <int N>
 inline DualN<N> operator+(const DualN<N>& a, const DualN<N>& b) noexcept {
   DualN<N> r{a.v + b.v, {}};
+#pragma GCC unroll 16
   for (int i = 0; i < N; ++i) r.d[i] = a.d[i] + b.d[i];
   return r;
 }
 template <int N>
 inline DualN<N> operator-(const DualN<N>& a, const DualN<N>& b) noexcept {
   DualN<N> r{a.v - b.v, {}};
+#pragma GCC unroll 16
   for (int i = 0; i < N; ++i) r.d[i] = a.d[i] - b.d[i];
   return r;
 }
 template <int N>
 inline DualN<N> operator*(const DualN<N>& a, const DualN<N>& b) noexcept {
   DualN<N> r{a.v * b.v, {}};
+#pragma GCC unroll 16
   for (int i = 0; i < N; ++i) r.d[i] = a.v * b.d[i] + b.v * a.d[i];
   return r;
 }
 template <int N>
 inline DualN<N> operator*(double s, const DualN<N>& a) noexcept {
   DualN<N> r{s * a.v, {}};
+#pragma GCC unroll 16
   for (int i = 0; i < N; ++i) r.d[i] = s * a.d[i];
   return r;
 }

@@ -278,7 +278,7 @@ TEST(OptimalTorque, RestToRestAboutAPrincipalAxisIsThePlaneRotation) {
 }
 
 // A 170° turn of the Shuttle-like body with boundary rates of 1 rad per manoeuvre time: the kinematic seed lands
-// on a dearer extremal and multiple shooting from the kinematic trajectory is needed (about 3,100 Taylor steps,
+// on a dearer extremal and multiple shooting from the kinematic trajectory is needed (about 2,700 Taylor steps,
 // measured; the single-shooting inertia homotopy that found the same extremal before took 27,000).
 BoundaryConditions hard_shuttle_case() {
   const Quat q0 = Quat(0.9, 0.1, -0.3, 0.2).normalized();

@@ -24,7 +24,7 @@ struct OptimalTorqueOptions {
   int max_newton_iterations = 40;   ///< per seed and per continuation step
   int max_continuation_steps = 48;  ///< along the inertia homotopy
   /// Taylor steps of the shooting integrator over the whole call (residuals and Jacobians, every seed, line-search
-  /// trial and continuation step; a multiple-shooting step carrying derivatives along a whole state counts 5, its
+  /// trial and continuation step; a multiple-shooting step carrying derivatives along a whole state counts 2, its
   /// cost): the deterministic work budget; spent → iteration_limit. The kinematic seed has its own
   /// (kinematic.max_taylor_steps). Measured on sweeps: docs/dynamics.md.
   long max_taylor_steps = 120000;
