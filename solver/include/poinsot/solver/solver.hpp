@@ -1,4 +1,13 @@
 // Poinsot's solver entry point: validate, solve with the chosen method, verify independently, return.
+//
+// Threading: the whole solver is re-entrant. Every call works on its arguments and its own stack (fixed-size Eigen
+// types, no allocation); there is no mutable static or global state, no cache shared between calls, no random
+// generator, and the wall-clock guards only read steady_clock (a guard that fires under load is a time_budget error,
+// not a different answer). The one static object is quasi_optimal.cpp's seed grid,
+// a function-local `static const` built once under C++'s thread-safe initialisation and only read after. So any
+// number of threads may call solve(), solve_for_vehicle() and solve_min_T() at once, each with its own SolveReport;
+// the answers are the bits of a serial run (tests/solver/test_reentrant.cpp, run under TSan by
+// scripts/sanitize.sh tsan). A Profile / VerifiedProfile is a value: const methods may be called from any thread.
 #pragma once
 
 #include <array>
@@ -57,7 +66,7 @@ struct SolveReport {
 /// from an unsolvable one). "auto": eigenaxis or regular_precession where they apply (they are the optimum);
 /// otherwise both quasi_optimal and optimal (seeded by the closed form), and the lower-J verified profile.
 /// `report`, when given, receives the candidates tried and the input warnings (a quaternion normalised from a norm
-/// off 1 by more than rounding). Allocation-free; thread-safe (no shared state); deterministic.
+/// off 1 by more than rounding). Allocation-free; re-entrant (see Threading above); deterministic.
 ///
 /// With a vehicle or actuator limits in the spec (solve_for_vehicle): optimal_torque is available, "auto" returns
 /// the candidate cheapest in ∫|M|² dt (torque_cost), and a profile exceeding a limit is limit_exceeded.
