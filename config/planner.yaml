@@ -18,5 +18,6 @@ planner:
   max_epoch_age_s: 1.0        # --max-epoch-age [s]: an epoch further in the past is rejected stale_epoch
   max_epoch_lead_s: 86400.0   # --max-epoch-lead [s]: an epoch further ahead is rejected bad_epoch
   use_sim_time: false         # --use-sim-time / --no-use-sim-time: mission clock from poinsot/clock, else UNIX time
+  worker_threads: 1           # --worker-threads: 1..16; requests sharded by spacecraft id (one spacecraft keeps its order)
   watchdog_period_s: 15.0     # --watchdog-period [s]: a request held longer turns the planner degraded (docs/events.md)
   inject_delay_ms: 0          # --inject-delay-ms: fault injection, tests only: sleep before each solve

@@ -117,6 +117,8 @@ tp::ManeuverStatus Core::cancelled_status(const tp::ManeuverRequest& r, PlannerE
 std::vector<tp::ManeuverStatus> Core::command(const tp::ManeuverCommand& c) {
   std::vector<tp::ManeuverStatus> out;
   if (!served_.empty() && !served_.contains(c.spacecraft_id)) return out;
+  // All of it under the lock: a command is rare and short (no solve), and it reads and changes every shared set.
+  std::lock_guard lock(m_);
   if (!commands_seen_.insert(key_of(c.spacecraft_id, c.command_id))) return out;  // a re-sent command
   const double now = clock_();
   std::erase_if(planned_, [&](const Planned& p) { return p.end_s <= now; });
@@ -158,7 +160,12 @@ Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(cons
     return {Outcome::Kind::not_served, {}, std::nullopt};
   }
   const std::string key = key_of(r.spacecraft_id, r.request_id);
-  if (!seen_.insert(key)) {
+  bool fresh = false;
+  {
+    std::lock_guard lock(m_);
+    fresh = seen_.insert(key);
+  }
+  if (!fresh) {
     duplicates_.fetch_add(1, std::memory_order_relaxed);
     spdlog::debug("duplicate request {} ignored (already answered)", r.request_id);
     return {Outcome::Kind::duplicate, {}, std::nullopt};
@@ -172,11 +179,15 @@ Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(cons
   if (!std::isfinite(r.sample_period_s) || r.sample_period_s < 0.0 || !std::isfinite(r.epoch_s)) {
     return answer(solver::ErrorCode::bad_request, "sample_period_s and epoch_s must be finite, period >= 0", 0.0);
   }
-  if (const auto pc = precancelled_.find(key); pc != precancelled_.end()) {
-    Outcome out{Outcome::Kind::answered, status_of(r, PlannerError::cancelled, pc->second, 0.0), std::nullopt};
-    precancelled_.erase(pc);
-    cancelled_.fetch_add(1, std::memory_order_relaxed);
-    return out;
+  {
+    std::unique_lock lock(m_);
+    if (const auto pc = precancelled_.find(key); pc != precancelled_.end()) {
+      const std::string why = std::move(pc->second);
+      precancelled_.erase(pc);
+      lock.unlock();
+      cancelled_.fetch_add(1, std::memory_order_relaxed);
+      return {Outcome::Kind::answered, status_of(r, PlannerError::cancelled, why, 0.0), std::nullopt};
+    }
   }
   // epoch_s = 0 is "as soon as possible" (set after the solve); any other epoch is checked against the clock.
   if (r.epoch_s != 0.0) {
@@ -221,8 +232,11 @@ Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(cons
   }();
   const double solve_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   solves_.fetch_add(1, std::memory_order_relaxed);
-  solve_time_sum_us_.store(solve_time_sum_us_.load() + solve_us);
-  if (solve_us > solve_time_max_us_.load()) solve_time_max_us_.store(solve_us);
+  // Several workers at once: a read-modify-write for the sum, a compare-exchange for the max.
+  solve_time_sum_us_.fetch_add(solve_us, std::memory_order_relaxed);
+  double max_us = solve_time_max_us_.load(std::memory_order_relaxed);
+  while (solve_us > max_us && !solve_time_max_us_.compare_exchange_weak(max_us, solve_us, std::memory_order_relaxed)) {
+  }
 
   if (!result) {
     return answer(result.error().code(), result.error().message(), solve_us);
@@ -242,6 +256,7 @@ Outcome Core::handle(const tp::ManeuverRequest& r, const std::function<void(cons
     out.status.error_message += report.warning(i);
   }
   out.profile = std::move(encoded).value();
+  std::lock_guard lock(m_);
   if (planned_.size() >= kMaxPlanned) planned_.pop_front();
   planned_.push_back(Planned{r, epoch_s + r.T_s});
   return out;

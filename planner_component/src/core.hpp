@@ -11,8 +11,13 @@
 // cancelled when it arrives), abort marks every planned request of the spacecraft that has not ended.
 //
 // Contract: handle() and command() allocate (profile, strings), handle() blocks for the solve (plus
-// config.inject_delay_ms); both are for one thread; the counters are atomics, readable from any thread (the
-// heartbeat).
+// config.inject_delay_ms). Both are thread-safe, for the planner's worker pool: the state they share (the
+// de-duplication memory, the command ids seen, the planned requests cancel/abort can reach, the cancels that came
+// first) is under one mutex, held for those look-ups and updates only, never during the solve (the solver is
+// re-entrant: solver.hpp); the counters are atomics, readable from any thread (the heartbeat). What the core does not
+// order is requests of one spacecraft against each other: a caller with several threads keeps each spacecraft on one
+// of them (the planner shards by spacecraft id, planner.hpp), so that a cancel and its request, and a spacecraft's
+// answers, keep their order.
 #pragma once
 
 #include <atomic>
@@ -20,6 +25,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -49,9 +55,12 @@ struct PlannerConfig {
   double max_epoch_age_s = 1.0;       ///< an epoch further in the past is rejected stale_epoch [s]
   double max_epoch_lead_s = 86400.0;  ///< an epoch further ahead is rejected bad_epoch [s]
   bool use_sim_time = false;          ///< the mission clock is poinsot/clock (the ports read it), else UNIX time
+  /// Worker threads of the planner (planner.hpp): requests are sharded by spacecraft id, one queue per worker. 1 is
+  /// the single worker in arrival order. The core itself is thread-safe and does not read this.
+  std::size_t worker_threads = 1;
 };
 
-/// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (worker thread only).
+/// Remembers the last `capacity` keys; storage reserved at construction. Not thread-safe (Core locks it).
 class RecentKeys {
  public:
   explicit RecentKeys(std::size_t capacity);
@@ -136,7 +145,8 @@ class Core {
 
   PlannerConfig config_;
   ClockFn clock_;
-  std::set<std::string> served_;
+  std::set<std::string> served_;  ///< read-only after construction: no lock
+  std::mutex m_;                  ///< guards the four below, never held during a solve
   RecentKeys seen_;
   RecentKeys commands_seen_;
   std::deque<Planned> planned_;                      ///< oldest first; pruned when ended

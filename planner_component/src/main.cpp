@@ -36,8 +36,12 @@ int run(int argc, char** argv) {
            "an epoch further ahead is rejected bad_epoch [s]", CLI::Range(0.0, 3.2e7))
       .add("use_sim_time", "--use-sim-time,!--no-use-sim-time", c.use_sim_time,
            "mission clock from poinsot/clock (a faster-than-real-time sim) instead of UNIX time")
+      .add("worker_threads", "--worker-threads", c.worker_threads,
+           "worker threads solving requests; requests are sharded by spacecraft id, so one spacecraft's answers keep "
+           "their order (1 = one worker, arrival order)",
+           CLI::Range(std::size_t{1}, std::size_t{16}))
       .add("watchdog_period_s", "--watchdog-period", c.watchdog_period_s,
-           "a request held by the worker longer than this turns the planner degraded [s]", CLI::Range(0.05, 86400.0))
+           "a request held by a worker longer than this turns the planner degraded [s]", CLI::Range(0.05, 86400.0))
       .add("inject_delay_ms", "--inject-delay-ms", c.inject_delay_ms,
            "fault injection, tests only: sleep this long before each solve (a slow, stuck or killed planner)",
            CLI::Range(0, 3'600'000));

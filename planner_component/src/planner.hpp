@@ -2,10 +2,18 @@
 // ReferenceProfile and exactly one ManeuverStatus per distinct request out. docs/planner.md describes topics, QoS,
 // parameters and limits.
 //
-// Threading: the request callback (a middleware thread) only enqueues; one worker thread runs the core in arrival
-// order, so a slow solve never blocks the middleware and statuses leave in request order. The main thread (run())
-// watches the worker: a request held longer than watchdog_period_s turns the planner `degraded` (docs/planner.md).
-// Lifecycle (component_kit/lifecycle.hpp): configure() creates every DDS entity, activate() starts the worker and
+// Threading: the request and command callbacks (middleware threads) only enqueue. `worker_threads` workers run the
+// core, each with its own queue: a request goes to worker lane_of(spacecraft_id), so one spacecraft's requests are
+// solved, and its statuses leave, in arrival order, while other spacecraft's are solved beside them (the solver is
+// re-entrant, solver.hpp; the core locks its shared state, core.hpp). With one worker (the default) that is the single
+// queue in arrival order. A command goes to the worker of its spacecraft and is served before that worker's queued
+// requests (a cancel must not wait; it waits at most for the request in hand). The main thread (run()) watches every
+// worker: any request held longer than watchdog_period_s turns the planner `degraded` (docs/planner.md).
+// Locks: each worker's queue under its own mutex; the pending-request count (queue_capacity bounds the sum over the
+// workers) and the drop flag are atomics; the retained statuses under retention_m_, held while they are retired (an
+// acknowledgement query and an unregistration per status); the stage histograms and counters are atomics. The writers
+// are thread-safe (transport.hpp), so workers write statuses and profiles without a lock of ours.
+// Lifecycle (component_kit/lifecycle.hpp): configure() creates every DDS entity, activate() starts the workers and
 // the heartbeat, shutdown() stops both and deletes the participant.
 #pragma once
 
@@ -17,8 +25,10 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "core.hpp"
 #include "poinsot/component/lifecycle.hpp"
@@ -36,8 +46,10 @@ class Planner final : public component::ComponentBase {
 
   /// Until shutdown: checks the worker's watchdog every min(100 ms, period / 10) (degraded <-> active).
   int run(component::Shutdown& shutdown) override;
-  /// One watchdog check at `now` (run() calls it; tests too).
+  /// One watchdog check at `now` over every worker (run() calls it; tests too).
   void check_watchdog(component::Watchdog::Clock::time_point now);
+  /// The worker (0..workers-1) that serves `spacecraft_id`: FNV-1a of the id modulo `workers`, the same in every run.
+  [[nodiscard]] static std::size_t lane_of(std::string_view spacecraft_id, std::size_t workers) noexcept;
 
  private:
   bool on_configure() override;
@@ -46,12 +58,30 @@ class Planner final : public component::ComponentBase {
   void on_release() override;
   void fill_heartbeat(transport::Heartbeat& hb) const override;
 
+  /// One worker: its queues, its thread, its watchdog.
+  struct Lane {
+    explicit Lane(component::Watchdog::Clock::duration period) : watchdog(period) {}
+    std::mutex m;
+    std::condition_variable cv;
+    std::deque<transport::ManeuverRequest> queue;         ///< under m
+    std::deque<StageTiming::Clock::time_point> taken_at;  ///< under m, parallel to queue: when the callback took each
+    std::deque<transport::ManeuverCommand> commands;      ///< under m; served before queued requests
+    bool stopping = false;                                ///< under m
+    std::thread thread;
+    component::Watchdog watchdog;
+    std::mutex in_hand_m;
+    std::string in_hand;  ///< under in_hand_m: the request this worker holds ("" when idle), for the event's text
+  };
+
   void on_request(const transport::ManeuverRequest& r);
   void on_command(const transport::ManeuverCommand& c);
-  void worker();
+  void worker(Lane& lane);
+  void serve_command(const transport::ManeuverCommand& c);
+  void serve_request(Lane& lane, const transport::ManeuverRequest& r, StageTiming::Clock::time_point taken);
   void publish(const transport::ManeuverRequest& r, Outcome outcome, StageTiming::Clock::time_point taken);
   void answer(const transport::ManeuverStatus& s);
   void retire_acknowledged_statuses();
+  void retire_acknowledged_statuses_locked();
 
   component::MissionClock clock_;  // before core_, which reads it
   Core core_;
@@ -61,21 +91,16 @@ class Planner final : public component::ComponentBase {
   std::optional<transport::Reader<transport::ManeuverCommand>> command_reader_;
   std::optional<transport::Reader<transport::ClockTick>> clock_reader_;  ///< use_sim_time only
 
-  std::mutex queue_m_;
-  std::condition_variable queue_cv_;
-  std::deque<transport::ManeuverRequest> queue_;
-  std::deque<transport::ManeuverCommand> commands_;      ///< served before queued requests (a cancel must not wait)
-  std::deque<StageTiming::Clock::time_point> taken_at_;  // parallel to queue_: when the callback received each
-  bool stopping_ = false;
-  std::thread worker_;
-  std::deque<std::pair<std::string, std::string>> retained_statuses_;  // (spacecraft, request) oldest first; worker
+  std::vector<std::unique_ptr<Lane>> lanes_;  ///< worker_threads of them, made in the constructor
+  std::atomic<std::size_t> pending_{0};       ///< requests queued over every lane (bounded by queue_capacity)
+  std::atomic<bool> dropping_{false};         ///< the last request found the queues full (one event per run of drops)
 
-  StageTiming timing_;     // per-stage latency histograms (stage_timing.hpp)
-  bool dropping_ = false;  ///< under queue_m_: the last request found the queue full (one event per run of drops)
+  std::mutex retention_m_;
+  std::deque<std::pair<std::string, std::string>> retained_statuses_;  ///< under retention_m_: (spacecraft, request)
+  std::atomic<std::size_t> retained_count_{
+      0};  ///< retained_statuses_.size(), for the idle workers' look without a lock
 
-  component::Watchdog watchdog_;
-  std::mutex in_hand_m_;
-  std::string in_hand_;  ///< under in_hand_m_: the request the worker holds ("" when idle), for the event's text
+  StageTiming timing_;  // per-stage latency histograms (stage_timing.hpp)
 
   // Counters of what went out, read by the heartbeat thread (the core counts the rest).
   std::atomic<std::uint64_t> received_{0}, answered_{0}, rejected_{0}, failed_{0}, queue_dropped_{0};

@@ -1,7 +1,7 @@
 // Where a request's time goes inside the planner (issue 15): steady_clock stamps at each hand-off, folded into one
-// fixed-size log-binned histogram per stage. No allocation and no lock of its own on the request path: each stage has
-// one writer at a time (`take` under the queue lock, the rest on the worker thread), the bins are relaxed atomics so
-// the heartbeat and shutdown threads may read them at any time. Printed at shutdown (info) and each heartbeat (debug).
+// fixed-size log-binned histogram per stage. No allocation and no lock on the request path: every field is a relaxed
+// atomic, updated by any number of writers at once (the middleware callbacks and every worker of the pool), and read
+// by the heartbeat and shutdown threads at any time. Printed at shutdown (info) and each heartbeat (debug).
 #pragma once
 
 #include <algorithm>
@@ -29,9 +29,11 @@ class LatencyHistogram {
     const int bin = ratio <= 1.0 ? 0 : std::min(kBins - 1, 1 + static_cast<int>(4.0 * std::log2(ratio)));
     bins_[static_cast<std::size_t>(bin)].fetch_add(1, std::memory_order_relaxed);
     count_.fetch_add(1, std::memory_order_relaxed);
-    // Single writer per histogram: a load and store is enough for the sum and the max.
-    sum_us_.store(sum_us_.load(std::memory_order_relaxed) + us, std::memory_order_relaxed);
-    if (us > max_us_.load(std::memory_order_relaxed)) max_us_.store(us, std::memory_order_relaxed);
+    // Several writers (worker pool): a read-modify-write for the sum, a compare-exchange for the max.
+    sum_us_.fetch_add(us, std::memory_order_relaxed);
+    double max = max_us_.load(std::memory_order_relaxed);
+    while (us > max && !max_us_.compare_exchange_weak(max, us, std::memory_order_relaxed)) {
+    }
   }
   [[nodiscard]] std::uint64_t count() const noexcept { return count_.load(std::memory_order_relaxed); }
   [[nodiscard]] double mean_us() const noexcept {
