@@ -186,8 +186,15 @@ struct PlannerOnInproc {
       if (!tp::is_final(s.code)) return;  // `accepted` comes before each answer
       std::lock_guard lock(m);
       statuses.push(s);
+      outputs.push("status " + s.request_id);
+    })));
+    profile_reader.emplace(take(participant->create_reader<tp::ReferenceProfile>([this](const tp::ReferenceProfile& p) {
+      std::lock_guard lock(m);
+      profiles.push(p);
+      outputs.push("profile " + p.request_id);
     })));
     writer.emplace(take(participant->create_writer<tp::ManeuverRequest>()));
+    command_writer.emplace(take(participant->create_writer<tp::ManeuverCommand>()));
   }
   // The planner first: its shutdown still publishes (the final heartbeat and events) into the histories below.
   ~PlannerOnInproc() { planner.reset(); }
@@ -206,12 +213,16 @@ struct PlannerOnInproc {
   std::optional<tp::Reader<tp::Heartbeat>> heartbeat_reader;
   std::optional<tp::Reader<tp::EventReport>> event_reader;
   std::optional<tp::Reader<tp::ManeuverStatus>> status_reader;
+  std::optional<tp::Reader<tp::ReferenceProfile>> profile_reader;
   std::optional<tp::Writer<tp::ManeuverRequest>> writer;
+  std::optional<tp::Writer<tp::ManeuverCommand>> command_writer;
   std::unique_ptr<poinsot::planner::Planner> planner;
   std::mutex m;
   History<std::string> states;
   History<tp::EventReport> events;
   History<tp::ManeuverStatus> statuses;
+  History<tp::ReferenceProfile> profiles;
+  History<std::string> outputs;  ///< "profile <id>" and "status <id>", in the order the planner wrote them
 };
 
 }  // namespace
@@ -299,4 +310,174 @@ TEST(OperationsTester, PlannerRaisesOneEventPerRejectionWithTheCode) {
   EXPECT_EQ(e.text.rfind("request bad-T (sc-1): bad_duration: ", 0), 0U) << e.text;
   EXPECT_EQ(e.severity, tp::EventSeverity::warning);
   EXPECT_EQ(t.events.count([](const tp::EventReport& x) { return x.event_id == 10; }), 1U);
+}
+
+// --- The worker pool (worker_threads > 1, issue 15) --------------------------------------------------------------
+
+namespace {
+
+using poinsot::planner::Planner;
+
+/// Spacecraft ids "<prefix>00", "<prefix>01", ... until each of the two workers serves at least `per_lane`.
+std::vector<std::string> spacecraft_on_both_lanes(const std::string& prefix, std::size_t per_lane) {
+  std::vector<std::string> ids;
+  std::size_t on[2] = {0, 0};
+  for (int i = 0; on[0] < per_lane || on[1] < per_lane; ++i) {
+    const std::string id = prefix + (i < 10 ? "0" : "") + std::to_string(i);
+    ++on[Planner::lane_of(id, 2)];
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+std::string first_on_lane(std::size_t lane, const std::string& prefix) {
+  for (int i = 0;; ++i) {
+    const std::string id = prefix + std::to_string(i);
+    if (Planner::lane_of(id, 2) == lane) return id;
+  }
+}
+
+tp::ManeuverCommand command(const std::string& id, const std::string& spacecraft, tp::CommandKind kind,
+                            const std::string& target = "") {
+  tp::ManeuverCommand c;
+  c.command_id = id;
+  c.spacecraft_id = spacecraft;
+  c.requester = "test";
+  c.kind = kind;
+  c.target_request_id = target;
+  return c;
+}
+
+}  // namespace
+
+TEST(OperationsTester, ShardOfASpacecraftIsFixedAndEveryWorkerGetsSome) {
+  // One worker: everything on it. Several: FNV-1a of the id, so the shard never changes between runs or builds.
+  EXPECT_EQ(Planner::lane_of("sc-1", 1), 0U);
+  EXPECT_EQ(Planner::lane_of("", 4), 14695981039346656037ULL % 4);  // FNV-1a's offset basis: the hash of ""
+  std::size_t on[4] = {0, 0, 0, 0};
+  for (int i = 0; i < 1000; ++i) ++on[Planner::lane_of("sc-" + std::to_string(i), 4)];
+  for (std::size_t n : on) EXPECT_GT(n, 200U) << "1000 ids over 4 workers";
+}
+
+// Two workers, 20+ spacecraft on both, 8 requests each written round-robin (alternately quasi_optimal and auto),
+// every first one re-sent, one bad request per spacecraft: each request answered exactly once, each spacecraft's
+// answers in its request order, each ok answer's profile written before its status, with the paper's costs.
+TEST(OperationsTester, PlannerPoolOfTwoAnswersEachRequestOnceInEachSpacecraftsOrder) {
+  poinsot::planner::PlannerConfig config;
+  config.worker_threads = 2;
+  config.status_retention = 16;  // retirement runs all along, from both workers
+  PlannerOnInproc t(33, config);
+  ASSERT_TRUE(t.planner->configure());
+  ASSERT_TRUE(t.planner->activate());
+  const std::vector<std::string> fleet = spacecraft_on_both_lanes("sc-", 10);
+  constexpr int kRounds = 8;
+  std::map<std::string, std::vector<std::string>> expected;  // spacecraft -> request ids in request order
+  for (int k = 0; k < kRounds; ++k) {
+    for (const std::string& sc : fleet) {
+      auto r = poinsot::tester::paper_request(sc + "-" + std::to_string(k), sc);
+      r.method = k % 2 == 0 ? "quasi_optimal" : "auto";
+      if (k == 3) r.T_s = -1.0;  // rejected bad_duration, in its place in the order
+      ASSERT_TRUE(t.writer->write(r).ok());
+      if (k == 0) {
+        ASSERT_TRUE(t.writer->write(r).ok());  // a re-send: a duplicate, never a second answer
+      }
+      expected[sc].push_back(r.request_id);
+    }
+  }
+  const std::size_t n = fleet.size() * kRounds;
+  ASSERT_TRUE(t.wait_for([&] { return t.statuses.size() >= n; }, 120s)) << t.statuses.size() << " of " << n;
+  std::this_thread::sleep_for(100ms);  // nothing more may come
+  t.planner->shutdown();
+  std::lock_guard lock(t.m);
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, n);
+  std::map<std::string, std::vector<std::string>> answered;
+  std::map<std::string, std::size_t> written_at;  // "profile <id>" / "status <id>" -> position in outputs
+  for (std::size_t i = 0; i < t.outputs.size(); ++i) written_at.emplace(t.outputs.at(i), i);
+  std::map<std::string, double> J_nd;
+  for (const tp::ReferenceProfile& p : t.profiles.all()) J_nd[p.request_id] = p.J_nd;
+  for (const tp::ManeuverStatus& s : t.statuses.all()) {
+    answered[s.spacecraft_id].push_back(s.request_id);
+    const int k = std::stoi(s.request_id.substr(s.request_id.rfind('-') + 1));
+    if (k == 3) {
+      EXPECT_EQ(s.code, tp::StatusCode::rejected) << s.request_id;
+      EXPECT_EQ(s.error_code, "bad_duration") << s.request_id;
+      continue;
+    }
+    ASSERT_EQ(s.code, tp::StatusCode::ok) << s.request_id << ": " << s.error_code << " " << s.error_message;
+    ASSERT_TRUE(written_at.contains("profile " + s.request_id)) << s.request_id;
+    EXPECT_LT(written_at.at("profile " + s.request_id), written_at.at("status " + s.request_id)) << s.request_id;
+    // Paper §9: the closed form's 0.47967, the true optimum's 0.47813 (auto picks the lower).
+    EXPECT_NEAR(J_nd.at(s.request_id), k % 2 == 0 ? 0.47967 : 0.47813, 5e-5) << s.request_id;
+  }
+  EXPECT_EQ(answered, expected);  // every request once, each spacecraft in its own order
+  EXPECT_EQ(t.events.count([](const tp::EventReport& e) {
+    return e.event_id == static_cast<std::uint32_t>(pc::EventId::request_rejected);
+  }),
+            fleet.size());
+}
+
+// Commands go to the worker of their spacecraft, ahead of its queue: a cancel and an abort on each worker's
+// spacecraft, and a cancel that overtakes its request.
+TEST(OperationsTester, PlannerPoolCommandsReachTheWorkerOfTheirSpacecraft) {
+  poinsot::planner::PlannerConfig config;
+  config.worker_threads = 2;
+  PlannerOnInproc t(34, config);
+  ASSERT_TRUE(t.planner->configure());
+  ASSERT_TRUE(t.planner->activate());
+  const std::string a = first_on_lane(0, "sc-a");
+  const std::string b = first_on_lane(1, "sc-b");
+  ASSERT_TRUE(t.writer->write(poinsot::tester::paper_request("a-1", a)).ok());
+  ASSERT_TRUE(t.writer->write(poinsot::tester::paper_request("b-1", b)).ok());
+  ASSERT_TRUE(t.wait_for([&] { return t.statuses.size() == 2; }, 30s));
+  ASSERT_TRUE(t.command_writer->write(command("cancel-b-1", b, tp::CommandKind::cancel, "b-1")).ok());
+  ASSERT_TRUE(t.command_writer->write(command("abort-a", a, tp::CommandKind::abort)).ok());
+  ASSERT_TRUE(t.command_writer->write(command("cancel-b-2", b, tp::CommandKind::cancel, "b-2")).ok());
+  ASSERT_TRUE(t.wait_for([&] { return t.statuses.size() == 4; }, 30s));
+  ASSERT_TRUE(t.writer->write(poinsot::tester::paper_request("b-2", b)).ok());
+  ASSERT_TRUE(t.wait_for([&] { return t.statuses.size() == 5; }, 30s));
+  t.planner->shutdown();
+  std::lock_guard lock(t.m);
+  POINSOT_ASSERT_HISTORY_SIZE(t.statuses, 5);
+  std::map<std::string, std::vector<std::string>> by_request;  // request -> "code error_code", in order
+  for (const tp::ManeuverStatus& s : t.statuses.all()) {
+    by_request[s.request_id].push_back(std::string(tp::to_string(s.code)) + " " + s.error_code);
+  }
+  using V = std::vector<std::string>;
+  EXPECT_EQ(by_request["a-1"], (V{"ok ", "cancelled aborted"}));
+  EXPECT_EQ(by_request["b-1"], (V{"ok ", "cancelled cancelled"}));
+  EXPECT_EQ(by_request["b-2"], (V{"cancelled cancelled"}));  // answered cancelled without a solve
+}
+
+// The watchdog looks at every worker: a request stuck on the second one turns the planner degraded and names it.
+TEST(OperationsTester, PlannerPoolWatchdogSeesTheSecondWorker) {
+  poinsot::planner::PlannerConfig config;
+  config.worker_threads = 2;
+  config.watchdog_period_s = 0.2;
+  config.inject_delay_ms = 400;
+  PlannerOnInproc t(35, config);
+  ASSERT_TRUE(t.planner->configure());
+  ASSERT_TRUE(t.planner->activate());
+  ASSERT_TRUE(t.writer->write(poinsot::tester::paper_request("held-2", first_on_lane(1, "sc-"))).ok());
+  const auto end = Clock::now() + 5s;
+  while (t.planner->state() != pc::LifecycleState::degraded && Clock::now() < end) {
+    t.planner->check_watchdog(Clock::now() + 300ms);
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_EQ(t.planner->state(), pc::LifecycleState::degraded);
+  ASSERT_TRUE(
+      t.wait_for([&] { return t.events.count([](const tp::EventReport& e) { return e.event_id == 40; }) == 1; }, 2s));
+  {
+    std::lock_guard lock(t.m);
+    const tp::EventReport& e = *std::find_if(t.events.all().begin(), t.events.all().end(),
+                                             [](const tp::EventReport& x) { return x.event_id == 40; });
+    EXPECT_NE(e.text.find("worker 2 of 2 has held request held-2"), std::string::npos) << e.text;
+  }
+  ASSERT_TRUE(t.wait_for([&] { return t.statuses.size() == 1; }, 10s));
+  const auto end2 = Clock::now() + 5s;
+  while (t.planner->state() != pc::LifecycleState::active && Clock::now() < end2) {
+    t.planner->check_watchdog(Clock::now());
+    std::this_thread::sleep_for(1ms);
+  }
+  EXPECT_EQ(t.planner->state(), pc::LifecycleState::active);
+  t.planner->shutdown();
 }
