@@ -10,7 +10,7 @@
 #
 # Knobs: BUILD_DIR=build VENDOR=cyclonedds (planner and requester) N_BURST=2000 METHOD=quasi_optimal
 #        N_SEQ=0 (> 0: that many sequential single requests, one requester process each, instead of the burst)
-#        LOG_LEVEL=info (the planner's; the per-request lines are part of what is measured) PROFILE= (or callgrind)
+#        LOG_LEVEL=info (the planner's; its per-request answer line is debug: LOG_LEVEL=debug measures it) PROFILE= (or callgrind)
 #        OUT= (a file to write the markdown table to; default stdout only) CALLGRIND_OUT= (keep the raw profile there)
 #        RESULTS=1 (also put the table into bench/RESULTS.md as section planner-stages-<vendor>-<burst|seq>)
 set -euo pipefail

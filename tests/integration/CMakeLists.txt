@@ -1,5 +1,5 @@
 # Multi-process tests: real planner, sim, monitor and `poinsot request` processes on localhost.
-# Each test has its own DDS domain id (181..188 and 135..138 here, 190..199 for test_faults) so that ctest -j runs them in parallel; all use the project's
+# Each test has its own DDS domain id (181..188 and 135..138 here, 190..199 and 139, 140 for test_faults) so that ctest -j runs them in parallel; all use the project's
 # loopback-only configuration. Labels: integration; interop where vendors are mixed.
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -56,8 +56,12 @@ poinsot_fault_test(SimKilledMidManeuverFliesProfileAgain "integration")
 poinsot_fault_test(PlannerRetiresOldStatuses "integration")
 poinsot_fault_test(PlannerRetiresUnderBurstFastdds "integration")
 poinsot_fault_test(PlannerRetiresUnderBurstCyclonedds "integration")
+# The worker pool (worker_threads 2) under a 360-request fleet burst, per vendor (domains 139, 140).
+poinsot_fault_test(PlannerPoolKeepsEachSpacecraftsOrderCyclonedds "integration")
+poinsot_fault_test(PlannerPoolKeepsEachSpacecraftsOrderFastdds "integration")
 # A 300-request burst loads both cores for a second or two: alone, so that it does not starve the best-effort
 # telemetry of the flight tests running beside it.
 set_tests_properties(integration.PlannerRetiresUnderBurstFastdds integration.PlannerRetiresUnderBurstCyclonedds
-                     PROPERTIES RUN_SERIAL TRUE)
+                     integration.PlannerPoolKeepsEachSpacecraftsOrderCyclonedds
+                     integration.PlannerPoolKeepsEachSpacecraftsOrderFastdds PROPERTIES RUN_SERIAL TRUE)
 

@@ -294,13 +294,16 @@ TEST_F(Components, PlannerKilledAndRestartedAnswersEveryRequest) {
   auto planner_a = std::make_unique<Process>("planner-a", bin("poinsot-planner"),
                                              with_domain(domain, {"--inject-delay-ms", "100", "--instance", "a"}), dir,
                                              on("cyclonedds"));
+  // The answers as the bus carries them: the monitor prints one line per status (the planner logs them at debug).
+  Process monitor("monitor", bin("poinsot-monitor"), with_domain(domain, {"--output-dir", ""}), dir, on("cyclonedds"));
+  ASSERT_TRUE(wait_for_text(monitor, "planner/a seen", 30s, false)) << monitor.stderr_text();
   Process request(
       "request", bin("poinsot"),
       with_domain(domain, {"request", "--json", kPaperRequest, "--repeat", std::to_string(kRequests), "--no-profile",
                            "--resend-period", "0.5", "--timeout", "60", "--summary", dir + "/request-summary.json"}),
       dir, on("cyclonedds"));
   // Wait until planner A has answered a few (100 ms each), then kill it mid-batch.
-  ASSERT_TRUE(wait_for_text(*planner_a, "request paper-6.6-6.7-2 ", 60s, false)) << planner_a->stderr_text();
+  ASSERT_TRUE(wait_for_text(monitor, "paper-6.6-6.7-2: ok", 60s, true)) << monitor.stdout_text();
   const ExitStatus killed = planner_a->kill9();
   EXPECT_FALSE(killed.exited);
   EXPECT_EQ(killed.code, SIGKILL);

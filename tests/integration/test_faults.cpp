@@ -9,6 +9,8 @@
 //  - SimKilledMidManeuverFliesProfileAgain: docs/sim.md (transient-local profile; a sim that starts after the
 //    epoch flies the rest of the profile from its reference state) and docs/monitor.md (lost liveliness / alive again,
 //    deadline missed).
+//  - PlannerPoolKeepsEachSpacecraftsOrder{Cyclonedds,Fastdds} (domains 139, 140): worker_threads 2, docs/planner.md
+//    "Worker pool".
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -16,6 +18,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -435,6 +438,100 @@ TEST_F(Faults, PlannerRetiresUnderBurstFastdds) {
 
 TEST_F(Faults, PlannerRetiresUnderBurstCyclonedds) {
   retire_under_burst(test_dir("PlannerRetiresUnderBurstCyclonedds"), "cyclonedds", 223);
+}
+
+// A planner with two workers (worker_threads 2) and a fleet: 60 spacecraft, 6 requests each, written as fast as the
+// requester can (the paper's manoeuvre, alternately auto and quasi_optimal). Every request is answered
+// exactly once, ok, and each spacecraft's answers reach the requester in its request order (checked among the requests
+// written once: a re-sent one may legitimately be answered after a later one); the shutdown line counts them all.
+void pool_keeps_each_spacecrafts_order(const std::string& dir, const std::string& vendor, int domain) {
+  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--worker-threads", "2"}), dir, on(vendor));
+  client::RequesterOptions ro;
+  ro.backend = backend;
+  ro.participant.domain_id = domain;
+  ro.participant.name = "test_faults";
+  auto created = client::Requester::create(std::move(ro));
+  ASSERT_TRUE(created.ok()) << created.error().message();
+  client::Requester& req = **created;
+  constexpr int kSpacecraft = 60;
+  constexpr int kRounds = 6;
+  const auto sc_of = [](int s) { return "pool-" + std::to_string(s); };
+  // Pairs back to back, spacecraft after spacecraft: a slow auto (about 15 times quasi_optimal's solve) then a fast
+  // quasi_optimal of the same spacecraft, so that a planner splitting one spacecraft over two workers would let the
+  // second overtake the first.
+  std::vector<client::Requester::Handle> all;
+  for (int pair = 0; pair < kRounds / 2; ++pair) {
+    for (int s = 0; s < kSpacecraft; ++s) {
+      for (int k = 2 * pair; k < 2 * pair + 2; ++k) {
+        tp::ManeuverRequest r = good_request(sc_of(s) + "-" + std::to_string(k), sc_of(s));
+        // The paper's manoeuvre (6.6)-(6.7), T = 60 s: quasi_optimal's closed form, or auto (eigenaxis no, regular
+        // precession no: quasi_optimal and optimal, the lower J wins).
+        r.q0 = {0.79509256194387445, 0.2980972113136322, -0.39749628143968069, 0.34779674637665642};
+        r.w0_rad_s = {0.0045649999999999996, -0.00398, -0.0050000000000000001};
+        r.qT = {0.84436290552569382, 0.39839012480118052, -0.32601353643525854, 0.14849837135162386};
+        r.wT_rad_s = {0.0, 0.0, -0.0098333333333333328};
+        r.T_s = 60.0;
+        r.method = k % 2 == 0 ? "auto" : "quasi_optimal";
+        all.push_back(req.add(std::move(r)));
+      }
+    }
+  }
+  ASSERT_TRUE(req.wait_for_planner(20s)) << planner.stderr_text();
+  ASSERT_EQ(req.probe(all.front(), 1s, Clock::now() + 20s, nullptr), client::Outcome::done) << planner.stderr_text();
+  for (std::size_t i = 1; i < all.size(); ++i) req.send(all[i]);
+  const auto answered_all = [&](const client::Requester::View& v) {
+    return std::all_of(all.begin(), all.end(), [&](auto h) { return v.requests[h].status.has_value(); });
+  };
+  const bool done = req.collect({1s, false}, Clock::now() + 90s, nullptr, answered_all) == client::Outcome::done;
+  int answered = 0, once = 0, out_of_order = 0;
+  req.inspect([&](const client::Requester::View& v) {
+    std::map<std::string, std::pair<int, Clock::time_point>> last;  // spacecraft -> (round, status time) sent once
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const client::Tracked& t = v.requests[all[i]];
+      if (!t.status) continue;
+      ++answered;
+      EXPECT_EQ(t.statuses, 1) << t.request.request_id;
+      EXPECT_EQ(t.status->code, tp::StatusCode::ok) << t.request.request_id << ": " << t.status->error_message;
+      EXPECT_GT(t.status->solve_time_us, 0.0) << t.request.request_id;
+      if (t.sends != 1) continue;
+      ++once;
+      const std::string& id = t.request.request_id;
+      const int round = std::stoi(id.substr(id.rfind('-') + 1));  // all[] holds each spacecraft's rounds in order
+      auto [it, fresh] = last.try_emplace(t.request.spacecraft_id, round, t.status_at);
+      if (!fresh) {
+        if (t.status_at < it->second.second) {
+          ++out_of_order;
+          ADD_FAILURE() << t.request.request_id << " answered before round " << it->second.first << " of "
+                        << t.request.spacecraft_id;
+        }
+        it->second = {round, t.status_at};
+      }
+    }
+  });
+  EXPECT_TRUE(done) << answered << " of " << all.size() << " answered";
+  EXPECT_EQ(answered, static_cast<int>(all.size()));
+  EXPECT_EQ(out_of_order, 0);
+  // Most requests were written once (a re-send is rare once the probe was answered): the order check saw them.
+  EXPECT_GT(once, static_cast<int>(all.size()) * 9 / 10) << once;
+  std::printf("worker pool (%s, 2 workers): %d of %zu answered once each, %d written once, in order\n", vendor.c_str(),
+              answered, all.size(), once);
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0);
+  const std::string log = planner.stderr_text();
+  EXPECT_NE(log.find("2 worker(s)"), std::string::npos) << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(received (\d+), answered (\d+) \(rejected 0, failed 0\))")))
+      << log;
+  EXPECT_EQ(std::stoi(m[2]), kSpacecraft * kRounds) << log;  // each id once, whatever was re-sent
+}
+
+TEST_F(Faults, PlannerPoolKeepsEachSpacecraftsOrderCyclonedds) {
+  pool_keeps_each_spacecrafts_order(test_dir("PlannerPoolKeepsEachSpacecraftsOrderCyclonedds"), "cyclonedds", 139);
+}
+
+TEST_F(Faults, PlannerPoolKeepsEachSpacecraftsOrderFastdds) {
+  pool_keeps_each_spacecrafts_order(test_dir("PlannerPoolKeepsEachSpacecraftsOrderFastdds"), "fastdds", 140);
 }
 
 const std::string kPaperRequest =

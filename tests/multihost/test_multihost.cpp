@@ -285,7 +285,7 @@ void planner_cut_off_mid_burst(const std::string& test, const std::string& prefi
       dir);
   // Cut once the planner has answered a few; keep it away well past the monitor's 3 s liveliness timeout, but less
   // than the 10 s participant lease, so that the peers keep each other and the reliable protocol resumes.
-  ASSERT_TRUE(wait_for_text(planner, "request paper-6.6-6.7-10 ", 60s, false)) << planner.stderr_text();
+  ASSERT_TRUE(wait_for_text(monitor, "paper-6.6-6.7-10: ok", 60s, true)) << monitor.stdout_text();
   ASSERT_TRUE(bed.cut("planner"));
   const auto cut_at = std::chrono::steady_clock::now();
   const bool alarmed = wait_for_text(monitor, "ALARM: lost liveliness: planner/planner-1", 15s, true);

@@ -42,12 +42,12 @@ json last_json(const std::string& text) {
   auto all = json_lines(text);
   return all.empty() ? json::object() : all.back();
 }
-// Requests the planner answered ("request <id> (<spacecraft>): <method> J=..." per answer, planner.cpp).
+// Requests the planner answered, from its shutdown line ("shutdown: received R, answered A (...", planner.cpp): -1
+// when it has none (it did not shut down cleanly).
 int answered(const std::string& planner_log) {
-  static const std::regex answer(R"(\] request \S+ \(\S+\): \S+ J=)");
-  int n = 0;
-  for (const auto& l : lines(planner_log)) n += std::regex_search(l, answer) ? 1 : 0;
-  return n;
+  static const std::regex shutdown_line(R"(shutdown: received \d+, answered (\d+) \()");
+  std::smatch m;
+  return std::regex_search(planner_log, m, shutdown_line) ? std::stoi(m[1]) : -1;
 }
 // Samples from the secured system. Requests are left out: the outsider's own requester is on the outsider's side
 // of the fence (plain DDS, or the same foreign CA), so the eavesdropper legitimately hears those.

@@ -359,7 +359,7 @@ TEST(OperationsTester, ShardOfASpacecraftIsFixedAndEveryWorkerGetsSome) {
   for (std::size_t n : on) EXPECT_GT(n, 200U) << "1000 ids over 4 workers";
 }
 
-// Two workers, 20+ spacecraft on both, 8 requests each written round-robin (alternately quasi_optimal and auto),
+// Two workers, 20+ spacecraft on both, 8 requests each (pairs of auto then quasi_optimal, spacecraft after spacecraft),
 // every first one re-sent, one bad request per spacecraft: each request answered exactly once, each spacecraft's
 // answers in its request order, each ok answer's profile written before its status, with the paper's costs.
 TEST(OperationsTester, PlannerPoolOfTwoAnswersEachRequestOnceInEachSpacecraftsOrder) {
@@ -372,16 +372,20 @@ TEST(OperationsTester, PlannerPoolOfTwoAnswersEachRequestOnceInEachSpacecraftsOr
   const std::vector<std::string> fleet = spacecraft_on_both_lanes("sc-", 10);
   constexpr int kRounds = 8;
   std::map<std::string, std::vector<std::string>> expected;  // spacecraft -> request ids in request order
-  for (int k = 0; k < kRounds; ++k) {
+  // Pairs back to back, spacecraft after spacecraft: a slow auto then a fast quasi_optimal of the same spacecraft, so
+  // that a planner splitting one spacecraft over two workers would let the second overtake the first.
+  for (int pair = 0; pair < kRounds / 2; ++pair) {
     for (const std::string& sc : fleet) {
-      auto r = poinsot::tester::paper_request(sc + "-" + std::to_string(k), sc);
-      r.method = k % 2 == 0 ? "quasi_optimal" : "auto";
-      if (k == 3) r.T_s = -1.0;  // rejected bad_duration, in its place in the order
-      ASSERT_TRUE(t.writer->write(r).ok());
-      if (k == 0) {
-        ASSERT_TRUE(t.writer->write(r).ok());  // a re-send: a duplicate, never a second answer
+      for (int k = 2 * pair; k < 2 * pair + 2; ++k) {
+        auto r = poinsot::tester::paper_request(sc + "-" + std::to_string(k), sc);
+        r.method = k % 2 == 0 ? "auto" : "quasi_optimal";
+        if (k == 3) r.T_s = -1.0;  // rejected bad_duration, in its place in the order
+        ASSERT_TRUE(t.writer->write(r).ok());
+        if (k == 0) {
+          ASSERT_TRUE(t.writer->write(r).ok());  // a re-send: a duplicate, never a second answer
+        }
+        expected[sc].push_back(r.request_id);
       }
-      expected[sc].push_back(r.request_id);
     }
   }
   const std::size_t n = fleet.size() * kRounds;
@@ -407,7 +411,7 @@ TEST(OperationsTester, PlannerPoolOfTwoAnswersEachRequestOnceInEachSpacecraftsOr
     ASSERT_TRUE(written_at.contains("profile " + s.request_id)) << s.request_id;
     EXPECT_LT(written_at.at("profile " + s.request_id), written_at.at("status " + s.request_id)) << s.request_id;
     // Paper §9: the closed form's 0.47967, the true optimum's 0.47813 (auto picks the lower).
-    EXPECT_NEAR(J_nd.at(s.request_id), k % 2 == 0 ? 0.47967 : 0.47813, 5e-5) << s.request_id;
+    EXPECT_NEAR(J_nd.at(s.request_id), k % 2 == 0 ? 0.47813 : 0.47967, 5e-5) << s.request_id;
   }
   EXPECT_EQ(answered, expected);  // every request once, each spacecraft in its own order
   EXPECT_EQ(t.events.count([](const tp::EventReport& e) {
