@@ -28,6 +28,8 @@
 #   FLEET_SPACECRAFT=1000 FLEET_RATE_HZ=1 FLEET_DURATION_S=30  the fleet load (requests per second per spacecraft)
 #   FAULT_SPACECRAFT=100 the fault run's fleet
 #   FLEET_VENDORS="fastdds cyclonedds"                           planner (and generator, monitor) vendor per fleet run
+#   FLEET_WORKERS=1      the fleet planner's worker_threads (requests sharded by spacecraft id, docs/planner.md)
+#   FLEET_METHOD=auto    the fleet requests' method (empty: none, the planner's default_method, auto)
 #   FAULT_VENDORS=cyclonedds  planners to SIGKILL under load; adding fastdds runs `fastdds shm clean` afterwards (a
 #                        killed Fast DDS process leaves /dev/shm files, and that also removes other processes' orphans)
 #   FAULT_DURATION_S=20 FAULT_KILL_AT_S=8 FAULT_RESTART_DELAY_S=2   fault run: load length, kill time after the
@@ -54,6 +56,8 @@ FAULT_SPACECRAFT=${FAULT_SPACECRAFT:-100}
 FLEET_RATE_HZ=${FLEET_RATE_HZ:-1}
 FLEET_DURATION_S=${FLEET_DURATION_S:-30}
 FLEET_VENDORS=${FLEET_VENDORS:-fastdds cyclonedds}
+FLEET_WORKERS=${FLEET_WORKERS:-1}
+FLEET_METHOD=${FLEET_METHOD-auto}
 FAULT_VENDORS=${FAULT_VENDORS:-cyclonedds}
 FAULT_DURATION_S=${FAULT_DURATION_S:-20}
 FAULT_KILL_AT_S=${FAULT_KILL_AT_S:-8}
@@ -238,8 +242,10 @@ fi
 # /proc/<pid>/stat: utime + stime in clock ticks (fields 14, 15; counted after the ")" that ends the name).
 cpu_ticks() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | awk '{print $12 + $13}' || echo 0; }
 CLK_TCK=$(getconf CLK_TCK)
-start_planner() {  # vendor domain dir tag -> pid in $PLANNER
-  POINSOT_TRANSPORT=$1 "$BIN/poinsot-planner" --domain "$2" --log-level warn >"$3/planner-$4.out" 2>"$3/planner-$4.err" &
+start_planner() {  # vendor domain dir tag [planner flags...] -> pid in $PLANNER
+  local v=$1 dom=$2 d=$3 tag=$4; shift 4
+  POINSOT_TRANSPORT=$v "$BIN/poinsot-planner" --domain "$dom" --log-level warn "$@" >"$d/planner-$tag.out" \
+    2>"$d/planner-$tag.err" &
   PLANNER=$!; PIDS+=("$PLANNER")
 }
 start_monitor() {  # vendor domain dir -> pid in $MONITOR; its stdout lines get a unix-time prefix (gap report)
@@ -254,13 +260,13 @@ FLEET_ROWS=$WORK/fleet.md
 run_fleet() {  # vendor domain
   local v=$1 dom=$2 dir=$WORK/fleet-$1
   mkdir -p "$dir"
-  start_planner "$v" "$dom" "$dir" a; local pl=$PLANNER
+  start_planner "$v" "$dom" "$dir" a --worker-threads "$FLEET_WORKERS"; local pl=$PLANNER
   start_monitor "$v" "$dom" "$dir"; local mon=$MONITOR
   sleep 3
   local rss0 t0 c0 t1 c1 rss1 cpu
   rss0=$(rss_kb "$pl"); c0=$(cpu_ticks "$pl"); t0=$EPOCHREALTIME
   POINSOT_TRANSPORT=$v timeout $((FLEET_DURATION_S + 120)) "$BIN/bench_fleet_load" --domain "$dom" \
-    --spacecraft "$FLEET_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FLEET_DURATION_S" \
+    --spacecraft "$FLEET_SPACECRAFT" --rate-hz "$FLEET_RATE_HZ" --duration "$FLEET_DURATION_S" --method "$FLEET_METHOD" \
     >"$dir/load.json" 2>"$dir/load.err" || echo "fleet load on $v: exit $? ($(tail -1 "$dir/load.err"))" >&2
   c1=$(cpu_ticks "$pl"); t1=$EPOCHREALTIME; rss1=$(rss_kb "$pl")
   cpu=$(awk -v a="$c0" -v b="$c1" -v x="$t0" -v y="$t1" -v hz="$CLK_TCK" 'BEGIN {printf "%.1f", (b-a)/hz/(y-x)*100}')
@@ -453,7 +459,7 @@ SECTION=$WORK/section.md
   echo
   echo "- Machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg) at the end"
   echo "- Versions: Poinsot $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- planner_component sim_component monitor_component component_kit transport tools solver bench/raw_pingpong bench/fleet_load config || echo " (working tree with uncommitted changes)"), Fast DDS $(ver libfastrtps-dev) (fastrtps), Cyclone DDS $(ver cyclonedds-dev) (ddsperf $(ver cyclonedds-tools)), $(g++ --version | head -1)"
-  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FAULT_SPACECRAFT=$FAULT_SPACECRAFT FAULT_VENDORS=\"$FAULT_VENDORS\" METHOD=$METHOD STEADY_RATE_HZ=$STEADY_RATE_HZ STEADY_DURATION_S=$STEADY_DURATION_S bench/run_bus_bench.sh\`"
+  echo "- Command: \`BUILD_DIR=$(basename "$BUILD_DIR") N_SEQ=$N_SEQ N_BURST=$N_BURST N_RAW=$N_RAW FLEET_SPACECRAFT=$FLEET_SPACECRAFT FLEET_RATE_HZ=$FLEET_RATE_HZ FLEET_DURATION_S=$FLEET_DURATION_S FLEET_WORKERS=$FLEET_WORKERS FLEET_METHOD=$FLEET_METHOD FAULT_SPACECRAFT=$FAULT_SPACECRAFT FAULT_VENDORS=\"$FAULT_VENDORS\" METHOD=$METHOD STEADY_RATE_HZ=$STEADY_RATE_HZ STEADY_DURATION_S=$STEADY_DURATION_S bench/run_bus_bench.sh\`"
   echo "- Date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo
   echo "### Targets (issue 15), judged on this run"
@@ -510,7 +516,8 @@ SECTION=$WORK/section.md
   echo "spacecraft ids, each sending the paper-case request at $FLEET_RATE_HZ Hz with phases staggered evenly across"
   echo "the period, for $FLEET_DURATION_S s, after the planner matched and 1 s of settling; every status and profile"
   echo "is tracked, a request without a status for 1 s is re-sent with the same id, stragglers are awaited up to"
-  echo "15 s. One planner per vendor (\`planner.spacecraft: []\`: it serves every id; one worker thread) and a"
+  echo "15 s. One planner per vendor (\`planner.spacecraft: []\`: it serves every id; worker_threads $FLEET_WORKERS;"
+  echo "requests in method ${FLEET_METHOD:-none: the planner default_method}) and a"
   echo "monitor on the same domain, the generator on the planner's vendor; no sim (it flies one spacecraft)."
   echo "Latency: first send → first status. Rates from the spans between the first and the last send / answer."
   echo "Planner CPU: utime + stime from /proc/<pid>/stat over the generator's run (100 % = one core); RSS 3 s after"
