@@ -276,7 +276,9 @@ static int run_main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--prefix", a.prefix, "spacecraft ids are <prefix>000, <prefix>001, ...")->capture_default_str();
-  app.add_option("--method", a.method, "the requests' method (the planner checks it; empty: the planner's default_method)")->capture_default_str();
+  app.add_option("--method", a.method,
+                 "the requests' method (the planner checks it; empty: the planner's default_method)")
+      ->capture_default_str();
   app.add_option("--answers-log", a.answers_log, "write one line per answered request here");
   try {
     app.parse(argc, argv);

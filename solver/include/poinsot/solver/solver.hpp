@@ -3,11 +3,11 @@
 // Threading: the whole solver is re-entrant. Every call works on its arguments and its own stack (fixed-size Eigen
 // types, no allocation); there is no mutable static or global state, no cache shared between calls, no random
 // generator, and the wall-clock guards only read steady_clock (a guard that fires under load is a time_budget error,
-// not a different answer). The one static object is quasi_optimal.cpp's seed grid,
-// a function-local `static const` built once under C++'s thread-safe initialisation and only read after. So any
-// number of threads may call solve(), solve_for_vehicle() and solve_min_T() at once, each with its own SolveReport;
-// the answers are the bits of a serial run (tests/solver/test_reentrant.cpp, run under TSan by
-// scripts/sanitize.sh tsan). A Profile / VerifiedProfile is a value: const methods may be called from any thread.
+// not a different answer). The one static object is quasi_optimal.cpp's seed grid, a function-local `static const`
+// built once under C++'s thread-safe initialisation and only read after. So any number of threads may call solve(),
+// solve_for_vehicle() and solve_min_T() at once, each with its own SolveReport; the answers are the bits of a serial
+// run (tests/solver/test_reentrant.cpp, run under TSan by scripts/sanitize.sh tsan). A Profile / VerifiedProfile is a
+// value: its const methods may be called from any thread.
 #pragma once
 
 #include <array>
