@@ -98,6 +98,7 @@ std::vector<std::uint64_t> solved_bits(const Case& c) {
 TEST(Reentrant, ConcurrentSolvesGiveTheSerialBits) {
   const std::vector<Case> set = cases();
   std::vector<std::vector<std::uint64_t>> serial;
+  serial.reserve(set.size());
   for (const Case& c : set) serial.push_back(solved_bits(c));
 
   // The serial answers are the solver's real ones, not a shared failure: the paper's costs and codes.
@@ -133,6 +134,7 @@ TEST(Reentrant, ConcurrentSolvesGiveTheSerialBits) {
   std::vector<std::vector<Answer>> got(kThreads);
   std::latch start(kThreads);
   std::vector<std::thread> threads;
+  threads.reserve(kThreads);
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
       std::vector<Answer>& mine = got[static_cast<std::size_t>(t)];

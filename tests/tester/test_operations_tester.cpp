@@ -332,7 +332,7 @@ std::vector<std::string> spacecraft_on_both_lanes(const std::string& prefix, std
 
 std::string first_on_lane(std::size_t lane, const std::string& prefix) {
   for (int i = 0;; ++i) {
-    const std::string id = prefix + std::to_string(i);
+    std::string id = prefix + std::to_string(i);
     if (Planner::lane_of(id, 2) == lane) return id;
   }
 }
