@@ -90,6 +90,14 @@ struct TelemetryLog {
   std::vector<tp::AttitudeTelemetry> samples;
 };
 
+// Until the monitor has discovered the planner and the sim. Profiles are keep-last 1 per spacecraft, so a monitor
+// that matches the planner only after two profiles of one spacecraft were written receives the newer alone, and
+// waits for the other's verdict until its timeout (Fast DDS discovery can take a second's announcement period).
+bool monitor_sees_planner_and_sim(const Process& monitor) {
+  return wait_for_text(monitor, "planner/planner-1 seen", 30s, false) &&
+         wait_for_text(monitor, "sim/sim-1 seen", 30s, false);
+}
+
 // 1. A stale request is rejected stale_epoch, one too far ahead bad_epoch, a near-future one planned at its epoch.
 void stale_epoch_rejected(const std::string& test, int domain, const std::string& backend) {
   const std::string dir = test_dir(test);
@@ -162,6 +170,7 @@ void cancel_and_abort(const std::string& test, int domain, const std::string& ba
                   with_domain(domain, {"--exit-after", "2", "--timeout", "120", "--output-dir", dir, "--summary",
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on(backend));
+  ASSERT_TRUE(monitor_sees_planner_and_sim(monitor)) << monitor.stderr_text();
   // The sim's clock is UNIX time while idle (it starts there): 20 s ahead is still in the future when cancelled.
   const double later = unix_now_s() + 20.0;
   auto a = request(dir, "request-later", domain, backend, {"--json", paper("later", later).dump()});
@@ -254,6 +263,7 @@ void back_to_back(const std::string& test, int domain, const std::string& backen
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on(backend));
   TelemetryLog log(domain, backend == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds);
+  ASSERT_TRUE(monitor_sees_planner_and_sim(monitor)) << monitor.stderr_text();
   auto a = request(dir, "request-1", domain, backend, {"--json", paper("first", 0.0).dump()});
   ASSERT_EQ(a.size(), 1U);
   ASSERT_EQ(a[0]["status"], "ok") << a[0].dump();
@@ -339,6 +349,7 @@ TEST_F(Operations, ReplanFromTelemetryMidManoeuvre) {
                   with_domain(domain, {"--exit-after", "1", "--timeout", "120", "--output-dir", dir, "--summary",
                                        dir + "/monitor-summary.json", "--bound", "0.001"}),
                   dir, on("cyclonedds"));
+  ASSERT_TRUE(monitor_sees_planner_and_sim(monitor)) << monitor.stderr_text();
   auto a = request(dir, "request-1", domain, "fastdds", {"--json", paper("first", 0.0).dump()});
   ASSERT_EQ(a.size(), 1U);
   ASSERT_EQ(a[0]["status"], "ok") << a[0].dump();
