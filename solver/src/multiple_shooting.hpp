@@ -50,6 +50,26 @@ struct MsEvaluation {
   double norm = std::numeric_limits<double>::infinity();   // their max-norm
 };
 
+/// The last rows of the system, after the segments' defects: vect(Λ(1) ∘ Λ̃T), which is linear in Λ(1), and
+/// ω(1) − ωT, with `end` the last segment's end state; completes e's merit and norm from the defects' `merit`, `norm`.
+inline void ms_close(const BoundaryConditions& bc, const MsIterate& it, const Vec13& end, double merit, double norm,
+                     MsEvaluation& e) noexcept {
+  const double b0 = bc.qT.w();
+  const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
+  Eigen::Matrix<double, 3, 4> A;
+  A.col(0) = b;
+  for (int i = 0; i < 3; ++i) A.col(1 + i) = b0 * Vec3::Unit(i) + Vec3::Unit(i).cross(b);
+  e.C.block<3, 4>(0, 0) = A;
+  e.C.block<3, 3>(3, 4).setIdentity();
+  e.F.head<3>() = A * end.head<4>();
+  e.F.tail<3>() = end.segment<3>(4) - bc.wT;
+  merit += e.F.head<3>().squaredNorm() + e.F.tail<3>().cwiseProduct(it.weight.segment<3>(4)).squaredNorm();
+  norm = std::max(norm, e.F.lpNorm<Eigen::Infinity>());
+  e.merit = merit;
+  e.norm = norm;
+  e.ok = std::isfinite(merit);
+}
+
 // The Newton correction of every unknown, condensed onto the first segment's six (see the section comment).
 inline bool ms_step(const MsEvaluation& e, int n, MsIterate& step) noexcept {
   // Δs_1 = d_0 + G_0 Δz; Δs_{k+1} = d_k + G_k Δs_k; the terminal residual is linear in the last segment's end.

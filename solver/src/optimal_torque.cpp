@@ -242,21 +242,7 @@ MsEvaluation evaluate_segments(const BoundaryConditions& bc, const tt::Body& bod
     norm = std::max(norm, e.defect[ks - 1].lpNorm<Eigen::Infinity>());
     if (!integrate_segment<13>(body, it.start[ks], span, it.max_steps, budget, end, e.G[ks])) return e;
   }
-  // vect(Λ(1) ∘ Λ̃T) is linear in Λ(1) (see jacobian()); ω(1) − ωT.
-  const double b0 = bc.qT.w();
-  const Vec3 b{-bc.qT.x(), -bc.qT.y(), -bc.qT.z()};
-  Eigen::Matrix<double, 3, 4> A;
-  A.col(0) = b;
-  for (int i = 0; i < 3; ++i) A.col(1 + i) = b0 * Vec3::Unit(i) + Vec3::Unit(i).cross(b);
-  e.C.block<3, 4>(0, 0) = A;
-  e.C.block<3, 3>(3, 4).setIdentity();
-  e.F.head<3>() = A * end.head<4>();
-  e.F.tail<3>() = end.segment<3>(4) - bc.wT;
-  merit += e.F.head<3>().squaredNorm() + e.F.tail<3>().cwiseProduct(it.weight.segment<3>(4)).squaredNorm();
-  norm = std::max(norm, e.F.lpNorm<Eigen::Infinity>());
-  e.merit = merit;
-  e.norm = norm;
-  e.ok = std::isfinite(merit);
+  ms_close(bc, it, end, merit, norm, e);
   return e;
 }
 
