@@ -57,9 +57,10 @@ SECTION=$(mktemp)
   cat "$TARGETS"
   echo
   echo "Root finding is a search for the lowest-J root, not for a root: the consistency equations have several"
-  echo "isolated roots (in pairs) and Newton from one seed finds the nearest, which is not the cheapest in the share"
-  echo "of cases shown in the last row. The default tries at least \`min_seeds\` seeds, and that, not the Newton"
-  echo "step, is what keeps the median above the 4 µs that a single-seed prototype reaches."
+  echo "isolated roots, in pairs, and Newton from one seed finds the nearest, which is not the cheapest in the share"
+  echo "of cases shown in the row of the first root. The default orders its seeds by how often they find a root of"
+  echo "their own, stops a run as soon as its Newton step lands on a root already known, and keeps seeding while the"
+  echo "roots found are odd in number (the other of a pair was missed)."
   echo "<!-- solver-vs-ipopt:end -->"
 } >"$SECTION"
 

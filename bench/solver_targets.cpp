@@ -2,9 +2,9 @@
 // Markdown block for bench/run_solver_bench.sh. Per case the best of kRepetitions thread-CPU times, so that a
 // preemption on the shared machine does not count as solver time; then the median over the cases.
 //
-// The seed study answers "why not fewer seeds": root finding stops early when roots_wanted roots are in hand after
-// min_seeds seeds; stopping at the first root is what a single-seed Newton does, and the lowest J it misses is
-// counted against the default's answer on the same case.
+// The seed study answers "why not fewer seeds": root finding stops early when roots_wanted roots (an even number)
+// are in hand after min_seeds seeds; stopping at the first root is what a single-seed Newton does. The lowest J
+// each seeding misses is counted against the exhaustive search over every seed.
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -24,6 +24,7 @@ using solver::Quat;
 using solver::Vec3;
 
 constexpr int kCases = 1000;
+constexpr int kQualityCases = 20000;
 constexpr int kRepetitions = 5;
 constexpr double kT_s = 60.0;
 constexpr double kRootTargetUs = 4.0;
@@ -114,6 +115,20 @@ int main() {
   std::printf("| optimal whole `solve()` ≤ %g µs | %.2f | %.2f | %d | %s |\n\n", kOptimalTargetUs, opt_m,
               quantile(optimal_us, 0.9), optimal_ok, verdict(opt_m <= kOptimalTargetUs));
 
+  // Quality of a seeding: against every seed the search has (roots_wanted 0), on a set 20 times larger, since a
+  // missed cheapest root is a rare event; the exhaustive search is the reference, not the default.
+  std::vector<BoundaryConditions> quality_cases;
+  quality_cases.reserve(kQualityCases);
+  for (int i = 0; i < kQualityCases; ++i) quality_cases.push_back(BoundaryConditions{quat(), rate(), quat(), rate()});
+  solver::QuasiOptimalOptions every_seed;
+  every_seed.roots_wanted = 0;
+  every_seed.max_seeds = 64;
+  std::vector<double> J_every(quality_cases.size(), -1.0);
+  for (std::size_t i = 0; i < quality_cases.size(); ++i) {
+    const auto law = solver::solve_quasi_optimal(quality_cases[i], every_seed);
+    if (law.ok()) J_every[i] = law.value().cost();
+  }
+
   struct Variant {
     const char* name;
     int min_seeds;
@@ -121,37 +136,45 @@ int main() {
   };
   const solver::QuasiOptimalOptions defaults{};
   const Variant variants[] = {{"the default", defaults.min_seeds, defaults.roots_wanted},
+                              {"at least 8 seeds, 2 roots", 8, 2},
                               {"at least 4 seeds, 2 roots", 4, 2},
-                              {"at least 2 seeds, 2 roots", 2, 2},
-                              {"the first root, as a single-seed Newton", 1, 1}};
+                              {"the first root, as a single-seed Newton", 1, 1},
+                              {"every seed", 1, 0}};
   std::printf(
-      "Root finding with fewer seeds, on the same cases (J against the default's answer; \"lost\": no root where "
-      "the default found one):\n\n");
-  std::printf("| seeding | median (µs) | p90 (µs) | higher J | worst J excess | lost |\n|---|---|---|---|---|---|\n");
+      "Root finding with other seedings. Time on the %d cases above; J against the exhaustive search (every seed, "
+      "`roots_wanted` 0) on %d more cases of the same distribution, where \"higher J\" counts the cases whose "
+      "cheapest root was missed and \"lost\" those with no root where the exhaustive search found one:\n\n",
+      kCases, kQualityCases);
+  std::printf(
+      "| seeding | median (µs) | p90 (µs) | higher J | worst J excess | lost |\n"
+      "|---|---|---|---|---|---|\n");
   for (const Variant& v : variants) {
     solver::QuasiOptimalOptions o;
     o.min_seeds = v.min_seeds;
     o.roots_wanted = v.roots_wanted;
+    if (v.roots_wanted <= 0) o.max_seeds = every_seed.max_seeds;
     std::vector<double> us;
-    int higher = 0, lost = 0;
-    double worst = 0.0;
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      if (J_default[i] < 0.0) continue;
-      const auto law = solver::solve_quasi_optimal(cases[i], o);
+      if (J_default[i] >= 0.0) us.push_back(best_us([&] { (void)solver::solve_quasi_optimal(cases[i], o); }));
+    }
+    int higher = 0, lost = 0, solvable = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < quality_cases.size(); ++i) {
+      if (J_every[i] < 0.0) continue;
+      ++solvable;
+      const auto law = solver::solve_quasi_optimal(quality_cases[i], o);
       if (!law.ok()) {
         ++lost;
         continue;
       }
-      const double excess = law.value().cost() / J_default[i] - 1.0;
+      const double excess = law.value().cost() / J_every[i] - 1.0;
       if (excess > 1e-9) {
         ++higher;
         worst = std::max(worst, excess);
       }
-      us.push_back(best_us([&] { (void)solver::solve_quasi_optimal(cases[i], o); }));
     }
-    std::printf("| %s (min_seeds %d, roots_wanted %d) | %.2f | %.2f | %d of %zu | %+.1f %% | %d |\n", v.name,
-                v.min_seeds, v.roots_wanted, median(us), quantile(us, 0.9), higher, us.size() + lost, worst * 100.0,
-                lost);
+    std::printf("| %s (min_seeds %d, roots_wanted %d) | %.2f | %.2f | %d of %d | %+.1f %% | %d |\n", v.name,
+                v.min_seeds, v.roots_wanted, median(us), quantile(us, 0.9), higher, solvable, worst * 100.0, lost);
   }
   return 0;
 }

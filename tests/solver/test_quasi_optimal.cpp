@@ -399,5 +399,67 @@ TEST(QuasiOptimalSweep, ThousandRandomManoeuvres) {
   EXPECT_GT(ok, kCases * 3 / 4);
 }
 
+// --- The search for the lowest root ----------------------------------------------------------------------------
+
+// Random case 329 of bench_solver_targets' seed: the first 12 seeds find one root of a pair (J 138.57); the other,
+// cheaper one (J 115.81) only the 19th seed reaches. An odd count of roots means the other of a pair was missed,
+// so the search goes on past max_seeds.
+TEST(QuasiOptimalSearch, AnOddRootCountKeepsSeedingUntilThePairIsFound) {
+  const BoundaryConditions bc{
+      Quat{-0.39702227786100547, -0.58159735105668442, -0.33359985950769383, -0.62676069265897116},
+      Vec3{0.52953700657533609, 0.59337930893949975, 0.4729512747268611},
+      Quat{-0.83421428165807587, 0.29366262233315527, -0.1085629663331682, -0.45394149277528956},
+      Vec3{1.3600509456869168, 0.20804539075945172, 0.36762532730858599}};
+  QuasiOptimalReport report;
+  const Result<ConicalLaw> law = solve_quasi_optimal(bc, {}, &report);
+  ASSERT_TRUE(law.ok()) << law.error().message();
+  QuasiOptimalOptions twelve_seeds;  // the same seeds up to max_seeds, without the pairing rule
+  twelve_seeds.min_seeds = twelve_seeds.max_seeds;
+  twelve_seeds.roots_wanted = 1;
+  const Result<ConicalLaw> first_twelve = solve_quasi_optimal(bc, twelve_seeds);
+  ASSERT_TRUE(first_twelve.ok()) << first_twelve.error().message();
+  QuasiOptimalOptions every_seed;
+  every_seed.roots_wanted = 0;
+  every_seed.max_seeds = 64;
+  const Result<ConicalLaw> exhaustive = solve_quasi_optimal(bc, every_seed);
+  ASSERT_TRUE(exhaustive.ok()) << exhaustive.error().message();
+
+  EXPECT_EQ(report.roots_found, 2);
+  EXPECT_GT(report.seeds_tried, QuasiOptimalOptions{}.max_seeds);
+  EXPECT_NEAR(first_twelve->cost(), 138.5663749, 1e-6);
+  EXPECT_NEAR(law->cost(), 115.8075432, 1e-6);
+  EXPECT_NEAR(law->cost(), exhaustive->cost(), 1e-9 * exhaustive->cost());
+  EXPECT_LE(check_boundary(Profile(Method::quasi_optimal, 1.0, law.value()), bc).max(), 1e-9);
+}
+
+// The default stops early (a pair of roots after min_seeds seeds, runs abandoned once their Newton step lands on
+// a known root); measured on 20,000 cases it misses the cheapest root in 0.07 % (bench/RESULTS.md), on this
+// set in 3 of 509. It must agree with the exhaustive search but for at most 1 %, and never be cheaper than it.
+TEST(QuasiOptimalSearch, TheDefaultFindsTheExhaustiveSearchsLowestRoot) {
+  constexpr int kCases = 600;
+  std::mt19937_64 rng(20261217);
+  QuasiOptimalOptions every_seed;
+  every_seed.roots_wanted = 0;
+  every_seed.max_seeds = 64;
+  int solvable = 0, missed = 0, lost = 0;
+  for (int i = 0; i < kCases; ++i) {
+    const BoundaryConditions bc = random_case(rng);
+    const Result<ConicalLaw> exhaustive = solve_quasi_optimal(bc, every_seed);
+    if (!exhaustive.ok()) continue;
+    ++solvable;
+    const Result<ConicalLaw> law = solve_quasi_optimal(bc);
+    if (!law.ok()) {
+      ++lost;
+      continue;
+    }
+    EXPECT_GE(law->cost(), exhaustive->cost() * (1.0 - 1e-9)) << "case " << i;
+    missed += law->cost() > exhaustive->cost() * (1.0 + 1e-9);
+  }
+  std::printf("[ search   ] %d solvable cases: the default missed the lowest root in %d, lost %d\n", solvable, missed,
+              lost);
+  EXPECT_GT(solvable, kCases * 3 / 4);
+  EXPECT_LE(missed + lost, solvable / 100);
+}
+
 }  // namespace
 }  // namespace poinsot::solver

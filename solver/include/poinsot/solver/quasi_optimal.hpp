@@ -16,9 +16,11 @@ namespace poinsot::solver {
 
 struct QuasiOptimalOptions {
   int max_newton_iterations = 30;     ///< per seed
-  int max_seeds = 12;                 ///< Newton starts before giving up (no_root); at most 32 are available
+  /// Newton starts before giving up (no_root); at most 32 are available. While the roots found are odd in number
+  /// (roots come in pairs, so one was missed) every available seed is used.
+  int max_seeds = 12;
   int roots_wanted = 2;               ///< stop seeding once this many distinct roots are found (≤ 0: use every seed)
-  int min_seeds = 8;                  ///< ... but not before this many seeds were tried (a few cases have 4 roots)
+  int min_seeds = 5;                  ///< ... but not before this many seeds were tried (a few cases have 4 roots)
   double residual_tolerance = 1e-12;  ///< on the consistency residuals, relative to 1 + |ω0| + |ωT|
   int family_starts = 3;              ///< degenerate case: roots from which J is minimised along the family
 };
