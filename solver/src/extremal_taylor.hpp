@@ -67,12 +67,21 @@ inline void next_coefficient(Series<S>& x, int k) noexcept {
   n[kJ] = kCost ? inv * jj : S{};
 }
 
-/// Largest |value| over the kinematic components (the cost is left out of step control).
+/// Largest |value| over the kinematic components (the cost is left out of step control). Four running maxima, not
+/// one: a single chain of 13 dependent max operations was the latency of the step's cut test. max is exact (and
+/// skips a NaN the same way in every order), so the value is the same bits.
 template <class S>
 inline double max_abs(const State<S>& s) noexcept {
-  double m = 0.0;
-  for (int i = 0; i < kJ; ++i) m = std::max(m, std::abs(s[i]));
-  return m;
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+  int i = 0;
+  for (; i + 3 < kJ; i += 4) {
+    m0 = std::max(m0, std::abs(s[i]));
+    m1 = std::max(m1, std::abs(s[i + 1]));
+    m2 = std::max(m2, std::abs(s[i + 2]));
+    m3 = std::max(m3, std::abs(s[i + 3]));
+  }
+  for (; i < kJ; ++i) m0 = std::max(m0, std::abs(s[i]));
+  return std::max(std::max(m0, m1), std::max(m2, m3));
 }
 
 /// Σ x_k h^k for k ≤ order (Horner).
@@ -215,14 +224,17 @@ inline VarState<D> evaluate(const VarSeries<D>& v, int order, double h) noexcept
   return r;
 }
 
-/// Largest |value| over every component and direction of a variation coefficient.
+/// Largest |value| over every component and direction of a variation coefficient: a running maximum per direction
+/// (independent chains, as in max_abs of a state), then the largest of those; the same bits as one running maximum.
 template <int D>
 inline double max_abs(const VarState<D>& v) noexcept {
-  double m = 0.0;
+  Directions<D> m{};
   for (const Directions<D>& d : v) {
-    for (double e : d) m = std::max(m, std::abs(e));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(D); ++i) m[i] = std::max(m[i], std::abs(d[i]));
   }
-  return m;
+  double r = 0.0;
+  for (double e : m) r = std::max(r, e);
+  return r;
 }
 
 /// As step(), carrying the variations along: the step and order are chosen on the trajectory alone (the
