@@ -21,6 +21,23 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kShootTolerance = 1e-16;     // series cut at rounding level: residuals exact to ~1e-15
 constexpr double kJacobianTolerance = 1e-10;  // the variations' series: Newton's Jacobian, not its residual
+// Where the series of one single-shooting integration are cut (the trajectory's relative to the state, the
+// variations' relative to their size). Newton's iterates far from a root only need residuals and a Jacobian good
+// to a few digits, so they are integrated with longer, lower-order steps; convergence is only ever declared on an
+// evaluation at kNear, which still leaves the residuals exact to ~1e-13 of the state, a hundred times below the
+// tolerance (the returned law is rebuilt and checked at rounding level anyway, build_and_verify). Measured on
+// bench_solver_targets' 1000 cases: the same Newton iteration counts as kExact everywhere, 40 % fewer Taylor
+// steps, J the same to 1e-11 (the residual tolerance); kFar's trajectory at 1e-6 instead sent one seed of the
+// 1000 to a 0.7 % costlier extremal.
+struct Accuracy {
+  double shoot;
+  double jacobian;
+  bool far;  // an evaluation at this accuracy is never taken as converged
+};
+constexpr Accuracy kExact{kShootTolerance, kJacobianTolerance, false};  // shooting_residual: the tests' reference
+constexpr Accuracy kNear{1e-13, 1e-7, false};
+constexpr Accuracy kFar{1e-8, 1e-5, true};
+constexpr double kFarResidual = 1e-2;  // max-norm residual above which an iterate's trial is evaluated at kFar
 constexpr int kMaxShootSteps = 4000;          // far above what any validated manoeuvre needs (a few dozen)
 constexpr double kDivergence = 1e8;           // |unknowns| beyond this: the seed has run away
 constexpr int kMaxHalvings = 12;              // line search
@@ -57,13 +74,14 @@ struct Evaluation {
   Vec6 F = Vec6::Zero();
   Mat6 dF = Mat6::Zero();
   double norm = std::numeric_limits<double>::infinity();
+  bool far = false;  // see Accuracy
 };
 
 // Integrates from the unknowns z = (ε(0), p(0)) (body axes at t = 0) to t = 1 with the variational equations and
 // forms the six residuals and their Jacobian; without `jacobian` the trajectory alone, on the same steps (the
 // residuals are the same bits), and dF is left zero.
-Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget = nullptr,
-                    bool jacobian = true) noexcept {
+Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget, bool jacobian,
+                    const Accuracy& accuracy) noexcept {
   using namespace taylor;
   const Quat& q = bc.q0;
   State<double> x{q.w(), q.x(), q.y(), q.z(), bc.w0.x(), bc.w0.y(), bc.w0.z(), z[0], z[1], z[2], z[3], z[4], z[5], 0.0};
@@ -77,9 +95,10 @@ Evaluation evaluate(const BoundaryConditions& bc, const Vec6& z, Budget* budget 
   Evaluation e;
   int steps = 0;
   const int max_steps = budget ? budget->max_shoot_steps : kMaxShootSteps;
-  e.ok = jacobian ? integrate_with_variations<6>(x, dx, 1.0, kShootTolerance, kJacobianTolerance, max_steps, series,
+  e.far = accuracy.far;
+  e.ok = jacobian ? integrate_with_variations<6>(x, dx, 1.0, accuracy.shoot, accuracy.jacobian, max_steps, series,
                                                  vseries, &steps)
-                  : integrate<double, false>(x, 1.0, kShootTolerance, max_steps, series, &steps);
+                  : integrate<double, false>(x, 1.0, accuracy.shoot, max_steps, series, &steps);
   if (budget) budget->spend(steps);
   // vect(Λ(1) ∘ Λ̃T) = a0 b + b0 a + a × b with a = Λ(1), b = vect(Λ̃T) = −vect(ΛT), b0 = scal(ΛT): linear in Λ(1),
   // so its Jacobian is the same map applied to δΛ(1).
@@ -116,12 +135,13 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
                     Budget& budget, int& iterations) noexcept {
   NewtonResult r;
   r.z = seed;
-  Evaluation e = evaluate(bc, r.z, &budget);
+  // Seeds are far from their root (a residual of order one): the first evaluation is a cheap one.
+  Evaluation e = evaluate(bc, r.z, &budget, true, kFar);
   if (!e.ok) return r;
   bool stale = false;  // e.dF is the previous iterate's (a chord step)
   for (int it = 0;; ++it) {
     r.residual = e.norm;
-    if (e.norm <= tolerance) {
+    if (e.norm <= tolerance && !e.far) {
       r.outcome = Outcome::converged;
       return r;
     }
@@ -149,16 +169,16 @@ NewtonResult newton(const BoundaryConditions& bc, const Vec6& seed, double toler
         r.outcome = exhausted_outcome(budget);
         return r;
       }
-      trial = evaluate(bc, r.z + lambda * dz, &budget, !near);
+      trial = evaluate(bc, r.z + lambda * dz, &budget, !near, e.norm > kFarResidual ? kFar : kNear);
       if (trial.ok && trial.F.squaredNorm() < (1.0 - 1e-4 * lambda) * e.F.squaredNorm()) {
         accepted = true;
         break;
       }
     }
     if (!accepted) {
-      if (stale) {
-        // The chord step failed: Newton proper from here.
-        e = evaluate(bc, r.z, &budget);
+      if (stale || e.far) {
+        // The chord step failed, or the cheap evaluation was not good enough: Newton proper from here.
+        e = evaluate(bc, r.z, &budget, true, kNear);
         if (!e.ok) return r;
         stale = false;
         continue;
@@ -441,6 +461,7 @@ constexpr int kMaxWindingFallbacks = 3;  // windings tried beyond the competitiv
 constexpr int kMaxFastWindingFailures = 2;
 constexpr int kMaxTrajectoryIterations = 10;
 constexpr int kMaxContinuationIterations = 6;
+constexpr double kSameCost = 1e-9;  // relative: costs closer than this are the same extremal's
 
 // ---- Candidates -----------------------------------------------------------------------------------------------
 
@@ -645,7 +666,7 @@ struct Search {
 ShootingResidual shooting_residual(const BoundaryConditions& bc, const Vec3& eps0, const Vec3& c) noexcept {
   Vec6 z;
   z << eps0, conj_sandwich(bc.q0, c);
-  const Evaluation e = evaluate(bc, z);
+  const Evaluation e = evaluate(bc, z, nullptr, true, kExact);
   ShootingResidual r;
   r.ok = e.ok;
   r.F = e.F;
@@ -700,7 +721,9 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
     const Result<ConicalLaw> own = closed_form ? Result<ConicalLaw>(Error(ErrorCode::no_root, "given"))
                                                : solve_quasi_optimal(bc, QuasiOptimalOptions{});
     const Result<ConicalLaw>& law = closed_form ? *closed_form : own;
-    if (law.ok() && (!search.have_best || law->cost() < search.best.law.J)) {
+    // Cheaper by more than the rounding of J: where the closed form is itself the optimum (rates along the axis)
+    // the extremal found has its J to ~1e-12, and seeding from it again would only find the same one.
+    if (law.ok() && (!search.have_best || law->cost() < (1.0 - kSameCost) * search.best.law.J)) {
       bool done = false;
       if (!fast) {
         Vec6 z;
