@@ -22,13 +22,14 @@ using Clock = std::chrono::steady_clock;
 constexpr double kShootTolerance = 1e-16;     // series cut at rounding level: residuals exact to ~1e-15
 constexpr double kJacobianTolerance = 1e-10;  // the variations' series: Newton's Jacobian, not its residual
 // Where the series of one single-shooting integration are cut (the trajectory's relative to the state, the
-// variations' relative to their size). Newton's iterates far from a root only need residuals and a Jacobian good
-// to a few digits, so they are integrated with longer, lower-order steps; convergence is only ever declared on an
-// evaluation at kNear, which still leaves the residuals exact to ~1e-13 of the state, a hundred times below the
-// tolerance (the returned law is rebuilt and checked at rounding level anyway, build_and_verify). Measured on
-// bench_solver_targets' 1000 cases: the same Newton iteration counts as kExact everywhere, 40 % fewer Taylor
-// steps, J the same to 1e-11 (the residual tolerance); kFar's trajectory at 1e-6 instead sent one seed of the
-// 1000 to a 0.7 % costlier extremal.
+// variations' relative to their size). Newton's iterates far from a root only need residuals good to a few digits
+// and a Jacobian good to a few tenths of a percent, so they are integrated with longer, lower-order steps;
+// convergence is only ever declared on an evaluation at kNear, which still leaves the residuals exact to ~1e-13 of
+// the state, a hundred times below the tolerance (the returned law is rebuilt and checked at rounding level
+// anyway, build_and_verify). Measured on bench_solver_targets' 1000 cases and three other random sets of 1000
+// (rates to 1, 1.5 and 2): the same extremals as kExact everywhere, J the same to 1e-11 (the residual tolerance's
+// share of it), half the Taylor steps and 40 % of the time per solve; kFar's trajectory at 1e-6 instead sent one
+// seed of the 1000 to a 0.7 % costlier extremal.
 struct Accuracy {
   double shoot;
   double jacobian;
@@ -36,11 +37,11 @@ struct Accuracy {
 };
 constexpr Accuracy kExact{kShootTolerance, kJacobianTolerance, false};  // shooting_residual: the tests' reference
 constexpr Accuracy kNear{1e-13, 1e-7, false};
-constexpr Accuracy kFar{1e-8, 1e-5, true};
+constexpr Accuracy kFar{1e-8, 1e-3, true};
 constexpr double kFarResidual = 1e-2;  // max-norm residual above which an iterate's trial is evaluated at kFar
-constexpr int kMaxShootSteps = 4000;          // far above what any validated manoeuvre needs (a few dozen)
-constexpr double kDivergence = 1e8;           // |unknowns| beyond this: the seed has run away
-constexpr int kMaxHalvings = 12;              // line search
+constexpr int kMaxShootSteps = 4000;   // far above what any validated manoeuvre needs (a few dozen)
+constexpr double kDivergence = 1e8;    // |unknowns| beyond this: the seed has run away
+constexpr int kMaxHalvings = 12;       // line search
 // Below this max-norm residual the Newton step lands at rounding level: its trial is evaluated without the
 // variational equations (two thirds of an integration's cost), and should it not have converged the next step
 // reuses the Jacobian it came from (a chord step, contracting by ~|Δz|): the same Newton iteration counts on the
