@@ -718,6 +718,9 @@ Result<ExtremalLaw> solve_optimal(const BoundaryConditions& bc, const OptimalOpt
   // The closed form: its trajectory is feasible and near-optimal, so the extremal next to it is at most as costly.
   // It is tried whenever it is cheaper than what was found (or nothing was): by single shooting from its ε(0) and
   // implied costate at slow rates, by multiple shooting from its whole trajectory at fast rates or when that fails.
+  // It comes after the cubics, not before: as a point seed it is the worse of the two (bench_solver_targets' 1000
+  // cases: initial residual median 2.2 against the short-way cubic's 1.2; Newton converges from it on 739 of the 858
+  // cases that have it, from the cubic on all 1000, in a median 5 iterations against 4).
   if (opt.quasi_optimal_seed) {
     const Result<ConicalLaw> own = closed_form ? Result<ConicalLaw>(Error(ErrorCode::no_root, "given"))
                                                : solve_quasi_optimal(bc, QuasiOptimalOptions{});

@@ -2,7 +2,9 @@
 //
 // Unknowns ε(0) and c (6; internally ε(0) and p(0) = vect(Λ̃0 ∘ c ∘ Λ0), both in body axes); conditions
 // vect(Λ(1) ∘ Λ̃T) = 0 (either sign of ΛT) and ω(1) = ωT. Newton with line search; the Jacobian comes from the
-// variational equations, integrated with the trajectory on the same Taylor steps (dual numbers). Seeds, in order:
+// variational equations, integrated with the trajectory on the same Taylor steps (dual numbers), with series cut
+// loosely while the residual is above 1e-2 and to ~1e-13 near the root, where alone convergence is declared (the
+// cheap far iterations are most of the speed; a seed's Newton iteration count is the same). Seeds, in order:
 // the rotation-vector cubic about the eigen-axis with θ(1) = (Φ + 2πk) e (k = 0 the short way, −1 the long way,
 // others extra turns), the quasi-optimal law, continuation in the boundary conditions from rest-to-rest at the same
 // attitude. At slow boundary rates a seed is a point (ε(0), c) for single shooting; at fast ones (above
@@ -37,8 +39,9 @@ struct OptimalOptions {
   /// and always when the short way fails. Several extremals can exist; the lowest J is returned. Measured on 3000
   /// random manoeuvres (angles to 180°, rates to 1.5): the long way won in 137, always with a cost ratio ≤ 1.05.
   double other_way_cost_ratio = 1.5;
-  /// Use the quasi-optimal law as a seed, at any rate, whenever its J is below the best extremal found so far (or
-  /// nothing was found): the extremal next to a feasible near-optimal trajectory is at most as costly.
+  /// Use the quasi-optimal law as a seed, at any rate, whenever its J is below the best extremal found so far by
+  /// more than 1e-9 relative (or nothing was found): the extremal next to a feasible near-optimal trajectory is at
+  /// most as costly. Within 1e-9 it is that extremal (rates along the axis, where the closed form is exact).
   bool quasi_optimal_seed = true;
   /// Above this boundary rate (max |ω0|, |ωT|, rad per manoeuvre time) seeds are whole trajectories solved by
   /// multiple shooting; below it, points for single shooting (faster where single shooting is reliable).
