@@ -15,7 +15,7 @@
 namespace poinsot::solver {
 
 struct QuasiOptimalOptions {
-  int max_newton_iterations = 30;     ///< per seed
+  int max_newton_iterations = 30;  ///< per seed
   /// Newton starts before giving up (no_root); at most 32 are available. While the roots found are odd in number
   /// (roots come in pairs, so one was missed) every available seed is used.
   int max_seeds = 12;
