@@ -217,7 +217,6 @@ if command -v ddsperf >/dev/null; then
   PONG=$!; PIDS+=("$PONG")
   timeout 20 ddsperf -i "$D2" -D 10 -Qminmatch:1 -Qinitwait:5 ping size "$DDSPERF_SIZE" >"$RAW/ping.out" 2>&1 || true
   stop "$PONG"
-  unset CYCLONEDDS_URI
   # per-second lines: "... size N mean Xus min Xus 50% Xus 90% Xus 99% Xus max Xus cnt N". ddsperf records half
   # the round trip, (now - the ping's source timestamp) / 2 in its pong handler (src/tools/ddsperf/ddsperf.c,
   # process_pong): a one-way estimate. Doubled here, to compare round trip with round trip.
@@ -237,6 +236,26 @@ else:
           f"trips in {len(p50)} s")
 PY
 )
+  # The vendor's own floor at the steady load's pacing: ddsperf pings STEADY_RATE_HZ times a second, so every
+  # round trip starts with both sides asleep, as a request to an idle planner does. Per-second lines carry
+  # STEADY_RATE_HZ samples each, so the overall p99 is at least the second largest per-second maximum.
+  timeout $((STEADY_DURATION_S + 10)) ddsperf -i "$D2" -D $((STEADY_DURATION_S + 2)) pong >"$RAW/pong-paced.out" 2>&1 &
+  PONG=$!; PIDS+=("$PONG")
+  timeout $((STEADY_DURATION_S + 8)) ddsperf -i "$D2" -D "$STEADY_DURATION_S" -Qminmatch:1 -Qinitwait:5 \
+    ping "${STEADY_RATE_HZ}Hz" size "$DDSPERF_SIZE" >"$RAW/ping-paced.out" 2>&1 || true
+  stop "$PONG"
+  unset CYCLONEDDS_URI
+  python3 - "$RAW/ping-paced.out" <<'PY' || true
+import json, re, statistics, sys
+p50, mx, cnt = [], [], 0
+for line in open(sys.argv[1]):
+    m = re.search(r' size \d+ mean \S+ min \S+ 50% ([\d.]+)us 90% \S+ 99% \S+ max ([\d.]+)us cnt (\d+)', line)
+    if m:
+        p50.append(2 * float(m[1])); mx.append(2 * float(m[2])); cnt += int(m[3])
+if len(mx) >= 2:
+    json.dump({"rtt_us_median": statistics.median(p50), "rtt_us_p99_at_least": sorted(mx)[-2],
+               "rtt_us_max": max(mx), "round_trips": cnt}, open(sys.argv[1] + ".json", "w"))
+PY
 fi
 
 # /proc/<pid>/stat: utime + stime in clock ticks (fields 14, 15; counted after the ")" that ends the name).
@@ -370,9 +389,9 @@ done
 
 # Issue 15's targets, each judged on figures of this run only.
 TARGETS=$WORK/targets.md
-python3 - "$WORK" "$FLEET_VENDORS" >"$TARGETS" <<'PY'
+python3 - "$WORK" "$FLEET_VENDORS" "$STEADY_RATE_HZ" >"$TARGETS" <<'PY'
 import json, os, sys
-work, fleet_vendors = sys.argv[1], sys.argv[2].split()
+work, fleet_vendors, steady_rate_hz = sys.argv[1], sys.argv[2].split(), sys.argv[3]
 def load(path):
     try:
         with open(path) as f:
@@ -428,6 +447,14 @@ if raw and perf:
           f"{perf:.1f} µs round trip (ddsperf prints half of it), {r:.2f}×: {verdict(r <= 1.5)}.")
 else:
     print("- The project's raw Cyclone ping-pong within 1.5× of `ddsperf`: not measured (a run failed).")
+floor = load(f"{work}/ddsperf/ping-paced.out.json")
+if floor:
+    print(f"- Cyclone's own floor at the steady load's pacing (`ddsperf ping {steady_rate_hz}Hz`, "
+          f"{floor['round_trips']} round trips): median {floor['rtt_us_median']:.1f} µs, p99 at least "
+          f"{floor['rtt_us_p99_at_least']:.1f} µs, max {floor['rtt_us_max']:.1f} µs. A request → status is one such "
+          f"round trip plus the planner's own stages (bench/run_planner_stages.sh).")
+else:
+    print("- Cyclone's own paced floor (`ddsperf ping` at the steady rate): not measured (ddsperf missing or failed).")
 for v in fleet_vendors:
     j = load(f"{work}/fleet-{v}/load.json")
     if not j:
