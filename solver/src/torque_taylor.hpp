@@ -157,11 +157,20 @@ inline void next_coefficient(const Body& body, Series<S>& x, std::array<std::arr
   n[kJ] = kCost ? inv * jj : S{};
 }
 
+/// Largest |value| over the state (the cost left out). Four running maxima, as in extremal_taylor.hpp: one chain of
+/// dependent max operations is the latency of every step's cut test; max is exact, so the value is the same bits.
 template <class S>
 inline double max_abs(const State<S>& s) noexcept {
-  double m = 0.0;
-  for (int i = 0; i < kJ; ++i) m = std::max(m, std::abs(value(s[i])));
-  return m;
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+  int i = 0;
+  for (; i + 3 < kJ; i += 4) {
+    m0 = std::max(m0, std::abs(value(s[i])));
+    m1 = std::max(m1, std::abs(value(s[i + 1])));
+    m2 = std::max(m2, std::abs(value(s[i + 2])));
+    m3 = std::max(m3, std::abs(value(s[i + 3])));
+  }
+  for (; i < kJ; ++i) m0 = std::max(m0, std::abs(value(s[i])));
+  return std::max(std::max(m0, m1), std::max(m2, m3));
 }
 
 template <class S>
