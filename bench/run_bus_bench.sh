@@ -102,18 +102,27 @@ stats() { sort -g | awk '{v[NR]=$1} END {if (NR==0) {print "- - -"; exit} m=v[in
 
 ROWS=$WORK/rows.md
 RSS_ROWS=$WORK/rss.md
+steady_load() {  # requester_vendor domain id_prefix out (out.json, out.err)
+  POINSOT_TRANSPORT=$1 timeout $((STEADY_DURATION_S + 60)) "$BIN/bench_fleet_load" --domain "$2" --spacecraft 1 \
+    --prefix "$3" --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
+    >"$4.json" 2>"$4.err" || echo "steady load $4: exit $? ($(tail -1 "$4.err"))" >&2
+}
 run_pair() {  # name planner_backend requester_backend domain
   local name=$1 pb=$2 rb=$3 dom=$4 dir=$WORK/$1
   mkdir -p "$dir"
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-planner" --domain "$dom" --log-level warn >"$dir/planner.out" 2>"$dir/planner.err" &
   local pl=$!; PIDS+=("$pl")
+  sleep 3
+  local rss_idle_pl; rss_idle_pl=$(rss_kb "$pl")
+  # Steady with the planner alone on the domain: the same load as the steady run below, without the sim and the
+  # monitor, which read every status and profile too and wake on each of them on the same two cores.
+  steady_load "$rb" "$dom" alone- "$dir/steady-alone"
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-sim" --domain "$dom" --log-level warn >"$dir/sim.out" 2>"$dir/sim.err" &
   local sim=$!; PIDS+=("$sim")
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-monitor" --domain "$dom" --output-dir "" --log-level warn \
     >"$dir/monitor.out" 2>"$dir/monitor.err" &
   local mon=$!; PIDS+=("$mon")
   sleep 3
-  local rss_idle_pl; rss_idle_pl=$(rss_kb "$pl")
   : >"$dir/seq.lat"; : >"$dir/seq1.lat"; : >"$dir/seq.solve"
   local multi=0
   for i in $(seq 1 "$N_SEQ"); do
@@ -143,9 +152,7 @@ run_pair() {  # name planner_backend requester_backend domain
   echo "| $name | $rss_idle_pl | $(rss_kb "$pl") | $(rss_kb "$sim") | $(rss_kb "$mon") |" >>"$RSS_ROWS"
   # Steady: one requester that stays matched, one request at a time (20 Hz against sub-ms answers), so that the
   # latency is the path itself with no discovery race in it.
-  POINSOT_TRANSPORT=$rb timeout $((STEADY_DURATION_S + 60)) "$BIN/bench_fleet_load" --domain "$dom" --spacecraft 1 \
-    --prefix steady- --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
-    >"$dir/steady.json" 2>"$dir/steady.err" || echo "steady load $name: exit $? ($(tail -1 "$dir/steady.err"))" >&2
+  steady_load "$rb" "$dom" steady- "$dir/steady"
   echo "$rps $loss" >"$dir/burst_rate"
   stop "$mon"; stop "$sim"; stop "$pl"
 }
@@ -408,8 +415,9 @@ def verdict(ok):
 print("| pairing (planner / requester) | raw round trip median, back to back / paced (µs) | solve median (µs) "
       "| target: k × paced raw + solve (µs) | steady request → status median (µs) | median target "
       "| steady / back-to-back raw | steady p99 (µs), target ≤ 1000 | p99 target "
+      "| planner alone: steady median / p99 (µs), targets "
       "| burst requests/s (lost), target ≥ 10,000, 0 lost | burst target |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 pairs = [("cyclonedds", "cyclonedds / cyclonedds", 2), ("fastdds", "fastdds / fastdds", 3),
          ("mixed-C-planner", "cyclonedds / fastdds", 3), ("mixed-F-planner", "fastdds / cyclonedds", 3)]
 for name, label, k in pairs:
@@ -423,6 +431,13 @@ for name, label, k in pairs:
     med = steady["latency_ms_p50"] * 1000 if steady else None
     p99 = steady["latency_ms_p99"] * 1000 if steady else None
     lost = steady["lost"] if steady else None
+    alone = load(f"{work}/{name}/steady-alone.json")
+    if alone and bound is not None:
+        a50, a99 = alone["latency_ms_p50"] * 1000, alone["latency_ms_p99"] * 1000
+        alone_cell = (f"{a50:.0f} / {a99:.0f} ({alone['lost']} lost): {verdict(a50 <= bound and alone['lost'] == 0)}"
+                      f" / {verdict(a99 <= 1000 and alone['lost'] == 0)}")
+    else:
+        alone_cell = "–"
     burst = number(f"{work}/{name}/burst_rate")
     burst_lost = None
     try:
@@ -437,7 +452,8 @@ for name, label, k in pairs:
     print(f"| {label} | {fmt(b2b_us, 1)} / {fmt(raw_us, 1)} | {fmt(solve_us, 1)} | {k} × {fmt(raw_us, 1)} + "
           f"{fmt(solve_us, 1)} = {fmt(bound)} | {fmt(med)} ({'–' if lost is None else lost} lost) | {verdict(med_ok)} "
           f"| {ratio} | {fmt(p99)} "
-          f"| {verdict(p99_ok)} | {fmt(burst)} ({'–' if burst_lost is None else burst_lost}) | {verdict(burst_ok)} |")
+          f"| {verdict(p99_ok)} | {alone_cell} | {fmt(burst)} ({'–' if burst_lost is None else burst_lost}) "
+          f"| {verdict(burst_ok)} |")
 print()
 raw = load(f"{work}/raw-cyclonedds/ping.json")
 perf = number(f"{work}/ddsperf/ping.out.median_us")
@@ -499,6 +515,8 @@ SECTION=$WORK/section.md
   echo "the paced round trip, because a request every $(awk -v r="$STEADY_RATE_HZ" 'BEGIN {print 1000 / r}') ms finds every thread on its path asleep, and"
   echo "waking them (on this VM, an idle vCPU too) costs far more than the wire: the same raw ping-pong is an order"
   echo "of magnitude slower paced than back to back, measured here. The back-to-back ratio is printed beside it."
+  echo "*Planner alone*: the same steady load before the sim and the monitor start, so that the planner's writer has"
+  echo "one reader per topic and no other process wakes on each sample on the same two cores."
   echo "k = 2 on Cyclone DDS, 3 on Fast DDS and mixed. Burst: the burst column below. The machine is the shared"
   echo "2-core one: a p99 \"not met\" under load says as much about the load average printed below as about the path."
   echo
@@ -530,10 +548,11 @@ SECTION=$WORK/section.md
   echo "Cross-check, Cyclone \`ddsperf -i $D2 ping size $DDSPERF_SIZE\` ↔ \`ddsperf pong\` (reliable, keep-last 1,"
   echo "loopback config): $PING_SUMMARY."
   echo
-  echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the sequential and"
-  echo "burst requests (the planner keeps the newest 10,000 statuses, docs/planner.md), sim and monitor at the end."
+  echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the planner-alone"
+  echo "steady, sequential and burst requests (the planner keeps the newest 10,000 statuses, docs/planner.md), sim and"
+  echo "monitor at the end."
   echo
-  echo "| run | planner idle | planner after $((N_SEQ + N_BURST)) requests | sim | monitor |"
+  echo "| run | planner idle | planner after $((STEADY_RATE_HZ * STEADY_DURATION_S + N_SEQ + N_BURST)) requests | sim | monitor |"
   echo "|---|---|---|---|---|"
   cat "$RSS_ROWS"
   echo
