@@ -283,6 +283,7 @@ class CycloneWriter final : public WriterImpl {
   std::unique_ptr<EndpointContext> ctx_;
 };
 
+template <class Domain_>
 class CycloneReader final : public ReaderImpl {
  public:
   CycloneReader(std::shared_ptr<Core> core, dds_entity_t r, std::unique_ptr<EndpointContext> c)
@@ -297,6 +298,20 @@ class CycloneReader final : public ReaderImpl {
   int matched_count() const override {
     dds_subscription_matched_status_t s{};
     return dds_get_subscription_matched_status(reader_, &s) == DDS_RETCODE_OK ? static_cast<int>(s.current_count) : 0;
+  }
+  // dds_lookup_instance answers from the domain's key map, which knows every key any entity of this process holds
+  // (a writer's history too); whether this reader has the instance is what reading it says (PRECONDITION_NOT_MET:
+  // not in this reader). Only already-read samples are asked for, so nothing changes state (the listener takes
+  // every sample on arrival anyway).
+  bool holds_instance(const void* msg) const override {
+    const OutgoingSample<Domain_> key(*static_cast<const Domain_*>(msg));
+    const dds_instance_handle_t ih = dds_lookup_instance(reader_, &key.wire);
+    if (ih == DDS_HANDLE_NIL) return false;
+    void* samples[1] = {nullptr};  // loaned by Cyclone when n > 0
+    dds_sample_info_t info[1];
+    const dds_return_t n = dds_read_instance_mask(reader_, samples, info, 1, 1, ih, DDS_READ_SAMPLE_STATE);
+    if (n > 0) dds_return_loan(reader_, samples, n);
+    return n >= 0;
   }
 
  private:
@@ -345,7 +360,7 @@ class CycloneParticipant final : public TypedParticipant<CycloneParticipant> {
       return Error(ErrorCode::entity_creation_failed,
                    "Cyclone DDS refused a reader on " + std::string(spec.topic_name) + ": " + retcode(r));
     }
-    return std::unique_ptr<ReaderImpl>(std::make_unique<CycloneReader>(core_, r, std::move(c)));
+    return std::unique_ptr<ReaderImpl>(std::make_unique<CycloneReader<Domain_>>(core_, r, std::move(c)));
   }
 
  private:

@@ -134,7 +134,10 @@ template <class Domain, class Wire>
 class FastWriter final : public WriterImpl {
  public:
   FastWriter(std::shared_ptr<Core> core, dds::DataWriter* writer, std::unique_ptr<WriterListener> listener)
-      : core_(std::move(core)), writer_(writer), listener_(std::move(listener)) {}
+      : core_(std::move(core)),
+        writer_(writer),
+        listener_(std::move(listener)),
+        volatile_(writer->get_qos().durability().kind == dds::VOLATILE_DURABILITY_QOS) {}
   ~FastWriter() override {
     writer_->set_listener(nullptr);
     core_->publisher->delete_datawriter(writer_);
@@ -158,6 +161,16 @@ class FastWriter final : public WriterImpl {
     return {};
   }
   Acknowledgement acknowledgement(const void* msg) override {
+    if (volatile_) {
+      // A volatile writer drops a sample from its history once every reader has acknowledged it, and 2.9's
+      // per-instance query then reads the newest sample of an empty instance history (DataWriterHistory::
+      // wait_for_acknowledgement_last_change: a segmentation fault, measured). So the whole writer instead:
+      // everything written so far acknowledged implies this instance's newest sample is (conservative: pending
+      // while any other sample is in flight). No matched reader: acknowledged.
+      return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 0)) == ReturnCode_t::RETCODE_OK
+                 ? Acknowledgement::acknowledged
+                 : Acknowledgement::pending;
+    }
     Wire wire;
     fastdds::to_wire(*static_cast<const Domain*>(msg), wire);
     // Zero wait: only asks. PRECONDITION_NOT_MET means the key is unknown to the writer: nothing to wait for.
@@ -174,6 +187,7 @@ class FastWriter final : public WriterImpl {
   std::shared_ptr<Core> core_;
   dds::DataWriter* writer_;
   std::unique_ptr<WriterListener> listener_;
+  bool volatile_;
 };
 
 template <class Domain, class Wire>
@@ -244,6 +258,11 @@ class FastReader final : public ReaderImpl {
   int matched_count() const override {
     dds::SubscriptionMatchedStatus s;
     return reader_->get_subscription_matched_status(s) == ReturnCode_t::RETCODE_OK ? s.current_count : 0;
+  }
+  bool holds_instance(const void* msg) const override {
+    Wire wire;
+    fastdds::to_wire(*static_cast<const Domain*>(msg), wire);
+    return reader_->lookup_instance(&wire) != dds::HANDLE_NIL;
   }
 
  private:

@@ -138,6 +138,7 @@ class InprocReader final : public ReaderImpl {
     for (const auto& w : bus_->writers) n += incompatible_policy(w->qos, state_->qos).empty() ? 1 : 0;
     return n;
   }
+  bool holds_instance(const void* /*msg*/) const override { return false; }  // delivers synchronously, keeps none
 
  private:
   std::shared_ptr<TopicBus> bus_;

@@ -115,7 +115,11 @@ class WriterImpl : public EndpointImpl {
   /// Whether every matched reader has acknowledged the newest sample of `msg`'s instance (Writer::acknowledgement).
   [[nodiscard]] virtual Acknowledgement acknowledgement(const void* msg) = 0;
 };
-class ReaderImpl : public EndpointImpl {};
+class ReaderImpl : public EndpointImpl {
+ public:
+  /// Whether the middleware's reader history still holds the instance of `msg`'s key fields (Reader::holds_instance).
+  [[nodiscard]] virtual bool holds_instance(const void* msg) const = 0;
+};
 /// Receives a pointer to the domain message type of the reader's topic.
 using ErasedCallback = std::function<void(const void*)>;
 
@@ -193,6 +197,12 @@ class Reader {
   [[nodiscard]] bool wait_for_matched(int n, std::chrono::milliseconds timeout) const {
     return detail::wait_until_matched(*impl_, n, timeout);
   }
+  /// Whether the middleware still keeps the instance that `msg`'s key fields name in this reader (only they
+  /// matter): an instance stays while any writer has it registered, even after its samples were taken, so on a
+  /// keyed topic with one instance per message (requests, statuses) this shows whether the writers end them (the
+  /// reader's memory grows by one instance per message otherwise). Fast DDS and Cyclone DDS look the key up in the
+  /// reader; inproc keeps no instances (false). An invalid `msg` (bounds) is false. Non-blocking, thread-safe.
+  [[nodiscard]] bool holds_instance(const T& msg) const { return validate(msg).ok() && impl_->holds_instance(&msg); }
 
  private:
   std::unique_ptr<detail::ReaderImpl> impl_;
