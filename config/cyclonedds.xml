@@ -6,6 +6,14 @@
   - lo only, no multicast: nothing leaves the host.
   - Unicast peer 127.0.0.1 with automatic participant indices up to 40: room for >= 32 participants per domain and
     host (Cyclone probes the unicast discovery ports of indices 0..MaxAutoParticipantIndex on its peers).
+  - HeartbeatInterval 100 us (default 100 ms): a keep-last writer (every Poinsot writer) asks its readers for an
+    acknowledgement only when it writes after a pause of 0.8 heartbeat intervals (or on a periodic heartbeat, which
+    every write postpones), and it frees an unregistered instance's last sample only once they acknowledged it.
+    With 100 ms, a planner answering a steady stream (a fleet, one live ground
+    station at >= 12 requests/s) never paused that long and kept every status it ever retired (3 kB per request);
+    1 ms still left it unacknowledged at 1,000 requests/s. Periodic heartbeats keep their floor (minsched 20 ms),
+    so an idle writer sends none once acknowledged; readers answer at most once per AckDelay (10 ms).
+    docs/planner.md "Limits".
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -22,6 +30,9 @@
         <Peer address="127.0.0.1" />
       </Peers>
     </Discovery>
+    <Internal>
+      <HeartbeatInterval>100 us</HeartbeatInterval>
+    </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>
       <OutputFile>stderr</OutputFile>
