@@ -463,6 +463,10 @@ int run_request(const RequestArgs& a) {
       });
     }) == client::Outcome::interrupted;
   }
+  // The answered requests' instances are ended as they are acknowledged (client/requester.hpp); the last ones'
+  // acknowledgements may still be on their way (a heartbeat period, 0.1 s). Without this, each would stay in every
+  // Fast DDS request reader for good (a reader never frees the instance of a writer that went away).
+  if (!interrupted) req.end_answered(std::chrono::milliseconds(300));
 
   int exit_code = 0;
   std::vector<double> latencies_ms;

@@ -157,6 +157,7 @@ int run(const Args& a) {
     }
   }
   const auto end = Clock::now();
+  if (!interrupted) req.end_answered(std::chrono::milliseconds(300));  // the last answers' request instances
   const poinsot::client::Counters c = req.counters();
 
   // Figures, under the lock: the readers are still alive and may call back.
@@ -222,6 +223,8 @@ int run(const Args& a) {
         {"resends", c.resends},
         {"resent_requests", resent_requests},
         {"write_errors", c.write_errors},
+        {"ended", c.ended},
+        {"end_errors", c.end_errors},
         {"answered", answered},
         {"ok", ok},
         {"lost", sent - answered},

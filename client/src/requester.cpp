@@ -46,7 +46,8 @@ Requester::Requester(RequesterOptions options) : options_(std::move(options)), b
 Requester::~Requester() {
   // Endpoints and participant first: their callbacks use the records.
   command_writer_.reset();
-  writer_.reset();
+  writers_[0].reset();
+  writers_[1].reset();
   profile_reader_.reset();
   status_reader_.reset();
   participant_.reset();
@@ -62,11 +63,16 @@ tp::Result<std::unique_ptr<Requester>> Requester::create(RequesterOptions option
       r->participant_->create_reader<tp::ManeuverStatus>([self](const tp::ManeuverStatus& s) { self->on_status(s); });
   auto pr = r->participant_->create_reader<tp::ReferenceProfile>(
       [self](const tp::ReferenceProfile& p) { self->on_profile(p); });
-  auto w = r->participant_->create_writer<tp::ManeuverRequest>();
-  if (!sr || !pr || !w) return tp::Error(tp::ErrorCode::entity_creation_failed, "cannot create the DDS endpoints");
+  auto w0 = r->participant_->create_writer<tp::ManeuverRequest>();
+  auto w1 = r->participant_->create_writer<tp::ManeuverRequest>();
+  if (!sr || !pr || !w0 || !w1) {
+    return tp::Error(tp::ErrorCode::entity_creation_failed, "cannot create the DDS endpoints");
+  }
   r->status_reader_.emplace(std::move(sr).value());
   r->profile_reader_.emplace(std::move(pr).value());
-  r->writer_.emplace(std::move(w).value());
+  r->writers_[0].emplace(std::move(w0).value());
+  r->writers_[1].emplace(std::move(w1).value());
+  r->on_duty_since_ = Clock::now();
   return r;
 }
 
@@ -84,6 +90,7 @@ void Requester::on_status(const tp::ManeuverStatus& s) {
     return;
   }
   ++counters_.status_samples;
+  bool ended_on[2] = {false, false};
   for (Handle h : it->second) {
     Tracked& t = tracked_[h];
     const bool change = t.latest && s.code == tp::StatusCode::cancelled && t.latest->code != s.code;
@@ -94,6 +101,13 @@ void Requester::on_status(const tp::ManeuverStatus& s) {
     t.status = s;
     t.status_at = now;
     t.status_unix_s = unix_s;
+    if (t.sends == 0) continue;
+    // Unanswered no more; its instance is ended once per writer that sent it (handles can share a key).
+    if (auto u = unanswered_on_[t.writer].find(t.request.spacecraft_id); u != unanswered_on_[t.writer].end()) {
+      if (--u->second == 0) unanswered_on_[t.writer].erase(u);
+    }
+    if (!ended_on[t.writer]) to_end_[t.writer].push_back(h);
+    ended_on[t.writer] = true;
   }
 }
 
@@ -130,8 +144,8 @@ bool Requester::wait_for_planner(Clock::duration timeout) const {
   const auto left = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::max(Clock::duration::zero(), end - Clock::now()));
   };
-  return writer_->wait_for_matched(1, left()) && status_reader_->wait_for_matched(1, left()) &&
-         profile_reader_->wait_for_matched(1, left());
+  return writers_[0]->wait_for_matched(1, left()) && writers_[1]->wait_for_matched(1, left()) &&
+         status_reader_->wait_for_matched(1, left()) && profile_reader_->wait_for_matched(1, left());
 }
 
 void Requester::send(Handle h) {
@@ -141,7 +155,14 @@ void Requester::send(Handle h) {
     const auto now = Clock::now();
     if (t.sends == 0) {
       t.first_sent = now;
-      if (!t.status) unanswered_.push_back(h);
+      // The writer on duty, unless this spacecraft still waits for an answer on the other: one writer's samples
+      // arrive in order, two writers' need not.
+      const std::uint8_t other = on_duty_ ^ 1U;
+      t.writer = unanswered_on_[other].contains(t.request.spacecraft_id) ? other : on_duty_;
+      if (!t.status) {
+        unanswered_.push_back(h);
+        ++unanswered_on_[t.writer][t.request.spacecraft_id];
+      }
     } else {
       ++counters_.resends;
     }
@@ -151,10 +172,10 @@ void Requester::send(Handle h) {
   write(h);
 }
 
-// The request is copied out of the lock's reach: only add() writes it, from this thread.
+// The request and its writer are read out of the lock's reach: only add() and send() write them, from this thread.
 void Requester::write(Handle h) {
   const tp::ManeuverRequest& r = tracked_[h].request;
-  if (tp::Status s = writer_->write(r); !s) {
+  if (tp::Status s = writers_[tracked_[h].writer]->write(r); !s) {
     {
       std::lock_guard lock(m_);
       ++counters_.write_errors;
@@ -183,7 +204,63 @@ Outcome Requester::probe(Handle h, Clock::duration max_period, Clock::time_point
   }
 }
 
+// The handles at the front of to_end_ are read outside the lock: only this thread pops them, and a callback only
+// appends (a deque's elements stay where they are when it grows at the back). The requests themselves are written
+// only by add(), on this thread.
+std::size_t Requester::end_answered(Clock::duration wait) {
+  const auto end = Clock::now() + wait;
+  std::size_t ended = 0;
+  for (;;) {
+    bool more = false;     // a full batch was ended: there may be more, none pending
+    bool pending = false;  // some answered instance waits for its acknowledgement
+    for (std::uint8_t w = 0; w < 2; ++w) {
+      std::vector<Handle> batch;
+      {
+        std::lock_guard lock(m_);
+        const std::size_t n = std::min(to_end_[w].size(), kEndBatch);
+        batch.assign(to_end_[w].begin(), to_end_[w].begin() + static_cast<std::ptrdiff_t>(n));
+      }
+      // First the acknowledged prefix, then its unregistrations: an unregistration is itself a sample, which a
+      // writer that can only tell for all its samples at once (Fast DDS, volatile) would report pending. Fast DDS:
+      // never unregister an unacknowledged instance (check_acked_status walk). Cyclone cannot tell: the status has
+      // arrived, so a planner has the request, and the unregistration follows the sample in order.
+      std::size_t done = 0;
+      while (done < batch.size() &&
+             writers_[w]->acknowledgement(tracked_[batch[done]].request) != tp::Acknowledgement::pending) {
+        ++done;
+      }
+      std::uint64_t errors = 0;
+      for (std::size_t i = 0; i < done; ++i) {
+        if (tp::Status st = writers_[w]->unregister_instance(tracked_[batch[i]].request); !st) ++errors;
+      }
+      std::lock_guard lock(m_);
+      to_end_[w].erase(to_end_[w].begin(), to_end_[w].begin() + static_cast<std::ptrdiff_t>(done));
+      counters_.ended += done - errors;
+      counters_.end_errors += errors;
+      ended += done;
+      more = more || (done == kEndBatch && !to_end_[w].empty());
+      pending = pending || done < batch.size();
+    }
+    {
+      std::lock_guard lock(m_);
+      const auto now = Clock::now();
+      if (now - on_duty_since_ >= kRotatePeriod) {
+        on_duty_ ^= 1U;
+        on_duty_since_ = now;
+      }
+      if ((to_end_[0].empty() && to_end_[1].empty()) || now >= end) return ended;
+    }
+    if (!more || pending) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::size_t Requester::answered_not_ended() const {
+  std::lock_guard lock(m_);
+  return to_end_[0].size() + to_end_[1].size();
+}
+
 std::size_t Requester::resend_due(const ResendPolicy& policy, Clock::time_point now) {
+  end_answered();
   std::vector<Handle> due;
   {
     std::lock_guard lock(m_);

@@ -13,6 +13,19 @@
 //    profile, keyed by (spacecraft_id, request_id), ignoring everyone else's (statuses are transient-local). The
 //    planner's `accepted` status is not an answer (it is recorded apart, and ends a probe); a `cancelled` status
 //    after the answer (a ManeuverCommand) is a change of it, recorded in `latest`, not a second answer;
+//  - ends each answered request's DDS instance (end_answered, also called by resend_due): every request is its own
+//    instance of the request topic, and a reader keeps an instance as long as a writer has it registered, so a
+//    requester that stays alive (a ground station connected for days) would make the planner's, the simulator's and
+//    the monitor's request readers grow by one instance per request ever sent. Once the first final status has
+//    arrived the request instance is unregistered (and so disposed: the request is finished; readers see no
+//    callback, a reader that has not taken the sample yet still gets it). On Fast DDS only once every planner has
+//    acknowledged the request's newest sample (Writer::acknowledgement): a volatile Fast DDS 2.9 writer that
+//    unregisters an unacknowledged instance walks its history in check_acked_status (docs/transport.md); Cyclone
+//    cannot tell (unknown) and there the status arriving is taken as enough. Fast DDS can tell a volatile writer's
+//    acknowledgement only for all its samples at once, which a writer that never pauses for a heartbeat round
+//    (a fleet) never reaches, so requests go out on two writers taking turns (kRotatePeriod): the one off duty
+//    goes quiet, is acknowledged within a heartbeat period, and ends its answered instances. A spacecraft whose
+//    request is still unanswered on one writer stays on it, so that its requests keep their order;
 //  - sends commands (send_command: cancel, abort) on a writer created on first use.
 //
 // Threading: the reader callbacks run on middleware threads and update the records under a mutex; add, send,
@@ -23,6 +36,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -75,6 +89,7 @@ struct Tracked {
   int statuses = 0;  ///< final status samples received for it (more than one: duplicates; a cancellation excluded)
   std::optional<transport::ReferenceProfile> profile;  ///< the newest received
   int profiles = 0;
+  std::uint8_t writer = 0;  ///< which of the two request writers sends it (set by its first send)
 };
 
 struct Counters {
@@ -83,6 +98,8 @@ struct Counters {
   std::uint64_t profile_samples = 0;   ///< of our requests
   std::uint64_t resends = 0;           ///< writes of a request already sent (probe re-sends included)
   std::uint64_t write_errors = 0;
+  std::uint64_t ended = 0;       ///< answered request instances unregistered (end_answered)
+  std::uint64_t end_errors = 0;  ///< unregistrations the writer refused (the instance stays; not retried)
 };
 
 enum class Outcome : std::uint8_t { done, deadline, interrupted };
@@ -101,7 +118,7 @@ class Requester {
     [[nodiscard]] bool superseded(Handle h) const;
   };
 
-  /// Participant, status and profile readers, request writer. Errors: the participant's, or
+  /// Participant, status and profile readers, the two request writers. Errors: the participant's, or
   /// entity_creation_failed "cannot create the DDS endpoints". Blocks during middleware start-up.
   [[nodiscard]] static transport::Result<std::unique_ptr<Requester>> create(RequesterOptions options);
   ~Requester();
@@ -112,7 +129,7 @@ class Requester {
 
   /// Registers a request (not sent). Requests added under the same (spacecraft_id, request_id) share the answer.
   Handle add(transport::ManeuverRequest request);
-  /// Blocks (polling) until a planner's reader matched the request writer and planner writers matched the status
+  /// Blocks (polling) until a planner's reader matched both request writers and planner writers matched the status
   /// and profile readers; false on timeout.
   [[nodiscard]] bool wait_for_planner(Clock::duration timeout) const;
   /// Writes the request now (a re-send when already sent).
@@ -120,8 +137,20 @@ class Requester {
   /// Sends `h`, then re-sends it with a period doubling from 20 ms up to `max_period` until any status of ours
   /// arrives (done), `deadline` passes or an interrupt arrives (`interrupts` may be null: none). Blocks.
   Outcome probe(Handle h, Clock::duration max_period, Clock::time_point deadline, Interrupts* interrupts);
-  /// Re-sends every sent request without a status that `policy` says is due at `now`; returns how many.
+  /// Re-sends every sent request without a status that `policy` says is due at `now`; returns how many. Ends the
+  /// answered requests' instances first (end_answered without waiting).
   std::size_t resend_due(const ResendPolicy& policy, Clock::time_point now);
+  /// Ends (unregisters and disposes) the request instances of answered requests, oldest answer first, as long as
+  /// the writer reports their newest sample acknowledged (or cannot tell); stops at the first one still pending.
+  /// With `wait` > 0 it polls every 5 ms for up to `wait` until none is left (the end of a short-lived requester);
+  /// 0 never blocks beyond the writes, at most kEndBatch of them per call. Returns how many it ended.
+  std::size_t end_answered(Clock::duration wait = Clock::duration::zero());
+  /// Answered requests whose instance is not ended yet.
+  [[nodiscard]] std::size_t answered_not_ended() const;
+  /// Unregistrations per writer and end_answered() call without waiting: keeps resend_due's loop short.
+  static constexpr std::size_t kEndBatch = 256;
+  /// How long each request writer is on duty before the other takes over (see the top of this file).
+  static constexpr Clock::duration kRotatePeriod = std::chrono::seconds(1);
   /// Sent requests without a status yet.
   [[nodiscard]] std::size_t outstanding();
   /// Until `done(view)` holds (checked under the lock), `deadline` passes or an interrupt arrives: re-sends per
@@ -160,6 +189,10 @@ class Requester {
   std::map<std::string, std::size_t> order_;                 // per spacecraft: requests added so far
   std::map<std::string, std::size_t> newest_profile_order_;  // per spacecraft: 1 + order of the newest profile
   std::vector<Handle> unanswered_;                           // sent, no status yet (re-send candidates)
+  std::deque<Handle> to_end_[2];  // per writer: answered, instance not ended yet, one handle per key, answer order
+  std::map<std::string, int> unanswered_on_[2];  // per writer: spacecraft -> its sent requests without a status
+  std::uint8_t on_duty_ = 0;                     // the writer first sends go to
+  Clock::time_point on_duty_since_{};
   Counters counters_;
   std::uint64_t seen_status_samples_ = 0;
   std::optional<Clock::time_point> last_status_progress_;
@@ -167,7 +200,7 @@ class Requester {
   std::unique_ptr<transport::Participant> participant_;
   std::optional<transport::Reader<transport::ManeuverStatus>> status_reader_;
   std::optional<transport::Reader<transport::ReferenceProfile>> profile_reader_;
-  std::optional<transport::Writer<transport::ManeuverRequest>> writer_;
+  std::optional<transport::Writer<transport::ManeuverRequest>> writers_[2];
   std::optional<transport::Writer<transport::ManeuverCommand>> command_writer_;
 };
 
