@@ -59,9 +59,14 @@ poinsot_fault_test(PlannerRetiresUnderBurstCyclonedds "integration")
 # The worker pool (worker_threads 2) under a 360-request fleet burst, per vendor (domains 139, 140).
 poinsot_fault_test(PlannerPoolKeepsEachSpacecraftsOrderCyclonedds "integration")
 poinsot_fault_test(PlannerPoolKeepsEachSpacecraftsOrderFastdds "integration")
+# A requester that stays alive ends its answered requests' instances (docs/planner.md "Limits"; domains 141, 142).
+poinsot_fault_test(LiveRequesterEndsItsRequestsFastdds "integration")
+poinsot_fault_test(LiveRequesterEndsItsRequestsCyclonedds "integration")
 # A 300-request burst loads both cores for a second or two: alone, so that it does not starve the best-effort
 # telemetry of the flight tests running beside it.
 set_tests_properties(integration.PlannerRetiresUnderBurstFastdds integration.PlannerRetiresUnderBurstCyclonedds
                      integration.PlannerPoolKeepsEachSpacecraftsOrderCyclonedds
-                     integration.PlannerPoolKeepsEachSpacecraftsOrderFastdds PROPERTIES RUN_SERIAL TRUE)
+                     integration.PlannerPoolKeepsEachSpacecraftsOrderFastdds
+                     integration.LiveRequesterEndsItsRequestsFastdds integration.LiveRequesterEndsItsRequestsCyclonedds
+                     PROPERTIES RUN_SERIAL TRUE)
 

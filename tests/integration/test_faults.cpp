@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -631,6 +632,132 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
       rs["sent"].get<int>(), rs["ok"].get<int>(), rs["timeout"].get<int>(), detect_s, pickup_s, recover_s,
       reports[0]["terminal_attitude_error_arcsec"].get<double>(), v["terminal_attitude_error_arcsec"].get<double>(),
       ms["counts"]["deadline_missed"].get<int>());
+}
+
+// Resident memory of a process [kB] (VmRSS), 0 when it cannot be read.
+long rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return 0;
+}
+
+// A requester that stays alive (a ground station connected for days) and a planner: every request is its own
+// instance of the request topic, and a reader keeps an instance as long as a writer has it registered, so the
+// planner's (and the sim's and the monitor's) request reader used to grow by one instance per request ever sent
+// (Cyclone: 3 kB per request with the status writer's history, below). client::Requester now ends each request's
+// instance once its answer has arrived (docs/planner.md "Limits"). Shown here on real processes: a steady stream of
+// kTotal requests (500 per second, one requester), an observer in this process reading the request topic with the
+// planner's vendor and QoS (holds_instance: what the planner's reader holds), and the planner's RSS growth between
+// request kFrom and kTotal, with status retention and de-duplication set small so that they plateau first (the
+// planner's cancellable-profile list, up to 10,000 entries of about 0.3 kB, still grows over the measured span).
+void live_requester_ends_its_requests(const std::string& dir, const std::string& vendor, int domain) {
+  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  Process planner("planner", bin("poinsot-planner"),
+                  with_domain(domain, {"--status-retention", "500", "--dedup-capacity", "500"}), dir, on(vendor));
+  tp::ParticipantOptions po;
+  po.domain_id = domain;
+  po.name = "observer";
+  auto observer_participant = tp::make_participant(backend, po);
+  ASSERT_TRUE(observer_participant.ok()) << observer_participant.error().message();
+  std::atomic<int> observed{0};
+  auto observer = (*observer_participant)->create_reader<tp::ManeuverRequest>([&](const tp::ManeuverRequest&) {
+    observed.fetch_add(1, std::memory_order_relaxed);
+  });
+  ASSERT_TRUE(observer.ok()) << observer.error().message();
+
+  client::RequesterOptions ro;
+  ro.backend = backend;
+  ro.participant.domain_id = domain;
+  ro.participant.name = "test_faults";
+  auto created = client::Requester::create(std::move(ro));
+  ASSERT_TRUE(created.ok()) << created.error().message();
+  client::Requester& req = **created;
+  constexpr int kSpacecraft = 50;
+  constexpr int kFrom = 2000;
+  constexpr int kTotal = 6000;
+  std::vector<client::Requester::Handle> all;
+  all.reserve(kTotal);
+  for (int i = 0; i < kTotal; ++i) {
+    const std::string sc = "live-" + std::to_string(i % kSpacecraft);
+    all.push_back(req.add(good_request(sc + "-" + std::to_string(i / kSpacecraft), sc)));
+  }
+  ASSERT_TRUE(req.wait_for_planner(20s)) << planner.stderr_text();
+  ASSERT_TRUE(observer->wait_for_matched(1, 20s));
+  ASSERT_EQ(req.probe(all.front(), 1s, Clock::now() + 20s, nullptr), client::Outcome::done) << planner.stderr_text();
+
+  const client::ResendPolicy policy{1s, false};
+  const auto answered = [&] {
+    return req.inspect([&](const client::Requester::View& v) {
+      return static_cast<int>(std::count_if(all.begin(), all.end(), [&](auto h) { return v.requests[h].status; }));
+    });
+  };
+  const auto held = [&](int from, int to) {
+    int n = 0;
+    req.inspect([&](const client::Requester::View& v) {
+      for (int i = from; i < to; ++i)
+        n += observer->holds_instance(v.requests[all[static_cast<std::size_t>(i)]].request);
+    });
+    return n;
+  };
+  long rss_from_kb = 0;
+  int held_at_from = -1;
+  std::size_t next = 1;
+  const auto start = Clock::now();
+  const auto deadline = start + 60s;
+  while (Clock::now() < deadline) {
+    const auto now = Clock::now();
+    // 500 requests per second, due times from the start (a late loop catches up).
+    while (next < all.size() && start + std::chrono::microseconds(2000 * next) <= now) req.send(all[next++]);
+    req.resend_due(policy, now);
+    if (held_at_from < 0 && answered() >= kFrom) {
+      rss_from_kb = rss_kb(planner.pid());
+      held_at_from = held(0, kFrom);
+    }
+    if (next == all.size() && req.outstanding() == 0) break;
+    std::this_thread::sleep_for(2ms);
+  }
+  const long rss_to_kb = rss_kb(planner.pid());
+  const int answered_n = answered();
+  const int held_at_end = held(0, kTotal);
+  // Once the stream stops, the last answers' instances end too.
+  req.end_answered(10s);
+  const int held_after = held(0, kTotal);
+  const client::Counters c = req.counters();
+  const double per_request_b =
+      static_cast<double>(rss_to_kb - rss_from_kb) * 1024.0 / static_cast<double>(kTotal - kFrom);
+  std::printf(
+      "live requester (%s): %d of %d answered, %llu instances ended (%llu refused); observer holds %d of the first %d "
+      "at request %d, %d of %d at the end, %d after the last acknowledgements; planner RSS %ld -> %ld kB between "
+      "request %d and %d: %.0f bytes per request\n",
+      vendor.c_str(), answered_n, kTotal, static_cast<unsigned long long>(c.ended),
+      static_cast<unsigned long long>(c.end_errors), held_at_from, kFrom, kFrom, held_at_end, kTotal, held_after,
+      rss_from_kb, rss_to_kb, kFrom, kTotal, per_request_b);
+  EXPECT_EQ(answered_n, kTotal);
+  EXPECT_EQ(c.end_errors, 0u);
+  // Before: the observer held every instance (2000 of 2000, 6000 of 6000). While the stream runs, Fast DDS holds
+  // the instances of the last second or two (a writer ends its answered instances when off duty, about 250 here);
+  // Cyclone none. Once the stream stops, none on either.
+  EXPECT_LT(held_at_from, kFrom / 2);
+  EXPECT_LT(held_at_end, kTotal / 4);
+  EXPECT_EQ(held_after, 0);
+  EXPECT_EQ(c.ended, static_cast<std::uint64_t>(kTotal));
+  // Before: Cyclone 2.9 kB per request (its status writer kept every status it wrote), Fast DDS 0.76 kB. What
+  // remains: the cancellable-profile list (bounded, 10,000), Cyclone 0.10.2's leak of one key entry per instance a
+  // writer unregisters (about 0.3 kB per retired status; docs/planner.md "Limits"), allocator noise.
+  EXPECT_LT(per_request_b, 1500.0) << "planner RSS " << rss_from_kb << " -> " << rss_to_kb << " kB";
+  const ExitStatus pl = planner.terminate();
+  EXPECT_TRUE(pl.exited && pl.code == 0);
+}
+
+TEST_F(Faults, LiveRequesterEndsItsRequestsFastdds) {
+  live_requester_ends_its_requests(test_dir("LiveRequesterEndsItsRequestsFastdds"), "fastdds", 141);
+}
+
+TEST_F(Faults, LiveRequesterEndsItsRequestsCyclonedds) {
+  live_requester_ends_its_requests(test_dir("LiveRequesterEndsItsRequestsCyclonedds"), "cyclonedds", 142);
 }
 
 }  // namespace
