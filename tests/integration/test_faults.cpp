@@ -697,8 +697,9 @@ void live_requester_ends_its_requests(const std::string& dir, const std::string&
   const auto held = [&](int from, int to) {
     int n = 0;
     req.inspect([&](const client::Requester::View& v) {
-      for (int i = from; i < to; ++i)
-        n += observer->holds_instance(v.requests[all[static_cast<std::size_t>(i)]].request);
+      for (int i = from; i < to; ++i) {
+        if (observer->holds_instance(v.requests[all[static_cast<std::size_t>(i)]].request)) ++n;
+      }
     });
     return n;
   };
