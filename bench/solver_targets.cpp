@@ -25,7 +25,7 @@ using solver::Vec3;
 
 constexpr int kCases = 1000;
 constexpr int kQualityCases = 20000;
-constexpr int kRepetitions = 5;
+constexpr int kRepetitions = 9;
 constexpr double kT_s = 60.0;
 constexpr double kRootTargetUs = 4.0;
 constexpr double kWholeTargetUs = 15.0;
@@ -37,13 +37,18 @@ double thread_cpu_us() {
   return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
 }
 
+/// Per case the least thread-CPU time of kRepetitions calls, taken in rounds over the whole set rather than back to
+/// back: a slow spell of the shared host (seconds long, measured: one run's medians 25-45 % above the next's) then
+/// costs one round of each case, not every repetition of the cases that fell into it.
 template <class F>
-double best_us(F&& f) {
-  double best = 1e300;
+std::vector<double> best_us_over_rounds(std::size_t count, F&& f) {
+  std::vector<double> best(count, 1e300);
   for (int r = 0; r < kRepetitions; ++r) {
-    const double a = thread_cpu_us();
-    f();
-    best = std::min(best, thread_cpu_us() - a);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a = thread_cpu_us();
+      f(i);
+      best[i] = std::min(best[i], thread_cpu_us() - a);
+    }
   }
   return best;
 }
@@ -83,27 +88,33 @@ int main() {
   quasi.method = solver::Method::quasi_optimal;
   solver::SolveOptions optimal;
   optimal.method = solver::Method::optimal;
-  int quasi_ok = 0, optimal_ok = 0;
+  std::vector<BoundaryConditions> quasi_cases;
+  std::vector<solver::ManeuverSpec> quasi_specs, optimal_specs;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const auto law = solver::solve_quasi_optimal(cases[i]);
     if (law.ok()) J_default[i] = law.value().cost();
     const solver::ManeuverSpec spec = poinsot::test::to_spec(cases[i], kT_s);
-    const bool whole_ok = solver::solve(spec, quasi).ok();
-    if (law.ok() && whole_ok) {
-      ++quasi_ok;
-      root_us.push_back(best_us([&] { (void)solver::solve_quasi_optimal(cases[i]); }));
-      whole_us.push_back(best_us([&] { (void)solver::solve(spec, quasi); }));
+    if (law.ok() && solver::solve(spec, quasi).ok()) {
+      quasi_cases.push_back(cases[i]);
+      quasi_specs.push_back(spec);
     }
-    if (solver::solve(spec, optimal).ok()) {
-      ++optimal_ok;
-      optimal_us.push_back(best_us([&] { (void)solver::solve(spec, optimal); }));
-    }
+    if (solver::solve(spec, optimal).ok()) optimal_specs.push_back(spec);
   }
+  const int quasi_ok = static_cast<int>(quasi_cases.size());
+  const int optimal_ok = static_cast<int>(optimal_specs.size());
+  root_us = best_us_over_rounds(quasi_cases.size(),
+                                [&](std::size_t i) { (void)solver::solve_quasi_optimal(quasi_cases[i]); });
+  whole_us =
+      best_us_over_rounds(quasi_specs.size(), [&](std::size_t i) { (void)solver::solve(quasi_specs[i], quasi); });
+  optimal_us =
+      best_us_over_rounds(optimal_specs.size(), [&](std::size_t i) { (void)solver::solve(optimal_specs[i], optimal); });
 
   std::printf("%d random cases (seed 20261216; uniform attitudes, rates to 1.5 rad per manoeuvre time, T = %g s);\n",
               kCases, kT_s);
-  std::printf("per case the best of %d thread-CPU times, then the median over the cases that method solves.\n\n",
-              kRepetitions);
+  std::printf(
+      "per case the best of %d thread-CPU times (in rounds over the set), then the median over the cases that method "
+      "solves.\n\n",
+      kRepetitions);
   std::printf("| target (issue 15) | median (µs) | p90 (µs) | cases | verdict |\n|---|---|---|---|---|\n");
   const double root_m = median(root_us), whole_m = median(whole_us), opt_m = median(optimal_us);
   std::printf("| quasi_optimal root finding ≤ %g µs | %.2f | %.2f | %d | %s |\n", kRootTargetUs, root_m,
@@ -153,10 +164,8 @@ int main() {
     o.min_seeds = v.min_seeds;
     o.roots_wanted = v.roots_wanted;
     if (v.roots_wanted <= 0) o.max_seeds = every_seed.max_seeds;
-    std::vector<double> us;
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      if (J_default[i] >= 0.0) us.push_back(best_us([&] { (void)solver::solve_quasi_optimal(cases[i], o); }));
-    }
+    const std::vector<double> us = best_us_over_rounds(
+        quasi_cases.size(), [&](std::size_t i) { (void)solver::solve_quasi_optimal(quasi_cases[i], o); });
     int higher = 0, lost = 0, solvable = 0;
     double worst = 0.0;
     for (std::size_t i = 0; i < quality_cases.size(); ++i) {

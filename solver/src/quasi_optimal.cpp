@@ -194,13 +194,16 @@ EndAngles principal_angles(const Eigen::Vector4d& n) noexcept {
 // there settles the B'²Γ'² term's influence.
 Branch best_branch(const ConeState& s, const EndAngles& principal) noexcept {
   Branch best;
+  // The shift by π of the second sign only flips the signs of sin and cos: one sincos per end serves both.
+  const double sin_G0 = std::sin(principal.G0), cos_G0 = std::cos(principal.G0);
+  const double sin_G1 = std::sin(principal.G1), cos_G1 = std::cos(principal.G1);
   for (const double sign : {1.0, -1.0}) {
     const double shift = sign > 0.0 ? 0.0 : kPi;
     const double G0 = principal.G0 + shift;
     const double G1 = principal.G1 + shift;
     const double B = sign * principal.B;
-    const double B1_0 = s.a.x() * std::sin(G0) + s.a.y() * std::cos(G0);
-    const double B1_1 = s.b.x() * std::sin(G1) + s.b.y() * std::cos(G1);
+    const double B1_0 = sign * (s.a.x() * sin_G0 + s.a.y() * cos_G0);
+    const double B1_1 = sign * (s.b.x() * sin_G1 + s.b.y() * cos_G1);
     auto coefficients = [&](int m, int j) {
       return conical_coefficients(B + kTwoPi * m, B1_0, B1_1, G0, G1 + kTwoPi * j, s.a.z(), s.b.z());
     };
@@ -599,8 +602,10 @@ Result<ConicalLaw> solve_quasi_optimal(const BoundaryConditions& bc, const Quasi
     auto unpaired = [&] { return isolated && wanted > 1 && roots.count % 2 == 1; };
     auto enough = [&] { return wanted > 0 && roots.count >= wanted && !unpaired() && tried >= opt.min_seeds; };
     for (; tried < (unpaired() ? seeds.count : max_seeds) && !enough(); ++tried) {
-      const Root r = newton(p, make_axis(seeds.k[tried], seeds.k[tried].unitOrthogonal()), opt.max_newton_iterations,
-                            opt.residual_tolerance, n, roots.axis.data(), p.mode == Mode::both ? roots.count : 0);
+      const Vec3& k = seeds.k[tried];  // unit (Seeds::add): the frame needs no normalisation
+      const Vec3 u = k.unitOrthogonal();
+      const Root r = newton(p, Axis{u, k.cross(u), k}, opt.max_newton_iterations, opt.residual_tolerance, n,
+                            roots.axis.data(), p.mode == Mode::both ? roots.count : 0);
       if (r.converged) roots.add(r.axis);
     }
     rep.seeds_tried = tried;
