@@ -466,6 +466,8 @@ int run_request(const RequestArgs& a) {
   // The answered requests' instances are ended as they are acknowledged (client/requester.hpp); the last ones'
   // acknowledgements may still be on their way (a heartbeat period, 0.1 s). Without this, each would stay in every
   // Fast DDS request reader for good (a reader never frees the instance of a writer that went away).
+  // elapsed_s is the time to the answers, as it always was: the wait below is housekeeping, not the planner's.
+  const auto collected = Clock::now();
   if (!interrupted) req.end_answered(std::chrono::milliseconds(300));
 
   int exit_code = 0;
@@ -493,7 +495,7 @@ int run_request(const RequestArgs& a) {
                         {"latency_ms_p50", client::percentile(latencies_ms, 0.5)},
                         {"latency_ms_p99", client::percentile(latencies_ms, 0.99)},
                         {"latency_ms_max", client::percentile(latencies_ms, 1.0)},
-                        {"elapsed_s", std::chrono::duration<double>(Clock::now() - start).count()},
+                        {"elapsed_s", std::chrono::duration<double>(collected - start).count()},
                         {"transport", std::string(tp::to_string(req.backend()))},
                         {"interrupted", interrupted}};
   if (a.summary_file.empty()) {
