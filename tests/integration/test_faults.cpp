@@ -385,6 +385,15 @@ TEST_F(Faults, PlannerRetiresOldStatuses) {
   EXPECT_TRUE(pl.exited && pl.code == 0);
 }
 
+/// The tests' own requester (the client library, as `poinsot request` uses it) on the planner's domain.
+tp::Result<std::unique_ptr<client::Requester>> requester_on(tp::Backend backend, int domain) {
+  client::RequesterOptions ro;
+  ro.backend = backend;
+  ro.participant.domain_id = domain;
+  ro.participant.name = "test_faults";
+  return client::Requester::create(std::move(ro));
+}
+
 // A burst far larger than the retention, from one requester on the planner's vendor: every request is answered
 // exactly once (a status is retired only after every reader acknowledged it, so none is replaced unseen), a late
 // joiner then gets exactly the newest 2, and the planner exits cleanly. With keep-last 2 and unacknowledged
@@ -395,11 +404,7 @@ void retire_under_burst(const std::string& dir, const std::string& vendor, int d
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--status-retention", "2"}), dir, on(vendor));
   // The requester is poinsot::client's (as `poinsot request`): probe until answered (a fresh writer's first samples
   // can miss the planner's reader), then the burst at once, collected with re-sends of the same ids.
-  client::RequesterOptions ro;
-  ro.backend = backend;
-  ro.participant.domain_id = domain;
-  ro.participant.name = "test_faults";
-  auto created = client::Requester::create(std::move(ro));
+  auto created = requester_on(backend, domain);
   ASSERT_TRUE(created.ok()) << created.error().message();
   client::Requester& req = **created;
   const auto probe = req.add(good_request("probe"));
@@ -448,11 +453,7 @@ TEST_F(Faults, PlannerRetiresUnderBurstCyclonedds) {
 void pool_keeps_each_spacecrafts_order(const std::string& dir, const std::string& vendor, int domain) {
   const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--worker-threads", "2"}), dir, on(vendor));
-  client::RequesterOptions ro;
-  ro.backend = backend;
-  ro.participant.domain_id = domain;
-  ro.participant.name = "test_faults";
-  auto created = client::Requester::create(std::move(ro));
+  auto created = requester_on(backend, domain);
   ASSERT_TRUE(created.ok()) << created.error().message();
   client::Requester& req = **created;
   constexpr int kSpacecraft = 60;
@@ -635,6 +636,14 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
 }
 
 // Resident memory of a process [kB] (VmRSS), 0 when it cannot be read.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+constexpr bool kAddressSanitizer = __has_feature(address_sanitizer);
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 long rss_kb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   std::string line;
@@ -668,11 +677,7 @@ void live_requester_ends_its_requests(const std::string& dir, const std::string&
   });
   ASSERT_TRUE(observer.ok()) << observer.error().message();
 
-  client::RequesterOptions ro;
-  ro.backend = backend;
-  ro.participant.domain_id = domain;
-  ro.participant.name = "test_faults";
-  auto created = client::Requester::create(std::move(ro));
+  auto created = requester_on(backend, domain);
   ASSERT_TRUE(created.ok()) << created.error().message();
   client::Requester& req = **created;
   constexpr int kSpacecraft = 50;
@@ -747,8 +752,12 @@ void live_requester_ends_its_requests(const std::string& dir, const std::string&
   EXPECT_EQ(c.ended, static_cast<std::uint64_t>(kTotal));
   // Before: Cyclone 2.9 kB per request (its status writer kept every status it wrote), Fast DDS 0.76 kB. What
   // remains: the cancellable-profile list (bounded, 10,000), Cyclone 0.10.2's leak of one key entry per instance a
-  // writer unregisters (about 0.3 kB per retired status; docs/planner.md "Limits"), allocator noise.
-  EXPECT_LT(per_request_b, 1500.0) << "planner RSS " << rss_from_kb << " -> " << rss_to_kb << " kB";
+  // writer unregisters (about 0.3 kB per retired status; docs/planner.md "Limits"), allocator noise. Not under
+  // ASan, whose quarantine keeps freed memory resident (measured in CI: 6.8 kB Fast DDS, 50 kB Cyclone per request):
+  // there the instance counts above are the proof.
+  if (!kAddressSanitizer) {
+    EXPECT_LT(per_request_b, 1500.0) << "planner RSS " << rss_from_kb << " -> " << rss_to_kb << " kB";
+  }
   const ExitStatus pl = planner.terminate();
   EXPECT_TRUE(pl.exited && pl.code == 0);
 }
