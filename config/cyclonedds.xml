@@ -14,6 +14,12 @@
     1 ms still left it unacknowledged at 1,000 requests/s. Periodic heartbeats keep their floor (minsched 20 ms),
     so an idle writer sends none once acknowledged; readers answer at most once per AckDelay (10 ms).
     docs/planner.md "Limits".
+  - GenerateKeyhash true: every keyed sample carries its key hash in the inline QoS. Without it, the discovery
+    messages that announce a deleted reader, writer or participant carry the key only as a 28-byte serialized
+    key, which Fast DDS 2.9 ignores (it takes key-only payloads of at most 16 bytes). A Fast DDS planner then
+    kept every Cyclone requester that had exited matched until its 10 s lease expired, sent it every status
+    meanwhile and could not retire them: bursts from successive requesters fell from ~6,000 to ~300 answers/s
+    and the planner's event thread once spun on the unacknowledged history for minutes (docs/transport.md).
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
@@ -32,6 +38,7 @@
     </Discovery>
     <Internal>
       <HeartbeatInterval>100 us</HeartbeatInterval>
+      <GenerateKeyhash>true</GenerateKeyhash>
     </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>

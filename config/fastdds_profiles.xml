@@ -6,7 +6,12 @@
   - UDPv4 only on 127.0.0.1 (interfaceWhiteList) plus shared memory; no builtin transports, so nothing leaves the host.
   - maxInitialPeersRange 32: with the default (4) only 4 participants on one host find each other.
   - Unicast discovery to 127.0.0.1 only (no multicast): Cyclone peers found in ~0.25 s instead of 6-7 s.
-  - Reliable heartbeat 100 ms: with the 3 s default, acknowledgements from Cyclone readers time out.
+  - Reliable heartbeat 100 ms: with the 3 s default, acknowledgements from Cyclone readers time out. 10 ms for the
+    transient-local statuses and profiles: a Cyclone reader that joins late is sent the history only as it asks for
+    it, at most 256 sequence numbers an acknack, one acknack per heartbeat. At 100 ms a requester that joined a
+    planner holding 2,000 statuses got its first answer after ~3 s (a burst from it ran at ~600 answers/s against
+    ~14,000 from the first requester); at 10 ms, ~4,000/s including that wait. An acknowledged writer sends no
+    periodic heartbeat, so an idle planner costs nothing more.
   - Resource limits 0 = unlimited: Fast's default of 10 instances would break the per-request instances.
   - Shared memory 4 MiB a segment, 4096 descriptors a port queue, UDP socket buffers 4 MiB (default 512 KiB, 512,
     and the kernel's 208 KiB): a burst of 2,000 requests makes 6,000 samples (accepted, profile, answer) from one
@@ -99,7 +104,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
 
     <data_reader profile_name="poinsot.maneuver_status.reader">
@@ -128,7 +133,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod></times>
     </data_writer>
 
     <data_reader profile_name="poinsot.reference_profile.reader">

@@ -12,6 +12,10 @@
       </Interfaces>
       <AllowMulticast>true</AllowMulticast>
     </General>
+    <Internal>
+      <!-- Key hashes inline: Fast DDS peers miss Cyclone's deletions without them (config/cyclonedds.xml). -->
+      <GenerateKeyhash>true</GenerateKeyhash>
+    </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>
       <OutputFile>stderr</OutputFile>

@@ -27,6 +27,10 @@
         <Peer address="198.18.0.4" />
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- Key hashes inline: Fast DDS peers miss Cyclone's deletions without them (config/cyclonedds.xml). -->
+      <GenerateKeyhash>true</GenerateKeyhash>
+    </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>
       <OutputFile>stderr</OutputFile>

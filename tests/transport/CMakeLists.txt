@@ -96,6 +96,13 @@ foreach(pair IN LISTS _pairs)
   poinsot_wire_test(cross ${pair} event 3)
 endforeach()
 set(_domain ${_domain_before_event})
+# A reader's deletion reaches its writer at once on every pair (Fast DDS 2.9 reads a Cyclone deletion only with
+# the key hash, config/cyclonedds.xml): 143..146.
+set(_domain 143)
+foreach(pair IN LISTS _pairs)
+  poinsot_wire_test(reader_gone ${pair} maneuver_status 3)
+endforeach()
+set(_domain ${_domain_before_event})
 # After every DDS test of the run: no Fast DDS file that the run created may be left in /dev/shm (the setup
 # snapshot tells the run's files from older ones).
 set(_shm_snapshot ${CMAKE_CURRENT_BINARY_DIR}/shm_before_dds_tests.txt)

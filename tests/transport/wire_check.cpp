@@ -2,8 +2,8 @@
 // on either side), then checks what crossed the wire against the expected messages, field by field, and that the
 // processes left nothing behind in /dev/shm.
 //
-//   wire_check --probe PATH --scenario cross|late_joiner|retired|burst|incompatible_qos --writer B --reader B --topic T
-//              --domain D [--count N]
+//   wire_check --probe PATH --scenario cross|late_joiner|retired|burst|reader_gone|incompatible_qos
+//              --writer B --reader B --topic T --domain D [--count N]
 //
 // cross:            reader first; writer waits for the match, writes N; the reader must get all N, each equal.
 // late_joiner:      writer writes N (transient-local) before any reader exists; a reader started afterwards must
@@ -11,6 +11,8 @@
 // retired:          as late_joiner, but the writer unregisters the first of its N samples' instances before the
 //                   reader exists: the reader must get exactly the other N-1 (a retired instance is gone).
 // burst:            as cross, but the writer writes N back to back (e.g. 1,000 requests): zero loss.
+// reader_gone:      as cross, and the lingering writer must see the reader's deletion (its match ends) within 3 s
+//                   of the reader's exit, well inside the 10 s lease that would otherwise end it.
 // incompatible_qos: best-effort writer, reader requesting reliable; both sides must report the incompatibility
 //                   through the events callback (and count it), naming the reliability policy.
 #include <fcntl.h>
@@ -298,7 +300,7 @@ int run(int argc, char** argv) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   Child w, r;
-  if (scenario == "cross" || scenario == "burst") {
+  if (scenario == "cross" || scenario == "burst" || scenario == "reader_gone") {
     r = spawn(args(reader, {"--mode", "receive", "--count", std::to_string(count)}), dir / "reader.jsonl");
     check(wait_line(r, "ready", 10s), "reader ready");
     w = spawn(args(writer, {"--mode", "publish", "--count", std::to_string(count), "--wait-matched", "1",
@@ -348,8 +350,13 @@ int run(int argc, char** argv) {
   }
   check(w.pid > 0 && r.pid > 0, "spawned both probes");
   reap(r, 25s);
-  // The reader's going is what ends a lingering writer, but Fast DDS notices a departed Cyclone participant only
-  // when its lease (10 s) expires; after a grace second, SIGTERM it (the probe then shuts down cleanly).
+  // The reader's going is what ends a lingering writer. A departed reader that was never announced as deleted
+  // would be noticed only when its participant's lease (10 s) expires; after a grace second, SIGTERM it (the probe
+  // then shuts down cleanly). reader_gone asserts that the announcement arrived and was understood.
+  if (scenario == "reader_gone") {
+    reap(w, 3s, false);
+    check(w.done, "writer saw its reader leave within 3 s of the reader's exit");
+  }
   reap(w, 1s);
   reap(w, 25s);
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -86,8 +86,10 @@ namespace qos_detail {
 using std::chrono::milliseconds;
 inline constexpr QosSpec kCommand{
     Reliability::reliable, Durability::volatile_durability, 100, std::nullopt, std::nullopt, milliseconds{100}};
+// 10 ms: a late-joining Cyclone reader is sent the transient-local history only as it asks, one acknack (at most 256
+// sequence numbers) per heartbeat (config/fastdds_profiles.xml).
 inline constexpr QosSpec kState{Reliability::reliable, Durability::transient_local, 1, std::nullopt, std::nullopt,
-                                milliseconds{100}};
+                                milliseconds{10}};
 inline constexpr QosSpec kStream{
     Reliability::best_effort, Durability::volatile_durability, 10, milliseconds{1000}, std::nullopt, milliseconds{100}};
 inline constexpr QosSpec kHeartbeat{
