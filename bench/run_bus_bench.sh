@@ -141,14 +141,18 @@ run_pair() {  # name planner_backend requester_backend domain
   POINSOT_TRANSPORT=$rb timeout 300 "$BIN/poinsot" request --domain "$dom" --timeout 120 --no-profile \
     --repeat "$N_BURST" --json "{\"id\":\"burst\",$REQ_BASE}" --summary "$dir/burst.json" >"$dir/burst.out" 2>&1 || true
   local b; b=$dir/burst.json
-  local sent ok resends tmo dup el b50 b99 bmax rps loss
+  local sent ok resends tmo dup el bs probe_ms b50 b99 bmax rps rps_all loss
   sent=$(jq .sent "$b"); ok=$(jq .ok "$b"); resends=$(jq .resends "$b"); tmo=$(jq .timeout "$b")
-  dup=$(jq .duplicate_statuses "$b"); el=$(jq .elapsed_s "$b")
+  dup=$(jq .duplicate_statuses "$b"); el=$(jq .elapsed_s "$b"); bs=$(jq .burst_s "$b")
+  probe_ms=$(jq '.probe_s*1000|round' "$b")
   b50=$(jq '.latency_ms_p50*100|round/100' "$b"); b99=$(jq '.latency_ms_p99*100|round/100' "$b")
   bmax=$(jq '.latency_ms_max*100|round/100' "$b")
-  rps=$(awk -v n="$ok" -v t="$el" 'BEGIN {printf "%.0f", n/t}')
+  # The burst proper: the requests after the probe, from its answer to the last answer. The probe's wait is
+  # discovery and, for a reader that joins a busy planner, its transient-local history; it is printed beside.
+  rps=$(awk -v n="$ok" -v t="$bs" 'BEGIN {printf "%.0f", (n - 1) / t}')
+  rps_all=$(awk -v n="$ok" -v t="$el" 'BEGIN {printf "%.0f", n / t}')
   loss=$((sent - ok))
-  echo "| $name | $pb | $rb | $seq_ok/$N_SEQ ($multi re-sent) | $s50 / $s99 / $smax | $o50 / $omax | $ok/$sent, $tmo timeouts, $resends re-sends, $dup duplicates | $b50 / $b99 / $bmax | $rps | $loss |" >>"$ROWS"
+  echo "| $name | $pb | $rb | $seq_ok/$N_SEQ ($multi re-sent) | $s50 / $s99 / $smax | $o50 / $omax | $ok/$sent, $tmo timeouts, $resends re-sends, $dup duplicates | $b50 / $b99 / $bmax | $probe_ms | $rps | $rps_all | $loss |" >>"$ROWS"
   echo "| $name | $rss_idle_pl | $(rss_kb "$pl") | $(rss_kb "$sim") | $(rss_kb "$mon") |" >>"$RSS_ROWS"
   # Steady: one requester that stays matched, one request at a time (20 Hz against sub-ms answers), so that the
   # latency is the path itself with no discovery race in it.
@@ -494,7 +498,9 @@ SECTION=$WORK/section.md
   echo "waits for the planner to match; \"re-sent\" counts requests whose first write raced discovery: its probe is"
   echo "re-sent after 20, 40, 80 ms ... until answered). *Burst*: one requester writes $N_BURST requests at once"
   echo "(\`--repeat $N_BURST --no-profile\`; the first is the probe, the rest go once it is answered);"
-  echo "requests/s = answered / elapsed, zero loss when every request got exactly one status and none timed out."
+  echo "burst requests/s = the answers after the probe / the time from the probe's answer to the last answer (the"
+  echo "probe's own wait, discovery and the planner's history for a new reader, is its own column, and answered /"
+  echo "everything is printed beside); zero loss when every request got exactly one status and none timed out."
   echo "A re-sent request's latency includes the probe's back-off: the \"sent once\" column is the path itself, p99 /"
   echo "max show the race of a fresh requester's first write with discovery (its writer can report a match before the"
   echo "planner's reader has matched it back, and volatile samples are then dropped; docs/planner.md)."
@@ -522,8 +528,8 @@ SECTION=$WORK/section.md
   echo
   cat "$TARGETS"
   echo
-  echo "| run | planner (+sim, monitor) | requester | sequential answered | sequential median / p99 / max | sent once: median / max | burst answered | burst median / p99 / max | burst requests/s | lost |"
-  echo "|---|---|---|---|---|---|---|---|---|---|"
+  echo "| run | planner (+sim, monitor) | requester | sequential answered | sequential median / p99 / max | sent once: median / max | burst answered | burst median / p99 / max | probe answered after (ms) | burst requests/s after the probe | answered / (probe + burst) per s | lost |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
   cat "$ROWS"
   echo
   echo "### Raw DDS next to the planner"

@@ -58,7 +58,10 @@ Commands (instead of requests): --cancel ID drops request ID, planned or flying 
   waits for the planner's "cancelled" status of ID; --abort stops the spacecraft now (flight and queue).
   One JSON line: {"command":"cancel"|"abort","command_id","target_request_id","status":"cancelled"|"sent"|"timeout"}.
 Exit status: 0 when every answer is ok, 1 when any is rejected or failed, 3 when any timed out, 2 on a
-  command-line, I/O or transport error. A summary JSON line goes to stderr (or --summary FILE).)";
+  command-line, I/O or transport error. A summary JSON line goes to stderr (or --summary FILE): the tallies,
+  latency percentiles, "elapsed_s" (start of sending to the last answer), "probe_s" (to the probe's answer:
+  discovery and the planner's history for a new reader) and "burst_s" (the probe's answer to the last answer:
+  the requests after the probe, the planner's throughput).)";
 
 struct RequestArgs {
   std::string input;
@@ -450,6 +453,7 @@ int run_request(const RequestArgs& a) {
   if (probe != pending.end()) {
     interrupted = req.probe(probe->handle, policy.period, deadline, &interrupts) == client::Outcome::interrupted;
   }
+  const auto probed = Clock::now();
   for (auto it = pending.begin(); it != pending.end() && !interrupted; ++it) {
     if (it->request && it != probe) req.send(it->handle);
   }
@@ -496,6 +500,8 @@ int run_request(const RequestArgs& a) {
                         {"latency_ms_p99", client::percentile(latencies_ms, 0.99)},
                         {"latency_ms_max", client::percentile(latencies_ms, 1.0)},
                         {"elapsed_s", std::chrono::duration<double>(collected - start).count()},
+                        {"probe_s", std::chrono::duration<double>(probed - start).count()},
+                        {"burst_s", std::chrono::duration<double>(collected - probed).count()},
                         {"transport", std::string(tp::to_string(req.backend()))},
                         {"interrupted", interrupted}};
   if (a.summary_file.empty()) {

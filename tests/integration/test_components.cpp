@@ -372,6 +372,10 @@ TEST_F(Components, BurstOfThousandRequests) {
   EXPECT_EQ(s["status_samples"].get<int>(), kRequests);
   EXPECT_EQ(s["duplicate_statuses"].get<int>(), 0);
   EXPECT_EQ(s["timeout"].get<int>(), 0);
+  // elapsed_s splits into the wait for the probe's answer and the burst after it.
+  EXPECT_GE(s["probe_s"].get<double>(), 0.0);
+  EXPECT_GT(s["burst_s"].get<double>(), 0.0);
+  EXPECT_NEAR(s["probe_s"].get<double>() + s["burst_s"].get<double>(), s["elapsed_s"].get<double>(), 1e-6);
   // Stop the monitor once it has printed a line for every answer (one per first status of an id), not after a
   // fixed pause: at ASan speed its reader may still be catching up here.
   EXPECT_TRUE(wait_for_count(monitor, " (solve ", kRequests, 60s));
