@@ -28,7 +28,9 @@
       </Peers>
     </Discovery>
     <Internal>
-      <!-- Key hashes inline: Fast DDS peers miss Cyclone's deletions without them (config/cyclonedds.xml). -->
+      <!-- Both as in config/cyclonedds.xml, which says why: the planner's acknowledgements under a steady stream,
+           and Fast DDS peers miss Cyclone's deletions without key hashes. -->
+      <HeartbeatInterval>100 us</HeartbeatInterval>
       <GenerateKeyhash>true</GenerateKeyhash>
     </Internal>
     <Tracing>
