@@ -385,6 +385,11 @@ TEST_F(Faults, PlannerRetiresOldStatuses) {
   EXPECT_TRUE(pl.exited && pl.code == 0);
 }
 
+/// The vendor the tests name ("fastdds" or "cyclonedds") as a transport backend.
+tp::Backend backend_of(const std::string& vendor) {
+  return vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+}
+
 /// The tests' own requester (the client library, as `poinsot request` uses it) on the planner's domain.
 tp::Result<std::unique_ptr<client::Requester>> requester_on(tp::Backend backend, int domain) {
   client::RequesterOptions ro;
@@ -400,7 +405,7 @@ tp::Result<std::unique_ptr<client::Requester>> requester_on(tp::Backend backend,
 // retirement, Fast DDS 2.9 wedged the planner here (StatefulWriter::check_acked_status spinning under the writer's
 // mutex: no answer, no exit on SIGTERM) or kept every retired status (docs/transport.md).
 void retire_under_burst(const std::string& dir, const std::string& vendor, int domain) {
-  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  const tp::Backend backend = backend_of(vendor);
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--status-retention", "2"}), dir, on(vendor));
   // The requester is poinsot::client's (as `poinsot request`): probe until answered (a fresh writer's first samples
   // can miss the planner's reader), then the burst at once, collected with re-sends of the same ids.
@@ -451,7 +456,7 @@ TEST_F(Faults, PlannerRetiresUnderBurstCyclonedds) {
 // exactly once, ok, and each spacecraft's answers reach the requester in its request order (checked among the requests
 // written once: a re-sent one may legitimately be answered after a later one); the shutdown line counts them all.
 void pool_keeps_each_spacecrafts_order(const std::string& dir, const std::string& vendor, int domain) {
-  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  const tp::Backend backend = backend_of(vendor);
   Process planner("planner", bin("poinsot-planner"), with_domain(domain, {"--worker-threads", "2"}), dir, on(vendor));
   auto created = requester_on(backend, domain);
   ASSERT_TRUE(created.ok()) << created.error().message();
@@ -635,7 +640,7 @@ TEST_F(Faults, SimKilledMidManeuverFliesProfileAgain) {
       ms["counts"]["deadline_missed"].get<int>());
 }
 
-// Resident memory of a process [kB] (VmRSS), 0 when it cannot be read.
+// Whether this build runs under AddressSanitizer, whose quarantine keeps freed memory resident.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAddressSanitizer = true;
 #elif defined(__has_feature)
@@ -644,6 +649,7 @@ constexpr bool kAddressSanitizer = __has_feature(address_sanitizer);
 constexpr bool kAddressSanitizer = false;
 #endif
 
+// Resident memory of a process [kB] (VmRSS), 0 when it cannot be read.
 long rss_kb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   std::string line;
@@ -663,7 +669,7 @@ long rss_kb(pid_t pid) {
 // request kFrom and kTotal, with status retention and de-duplication set small so that they plateau first (the
 // planner's cancellable-profile list, up to 10,000 entries of about 0.3 kB, still grows over the measured span).
 void live_requester_ends_its_requests(const std::string& dir, const std::string& vendor, int domain) {
-  const tp::Backend backend = vendor == "fastdds" ? tp::Backend::fastdds : tp::Backend::cyclonedds;
+  const tp::Backend backend = backend_of(vendor);
   Process planner("planner", bin("poinsot-planner"),
                   with_domain(domain, {"--status-retention", "500", "--dedup-capacity", "500"}), dir, on(vendor));
   tp::ParticipantOptions po;
