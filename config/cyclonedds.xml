@@ -18,8 +18,9 @@
     messages that announce a deleted reader, writer or participant carry the key only as a 28-byte serialized
     key, which Fast DDS 2.9 ignores (it takes key-only payloads of at most 16 bytes). A Fast DDS planner then
     kept every Cyclone requester that had exited matched until its 10 s lease expired, sent it every status
-    meanwhile and could not retire them: bursts from successive requesters fell from ~6,000 to ~300 answers/s
-    and the planner's event thread once spun on the unacknowledged history for minutes (docs/transport.md).
+    meanwhile and could not retire them: back-to-back bursts from successive requesters fell from ~5,900 to
+    ~200 answers/s, and the planner's event thread once spun on the unacknowledged history for minutes
+    (docs/transport.md).
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
