@@ -47,6 +47,8 @@ struct Manoeuvre {
   std::optional<transport::ManeuverStatus> accepted;       ///< the planner's accepted status, when seen
   std::vector<transport::AttitudeTelemetry> hold_rows;     ///< idle telemetry after the stop
   bool complete = false, judged = false, missing_flagged = false, progress_printed[4] = {false, false, false, false};
+  bool watched = false;                   ///< in the monitor's list of manoeuvres poll() looks at
+  std::size_t seen_index = 0;             ///< first-seen order among the monitor's manoeuvres
   std::optional<nlohmann::json> verdict;  ///< as the summary file shows it (with the files written)
 };
 

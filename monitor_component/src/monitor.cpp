@@ -21,6 +21,13 @@ constexpr double kArcsecPerRad = 206264.80624709636;
 constexpr std::size_t kMaxLoggedEvents = 1000;  // in the summary; all are counted and printed
 using component::EventId;
 
+// Whether poll() has anything to do for `m`: a request awaiting its answer, a stop to judge, a flight to follow.
+// When not, only a new sample for it can change that, and every one watches it again (Monitor::get).
+bool needs_poll(const Manoeuvre& m) {
+  return (m.request && !m.status && !m.missing_flagged) || (m.stop_command && !m.judged) ||
+         (m.profile_msg && !m.rows.empty() && !m.judged);
+}
+
 double seconds_since(Clock::time_point t, Clock::time_point now) {
   return std::chrono::duration<double>(now - t).count();
 }
@@ -89,9 +96,19 @@ Manoeuvre& Monitor::get(const std::string& sc, const std::string& rid) {
     it->second.spacecraft_id = sc;
     it->second.request_id = rid;
     it->second.first_seen = Clock::now();
+    it->second.seen_index = order_.size();
     order_.push_back(key);
   }
+  watch(it->second);
   return it->second;
+}
+
+// std::map nodes do not move, so the pointers stay valid; nothing is erased from manoeuvres_.
+void Monitor::watch(Manoeuvre& m) {
+  if (!m.watched) {
+    m.watched = true;
+    watched_.push_back(&m);
+  }
 }
 
 void Monitor::alarm(std::string text) {
@@ -178,6 +195,7 @@ void Monitor::on_command(const tp::ManeuverCommand& c) {
   for (auto& [key, m] : manoeuvres_) {
     if (m.spacecraft_id == c.spacecraft_id && !m.judged && !m.complete && !m.stop_command && m.profile_msg) {
       m.stop_command = c;
+      watch(m);
     }
   }
 }
@@ -187,10 +205,10 @@ void Monitor::on_telemetry(const tp::AttitudeTelemetry& t) {
   ++n_telemetry_;
   if (t.request_id.empty()) {  // idle sim: holding after a stop, or waiting
     idle_t_s_[t.spacecraft_id] = t.t_s;
-    for (auto& [key, m] : manoeuvres_) {
-      if (m.spacecraft_id == t.spacecraft_id && m.stop_command && !m.judged && !m.rows.empty() &&
-          t.t_s > m.rows.back().t_s) {
-        m.hold_rows.push_back(t);
+    for (Manoeuvre* m : watched_) {  // a stopped, unjudged manoeuvre is watched (needs_poll)
+      if (m->spacecraft_id == t.spacecraft_id && m->stop_command && !m->judged && !m->rows.empty() &&
+          t.t_s > m->rows.back().t_s) {
+        m->hold_rows.push_back(t);
       }
     }
     return;
@@ -285,55 +303,68 @@ void Monitor::on_event(const tp::Event& e) {
   }
 }
 
-bool Monitor::poll() {
-  std::lock_guard lock(m_);
-  const auto now = Clock::now();
-  for (const std::string& key : order_) {
-    Manoeuvre& m = manoeuvres_[key];
-    if (m.request && !m.status && !m.missing_flagged && seconds_since(m.request_at, now) > config_.status_timeout_s) {
-      m.missing_flagged = true;
-      ++missing_status_;
-      alarm("missing answer: no status for request " + m.request_id + " after " +
-            std::to_string(config_.status_timeout_s) + " s");
-      raise(EventId::missing_answer, "no status for request " + m.request_id + " (" + m.spacecraft_id + ") after " +
-                                         fmt::format("{:g}", config_.status_timeout_s) + " s");
+void Monitor::poll_one(Manoeuvre& m, Clock::time_point now) {
+  if (m.request && !m.status && !m.missing_flagged && seconds_since(m.request_at, now) > config_.status_timeout_s) {
+    m.missing_flagged = true;
+    ++missing_status_;
+    alarm("missing answer: no status for request " + m.request_id + " after " +
+          std::to_string(config_.status_timeout_s) + " s");
+    raise(EventId::missing_answer, "no status for request " + m.request_id + " (" + m.spacecraft_id + ") after " +
+                                       fmt::format("{:g}", config_.status_timeout_s) + " s");
+  }
+  if (m.stop_command && !m.judged) {
+    // Stopped: judged on a few hold samples; never flown: once the sim's clock passed the epoch without it, or
+    // at once when there was no profile at all (cancelled before it was planned).
+    constexpr std::size_t kHoldSamples = 5;
+    const auto idle = idle_t_s_.find(m.spacecraft_id);
+    const bool past_epoch = m.profile_msg && idle != idle_t_s_.end() && idle->second > m.profile_msg->epoch_s + 1.0;
+    const bool unplanned = !m.profile_msg && m.status && m.status->code == tp::StatusCode::cancelled;
+    if ((!m.rows.empty() && m.hold_rows.size() >= kHoldSamples) || (m.rows.empty() && (past_epoch || unplanned))) {
+      judge_stopped(m);
     }
-    if (m.stop_command && !m.judged) {
-      // Stopped: judged on a few hold samples; never flown: once the sim's clock passed the epoch without it, or
-      // at once when there was no profile at all (cancelled before it was planned).
-      constexpr std::size_t kHoldSamples = 5;
-      const auto idle = idle_t_s_.find(m.spacecraft_id);
-      const bool past_epoch = m.profile_msg && idle != idle_t_s_.end() && idle->second > m.profile_msg->epoch_s + 1.0;
-      const bool unplanned = !m.profile_msg && m.status && m.status->code == tp::StatusCode::cancelled;
-      if ((!m.rows.empty() && m.hold_rows.size() >= kHoldSamples) || (m.rows.empty() && (past_epoch || unplanned))) {
-        judge_stopped(m);
-      }
-      continue;
-    }
-    if (!m.profile_msg || m.rows.empty() || m.judged) continue;
-    const double flown_s = flight_time(m.rows.back().tm, *m.profile_msg);
-    if (!m.complete && flown_s + 1e-9 >= m.profile_msg->T_s) m.complete = true;
-    if (m.complete) {
-      judge(m);
-      continue;
-    }
-    const double frac = flown_s / m.profile_msg->T_s;
-    const double err_arcsec = m.rows.back().tm.attitude_error_rad * kArcsecPerRad;
-    if (tty_) {
-      std::printf("\r[%s] %s flying: t = %7.2f / %.2f s, tracking error %.3g arcsec   ", m.spacecraft_id.c_str(),
-                  m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
-      std::fflush(stdout);
-    } else {
-      for (int q = 0; q < 4; ++q) {
-        if (!m.progress_printed[q] && frac >= 0.25 * q) {
-          m.progress_printed[q] = true;
-          std::printf("[%s] %s flying: t = %.2f / %.2f s, tracking error %.3g arcsec\n", m.spacecraft_id.c_str(),
-                      m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
-          std::fflush(stdout);
-        }
+    return;
+  }
+  if (!m.profile_msg || m.rows.empty() || m.judged) return;
+  const double flown_s = flight_time(m.rows.back().tm, *m.profile_msg);
+  if (!m.complete && flown_s + 1e-9 >= m.profile_msg->T_s) m.complete = true;
+  if (m.complete) {
+    judge(m);
+    return;
+  }
+  const double frac = flown_s / m.profile_msg->T_s;
+  const double err_arcsec = m.rows.back().tm.attitude_error_rad * kArcsecPerRad;
+  if (tty_) {
+    std::printf("\r[%s] %s flying: t = %7.2f / %.2f s, tracking error %.3g arcsec   ", m.spacecraft_id.c_str(),
+                m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
+    std::fflush(stdout);
+  } else {
+    for (int q = 0; q < 4; ++q) {
+      if (!m.progress_printed[q] && frac >= 0.25 * q) {
+        m.progress_printed[q] = true;
+        std::printf("[%s] %s flying: t = %.2f / %.2f s, tracking error %.3g arcsec\n", m.spacecraft_id.c_str(),
+                    m.request_id.c_str(), flown_s, m.profile_msg->T_s, err_arcsec);
+        std::fflush(stdout);
       }
     }
   }
+}
+
+bool Monitor::poll() {
+  std::lock_guard lock(m_);
+  const auto now = Clock::now();
+  // In first-seen order, as poll() has always printed its verdicts.
+  std::sort(watched_.begin(), watched_.end(),
+            [](const Manoeuvre* a, const Manoeuvre* b) { return a->seen_index < b->seen_index; });
+  std::size_t kept = 0;
+  for (Manoeuvre* m : watched_) {
+    poll_one(*m, now);
+    if (needs_poll(*m)) {
+      watched_[kept++] = m;
+    } else {
+      m->watched = false;
+    }
+  }
+  watched_.resize(kept);
   for (auto& [key, peer] : peers_) {
     if (!peer.lost && peer.last.lifecycle_state != "finalized" &&
         seconds_since(peer.at, now) > config_.liveliness_timeout_s) {

@@ -54,7 +54,9 @@ class Monitor final : public component::ComponentBase {
   [[nodiscard]] int exit_status(int /*run_result*/) const override { return exit_code(); }
 
  private:
-  Manoeuvre& get(const std::string& sc, const std::string& rid);  // under m_
+  Manoeuvre& get(const std::string& sc, const std::string& rid);           // under m_; watches it
+  void watch(Manoeuvre& m);                                                // under m_
+  void poll_one(Manoeuvre& m, std::chrono::steady_clock::time_point now);  // under m_
   void on_request(const transport::ManeuverRequest& r);
   void on_status(const transport::ManeuverStatus& s);
   void on_profile(const transport::ReferenceProfile& p);
@@ -89,6 +91,9 @@ class Monitor final : public component::ComponentBase {
   mutable std::mutex m_;
   std::map<std::string, Manoeuvre> manoeuvres_;  ///< by spacecraft_id + '/' + request_id
   std::vector<std::string> order_;               ///< keys in first-seen order
+  /// What poll() looks at: every manoeuvre something happened to since poll() last found nothing to do for it
+  /// (needs_poll), so that a poll costs what is in progress, not every manoeuvre this monitor ever saw.
+  std::vector<Manoeuvre*> watched_;
   struct Peer {
     transport::Heartbeat last;
     std::chrono::steady_clock::time_point at;

@@ -19,6 +19,8 @@
 #include "planner.hpp"
 #include "poinsot/client/requester.hpp"
 #include "poinsot/component/shutdown.hpp"
+#include "poinsot/solver/solver.hpp"
+#include "poinsot/transport/profile_codec.hpp"
 #include "poinsot/transport/transport.hpp"
 #include "sim.hpp"
 
@@ -117,4 +119,103 @@ TEST(ComponentsInproc, PaperFlightWithEveryComponentThread) {
   EXPECT_TRUE(v["pass"].get<bool>()) << v.dump();
   // The flown terminal attitude is the requested one: the planner's law verified to 1e-9, the sim's RK4 at 100 Hz.
   EXPECT_LT(v["terminal_attitude_error_arcsec"].get<double>(), 1e-3) << v.dump();
+}
+
+// The monitor looks at a manoeuvre only while something is in progress for it (an answer awaited, a flight, a
+// stop); every new sample for it makes it looked at again. Here: 200 answered manoeuvres that are never flown, one
+// request that is never answered, and one answered manoeuvre whose telemetry comes only after many polls found
+// nothing to do for it. Its flight must still be judged (the law itself: zero error, to the verification's 1e-9),
+// the unanswered one still flagged, and nothing else.
+TEST(ComponentsInproc, MonitorJudgesAFlightThatStartsLongAfterItsAnswer) {
+  constexpr int kDomain = 12;
+  const std::string summary =
+      (std::filesystem::temp_directory_path() / ("poinsot-inproc-monitor-late-" + std::to_string(::getpid()) + ".json"))
+          .string();
+  poinsot::monitor::MonitorConfig config;
+  config.output_dir = "";
+  config.plot = "none";
+  config.status_timeout_s = 0.2;
+  config.summary_file = summary;
+  pc::CommonOptions options = inproc_options("monitor-1");
+  options.domain_id = kDomain;
+  poinsot::monitor::Monitor monitor(options, config);
+  ASSERT_TRUE(monitor.configure() && monitor.activate());
+
+  tp::ParticipantOptions po;
+  po.domain_id = kDomain;
+  auto bus = tp::make_participant(tp::Backend::inproc, po);
+  ASSERT_TRUE(bus.ok()) << bus.error().message();
+  auto requests = (*bus)->create_writer<tp::ManeuverRequest>();
+  auto statuses = (*bus)->create_writer<tp::ManeuverStatus>();
+  auto profiles = (*bus)->create_writer<tp::ReferenceProfile>();
+  auto telemetry = (*bus)->create_writer<tp::AttitudeTelemetry>();
+  ASSERT_TRUE(requests.ok() && statuses.ok() && profiles.ok() && telemetry.ok());
+
+  const auto answer = [&](tp::ManeuverRequest r) -> std::optional<poinsot::solver::Profile> {
+    r.epoch_s = 10.0;
+    EXPECT_TRUE(requests->write(r).ok());
+    const auto solved = poinsot::solver::solve(tp::spec_of(r));
+    EXPECT_TRUE(solved.ok());
+    if (!solved.ok()) return std::nullopt;
+    auto profile = tp::make_reference_profile(solved.value(), r.spacecraft_id, r.request_id, r.epoch_s);
+    EXPECT_TRUE(profile.ok());
+    if (!profile.ok()) return std::nullopt;
+    tp::ManeuverStatus s;
+    s.spacecraft_id = r.spacecraft_id;
+    s.request_id = r.request_id;
+    s.code = tp::StatusCode::accepted;
+    EXPECT_TRUE(statuses->write(s).ok());
+    EXPECT_TRUE(profiles->write(*profile).ok());
+    s.code = tp::StatusCode::ok;
+    EXPECT_TRUE(statuses->write(s).ok());
+    return tp::to_solver_profile(*profile).value();
+  };
+  for (int i = 0; i < 200; ++i) {
+    tp::ManeuverRequest r = paper_request();
+    r.spacecraft_id = "sc-2";
+    r.request_id = "never-flown-" + std::to_string(i);
+    answer(r);
+  }
+  tp::ManeuverRequest unanswered = paper_request();
+  unanswered.spacecraft_id = "sc-3";
+  unanswered.request_id = "unanswered";
+  ASSERT_TRUE(requests->write(unanswered).ok());
+  const std::optional<poinsot::solver::Profile> law = answer(paper_request());
+  ASSERT_TRUE(law.has_value());
+  for (int i = 0; i < 40; ++i) {  // 0.4 s: past the status timeout
+    ASSERT_TRUE(monitor.poll());
+    std::this_thread::sleep_for(10ms);
+  }
+
+  for (int k = 0; k <= 600; ++k) {  // 10 Hz over T = 60 s, the law itself
+    const double flight_t_s = 0.1 * k;
+    const poinsot::solver::KinematicState s = law->at(flight_t_s);
+    tp::AttitudeTelemetry tm;
+    tm.spacecraft_id = "sc-1";
+    tm.request_id = "paper-inproc";
+    tm.t_s = 10.0 + flight_t_s;
+    tm.flight_t_s = flight_t_s;
+    tm.q = poinsot::solver::to_wxyz(s.q);
+    tm.q_ref = tm.q;
+    tm.w_rad_s = {s.w.x(), s.w.y(), s.w.z()};
+    tm.w_ref_rad_s = tm.w_rad_s;
+    ASSERT_TRUE(telemetry->write(tm).ok());
+  }
+  ASSERT_TRUE(monitor.poll());
+  monitor.shutdown();                 // writes the summary
+  EXPECT_EQ(monitor.exit_code(), 1);  // the unanswered request
+
+  std::ifstream in(summary);
+  ASSERT_TRUE(in.good()) << summary;
+  const nlohmann::json s = nlohmann::json::parse(in);
+  std::filesystem::remove(summary);
+  EXPECT_EQ(s["counts"]["manoeuvres_seen"], 202) << s.dump();
+  EXPECT_EQ(s["counts"]["missing_status"], 1) << s.dump();
+  EXPECT_EQ(s["counts"]["accepted"], 201) << s.dump();
+  ASSERT_EQ(s["verdicts"].size(), 1U) << s.dump();
+  const nlohmann::json& v = s["verdicts"][0];
+  EXPECT_EQ(v["request_id"], "paper-inproc");
+  EXPECT_TRUE(v["pass"].get<bool>()) << v.dump();
+  EXPECT_LT(v["terminal_attitude_error_arcsec"].get<double>(), 1e-3) << v.dump();
+  EXPECT_LT(v["peak_tracking_error_arcsec"].get<double>(), 1e-6) << v.dump();
 }
