@@ -13,7 +13,7 @@ planner:
   queue_capacity: 10000       # --queue-capacity: pending requests; beyond it a request is dropped unanswered (re-sent)
   dedup_capacity: 100000      # --dedup-capacity: request ids remembered; a duplicate id is never answered twice
   default_method: auto        # --default-method
-  status_retention: 10000     # --status-retention: newest statuses kept for late joiners; older ones unregistered
+  status_retention: 1000      # --status-retention: newest statuses kept for late joiners; older ones unregistered
   epoch_lead_s: 0.5           # --epoch-lead [s]: epoch_s = 0 (as soon as possible): epoch = answer time + this
   max_epoch_age_s: 1.0        # --max-epoch-age [s]: an epoch further in the past is rejected stale_epoch
   max_epoch_lead_s: 86400.0   # --max-epoch-lead [s]: an epoch further ahead is rejected bad_epoch

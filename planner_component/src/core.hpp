@@ -49,8 +49,9 @@ struct PlannerConfig {
   double watchdog_period_s = 15.0;
   /// Statuses kept in the status writer's transient-local history (newest first): each request is an instance of
   /// its own, so without a bound the planner's memory grows with every request it ever answered. Older statuses
-  /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all.
-  std::size_t status_retention = 10000;
+  /// are unregistered (and disposed); a requester has its answer long before. 0 = keep all. 1,000: on Fast DDS 2.9
+  /// every status write costs time linear in the writer's history (docs/planner.md "Limits").
+  std::size_t status_retention = 1000;
   double epoch_lead_s = 0.5;          ///< epoch_s = 0: the epoch is the answer time plus this [s]
   double max_epoch_age_s = 1.0;       ///< an epoch further in the past is rejected stale_epoch [s]
   double max_epoch_lead_s = 86400.0;  ///< an epoch further ahead is rejected bad_epoch [s]

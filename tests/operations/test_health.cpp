@@ -504,7 +504,7 @@ TEST_F(Operations, LateMonitorPrintsConfigurationAndRejectionEvents) {
   const std::string out = monitor.stdout_text();
   EXPECT_EQ(count_of(out,
                      "EVENT info planner/planner-1 #1 configuration: planner: spacecraft=[], "
-                     "queue_capacity=10000, dedup_capacity=100000, default_method=auto, status_retention=10000, "
+                     "queue_capacity=10000, dedup_capacity=100000, default_method=auto, status_retention=1000, "
                      "epoch_lead_s=0.5, max_epoch_age_s=1, max_epoch_lead_s=86400, use_sim_time=false, "
                      "worker_threads=1, watchdog_period_s=7.5, inject_delay_ms=0\n"),
             1U)
