@@ -35,7 +35,10 @@ foreach(_part find_package run package)
   add_test(NAME install.${_part}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${_part} ${CMAKE_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/install-check-${_part})
-  set_tests_properties(install.${_part} PROPERTIES LABELS "install" TIMEOUT 600)
+  # One at a time: each installs the same build tree (cmake --install, or cpack's own install), which writes the
+  # build tree's install_manifest.txt; install.package failed once when run beside the others (ctest -j2).
+  set_tests_properties(install.${_part} PROPERTIES LABELS "install" TIMEOUT 600
+                                                   RESOURCE_LOCK poinsot_build_tree_install)
 endforeach()
 
 # Hardening (issue 6): bad input over the bus and component faults, against real processes (domains 190..199).
