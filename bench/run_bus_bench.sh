@@ -107,6 +107,18 @@ steady_load() {  # requester_vendor domain id_prefix out (out.json, out.err)
     --prefix "$3" --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
     >"$4.json" 2>"$4.err" || echo "steady load $4: exit $? ($(tail -1 "$4.err"))" >&2
 }
+burst() {  # requester_vendor domain id out: N_BURST requests at once from a new requester; writes out.json and
+  # out_rate: requests/s after the probe, answered / everything per s, lost, the probe's wait (ms). The burst proper
+  # is the requests after the probe, from its answer to the last answer; the probe's wait is discovery and, for a
+  # reader that joins a busy planner, its transient-local history, printed beside.
+  POINSOT_TRANSPORT=$1 timeout 300 "$BIN/poinsot" request --domain "$2" --timeout 120 --no-profile \
+    --repeat "$N_BURST" --json "{\"id\":\"$3\",$REQ_BASE}" --summary "$4.json" >"$4.out" 2>&1 || true
+  local ok sent el bs
+  ok=$(jq .ok "$4.json"); sent=$(jq .sent "$4.json"); el=$(jq .elapsed_s "$4.json"); bs=$(jq .burst_s "$4.json")
+  echo "$(awk -v n="$ok" -v t="$bs" 'BEGIN {printf "%.0f", (n - 1) / t}')" \
+    "$(awk -v n="$ok" -v t="$el" 'BEGIN {printf "%.0f", n / t}')" "$((sent - ok))" \
+    "$(jq '.probe_s*1000|round' "$4.json")" >"$4_rate"
+}
 run_pair() {  # name planner_backend requester_backend domain
   local name=$1 pb=$2 rb=$3 dom=$4 dir=$WORK/$1
   mkdir -p "$dir"
@@ -117,6 +129,10 @@ run_pair() {  # name planner_backend requester_backend domain
   # Steady with the planner alone on the domain: the same load as the steady run below, without the sim and the
   # monitor, which read every status and profile too and wake on each of them on the same two cores.
   steady_load "$rb" "$dom" alone- "$dir/steady-alone"
+  # And the burst, planner alone: what the planner's path takes when it has the two cores to itself. It also
+  # leaves the planner holding its full retention of statuses, as one that has run a while does, for the runs
+  # below (on Fast DDS each status write costs time linear in that history, docs/planner.md "Limits").
+  burst "$rb" "$dom" burst-alone "$dir/burst-alone"
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-sim" --domain "$dom" --log-level warn >"$dir/sim.out" 2>"$dir/sim.err" &
   local sim=$!; PIDS+=("$sim")
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-monitor" --domain "$dom" --output-dir "" --log-level warn \
@@ -138,26 +154,19 @@ run_pair() {  # name planner_backend requester_backend domain
   read -r o50 _ omax < <(stats <"$dir/seq1.lat")
   echo "$o50" >"$dir/once_median_ms"  # for the raw comparison below
   stats <"$dir/seq.solve" | cut -d' ' -f1 >"$dir/solve_median_us"
-  POINSOT_TRANSPORT=$rb timeout 300 "$BIN/poinsot" request --domain "$dom" --timeout 120 --no-profile \
-    --repeat "$N_BURST" --json "{\"id\":\"burst\",$REQ_BASE}" --summary "$dir/burst.json" >"$dir/burst.out" 2>&1 || true
+  burst "$rb" "$dom" burst "$dir/burst"
   local b; b=$dir/burst.json
-  local sent ok resends tmo dup el bs probe_ms b50 b99 bmax rps rps_all loss
+  local sent ok resends tmo dup probe_ms b50 b99 bmax rps rps_all loss
   sent=$(jq .sent "$b"); ok=$(jq .ok "$b"); resends=$(jq .resends "$b"); tmo=$(jq .timeout "$b")
-  dup=$(jq .duplicate_statuses "$b"); el=$(jq .elapsed_s "$b"); bs=$(jq .burst_s "$b")
-  probe_ms=$(jq '.probe_s*1000|round' "$b")
+  dup=$(jq .duplicate_statuses "$b")
   b50=$(jq '.latency_ms_p50*100|round/100' "$b"); b99=$(jq '.latency_ms_p99*100|round/100' "$b")
   bmax=$(jq '.latency_ms_max*100|round/100' "$b")
-  # The burst proper: the requests after the probe, from its answer to the last answer. The probe's wait is
-  # discovery and, for a reader that joins a busy planner, its transient-local history; it is printed beside.
-  rps=$(awk -v n="$ok" -v t="$bs" 'BEGIN {printf "%.0f", (n - 1) / t}')
-  rps_all=$(awk -v n="$ok" -v t="$el" 'BEGIN {printf "%.0f", n / t}')
-  loss=$((sent - ok))
+  read -r rps rps_all loss probe_ms <"$dir/burst_rate"
   echo "| $name | $pb | $rb | $seq_ok/$N_SEQ ($multi re-sent) | $s50 / $s99 / $smax | $o50 / $omax | $ok/$sent, $tmo timeouts, $resends re-sends, $dup duplicates | $b50 / $b99 / $bmax | $probe_ms | $rps | $rps_all | $loss |" >>"$ROWS"
   echo "| $name | $rss_idle_pl | $(rss_kb "$pl") | $(rss_kb "$sim") | $(rss_kb "$mon") |" >>"$RSS_ROWS"
   # Steady: one requester that stays matched, one request at a time (20 Hz against sub-ms answers), so that the
   # latency is the path itself with no discovery race in it.
   steady_load "$rb" "$dom" steady- "$dir/steady"
-  echo "$rps $loss" >"$dir/burst_rate"
   stop "$mon"; stop "$sim"; stop "$pl"
 }
 
@@ -420,8 +429,9 @@ print("| pairing (planner / requester) | raw round trip median, back to back / p
       "| target: k × paced raw + solve (µs) | steady request → status median (µs) | median target "
       "| steady / back-to-back raw | steady p99 (µs), target ≤ 1000 | p99 target "
       "| planner alone: steady median / p99 (µs), targets "
-      "| burst requests/s (lost), target ≥ 10,000, 0 lost | burst target |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| burst requests/s (lost), target ≥ 10,000, 0 lost | burst target "
+      "| planner alone: burst requests/s (lost), target |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 pairs = [("cyclonedds", "cyclonedds / cyclonedds", 2), ("fastdds", "fastdds / fastdds", 3),
          ("mixed-C-planner", "cyclonedds / fastdds", 3), ("mixed-F-planner", "fastdds / cyclonedds", 3)]
 for name, label, k in pairs:
@@ -442,12 +452,16 @@ for name, label, k in pairs:
                       f" / {verdict(a99 <= 1000 and alone['lost'] == 0)}")
     else:
         alone_cell = "–"
-    burst = number(f"{work}/{name}/burst_rate")
-    burst_lost = None
-    try:
-        burst_lost = int(open(f"{work}/{name}/burst_rate").read().split()[1])
-    except (OSError, ValueError, IndexError):
-        pass
+    def burst_of(file):  # requests/s after the probe, lost, probe wait (ms); None where not measured
+        try:
+            rps, _, lost, probe_ms = open(f"{work}/{name}/{file}").read().split()
+            return float(rps), int(lost), int(probe_ms)
+        except (OSError, ValueError):
+            return None, None, None
+    burst, burst_lost, _ = burst_of("burst_rate")
+    alone_burst, alone_burst_lost, _ = burst_of("burst-alone_rate")
+    alone_burst_ok = (None if alone_burst is None or alone_burst_lost is None
+                      else (alone_burst >= 10000 and alone_burst_lost == 0))
     fmt = lambda x, d=0: "–" if x is None else f"{x:.{d}f}"
     med_ok = None if med is None or bound is None else (med <= bound and lost == 0)
     p99_ok = None if p99 is None else (p99 <= 1000 and lost == 0)
@@ -457,7 +471,8 @@ for name, label, k in pairs:
           f"{fmt(solve_us, 1)} = {fmt(bound)} | {fmt(med)} ({'–' if lost is None else lost} lost) | {verdict(med_ok)} "
           f"| {ratio} | {fmt(p99)} "
           f"| {verdict(p99_ok)} | {alone_cell} | {fmt(burst)} ({'–' if burst_lost is None else burst_lost}) "
-          f"| {verdict(burst_ok)} |")
+          f"| {verdict(burst_ok)} | {fmt(alone_burst)} ({'–' if alone_burst_lost is None else alone_burst_lost}): "
+          f"{verdict(alone_burst_ok)} |")
 print()
 raw = load(f"{work}/raw-cyclonedds/ping.json")
 perf = number(f"{work}/ddsperf/ping.out.median_us")
@@ -523,8 +538,12 @@ SECTION=$WORK/section.md
   echo "of magnitude slower paced than back to back, measured here. The back-to-back ratio is printed beside it."
   echo "*Planner alone*: the same steady load before the sim and the monitor start, so that the planner's writer has"
   echo "one reader per topic and no other process wakes on each sample on the same two cores."
-  echo "k = 2 on Cyclone DDS, 3 on Fast DDS and mixed. Burst: the burst column below. The machine is the shared"
-  echo "2-core one: a p99 \"not met\" under load says as much about the load average printed below as about the path."
+  echo "*Planner alone: burst*: the burst of the column below, after that steady load and before the sim and the"
+  echo "monitor start; every later run finds the planner holding its full retention of statuses, as one that has run"
+  echo "a while does (on Fast DDS each status write costs time linear in that history, docs/planner.md \"Limits\")."
+  echo "k = 2 on Cyclone DDS, 3 on Fast DDS and mixed. Burst: the burst column below, with the sim and the monitor,"
+  echo "which read every request, status and profile too, on the same two cores. The machine is the shared 2-core"
+  echo "one: a p99 \"not met\" under load says as much about the load average printed below as about the path."
   echo
   cat "$TARGETS"
   echo
@@ -555,10 +574,10 @@ SECTION=$WORK/section.md
   echo "loopback config): $PING_SUMMARY."
   echo
   echo "Resident memory (VmRSS, kB) of each component: planner idle (3 s after start) and after the planner-alone"
-  echo "steady, sequential and burst requests (the planner keeps the newest 10,000 statuses, docs/planner.md), sim and"
-  echo "monitor at the end."
+  echo "steady and burst, the sequential requests and the burst (the planner keeps the newest 1,000 statuses,"
+  echo "docs/planner.md), sim and monitor at the end."
   echo
-  echo "| run | planner idle | planner after $((STEADY_RATE_HZ * STEADY_DURATION_S + N_SEQ + N_BURST)) requests | sim | monitor |"
+  echo "| run | planner idle | planner after $((STEADY_RATE_HZ * STEADY_DURATION_S + N_SEQ + 2 * N_BURST)) requests | sim | monitor |"
   echo "|---|---|---|---|---|"
   cat "$RSS_ROWS"
   echo
