@@ -13,8 +13,12 @@ namespace {
 
 // RK4 on the kinematics alone, with the rate supplied by the law: the attitude is never taken from the law's own
 // closed form. Global error ≈ (h·|ω|)^4. Measured on regular precessions with peak |ω| from 2 to 8: 60 steps per
-// radian leave 7e-11 to 1.6e-10, 100 leave 9e-12 to 2e-11; 70 keeps the check's own error ten times below the
-// 1e-9 tolerance at two thirds of the cost.
+// radian leave 7e-11 to 1.6e-10, 100 leave 9e-12 to 2e-11. The step count follows the faster of the peak rate and
+// the square root of the peak acceleration (both dimensionless): by the rate alone, the solver's own answers with a
+// slow rate and a large acceleration (|ω| ≈ 1.1, |ε| ≈ 6.5) left the check an error of up to 9.5e-10 of its own,
+// next to the 1e-9 tolerance. Measured on the solver's answers to random manoeuvres of the bench's distribution
+// (1,247 quasi_optimal, 1,500 optimal), this check against RK4 at 2,000 steps per radian of the same scale: an
+// attitude error of at most 6.1e-11, over 16 times below the tolerance, for about 10 % more steps on average.
 constexpr double kStepsPerRadian = 70.0;
 constexpr int kMinSteps = 64;
 constexpr int kMaxSteps = 40000;
@@ -45,7 +49,9 @@ inline Q4 advance(const Q4& q, const Vec3& w1, const Vec3& wm, const Vec3& w2, d
           q[2] + s * (k1[2] + 2.0 * (k2[2] + k3[2]) + k4[2]), q[3] + s * (k1[3] + 2.0 * (k2[3] + k3[3]) + k4[3])};
 }
 
-// ω(τ) alone, the only thing the check takes from the law. For the conical law the frame Q is computed once.
+// ω(τ) alone, the only thing the check takes from the law, in a frame of the law's choosing: operator() gives the
+// rate in the frame F (frame()), and the check integrates p = q ∘ F̃, for which 2p' = p ∘ ω_F (F constant), then
+// takes q = p ∘ F at the end. The conical law's rate is simplest in its cone frame Q; the others use the body.
 template <class Law>
 struct RateOf;
 
@@ -55,7 +61,7 @@ struct RateOf;
 // turned from the previous sample by the increment of Γ (itself from the cubic, so nothing accumulates but the
 // rounding of the turns, ~1e-16 each), with sin and cos of that small angle by their series; every kResync samples,
 // and whenever the increment is not small, std::sin and std::cos afresh. libm's sincos of a large Γ was half the
-// check's cost.
+// check's cost. The rate is given in the cone frame (frame() = Q), which spares a rotation to body axes per sample.
 template <>
 struct RateOf<ConicalLaw> {
   static constexpr int kResync = 32;
@@ -64,7 +70,8 @@ struct RateOf<ConicalLaw> {
       : b{law.c[4], 0.5 * law.c[2], -0.25 * law.c[0]},
         g{law.c[7], law.c[6], 0.25 * law.c[3], -law.c[1] / 12.0},
         g1{law.c[6], 0.5 * law.c[3], -0.25 * law.c[1]},
-        to_body(law.cone_frame().conjugate().toRotationMatrix()) {}
+        cone_frame(law.cone_frame()) {}
+  [[nodiscard]] Quat frame() const noexcept { return cone_frame; }
   Vec3 operator()(double t) noexcept {
     const double B1 = (b[2] * t + b[1]) * t + b[0];
     const double G = ((g[3] * t + g[2]) * t + g[1]) * t + g[0];
@@ -85,12 +92,12 @@ struct RateOf<ConicalLaw> {
     }
     G_prev = G;
     ++samples;
-    return to_body * Vec3{B1 * sin_G, B1 * cos_G, G1};
+    return Vec3{B1 * sin_G, B1 * cos_G, G1};
   }
   std::array<double, 3> b;   ///< B'(t), ascending powers
   std::array<double, 4> g;   ///< Γ(t)
   std::array<double, 3> g1;  ///< Γ'(t)
-  Eigen::Matrix3d to_body;   ///< v ↦ vect(Q̃ ∘ v ∘ Q), computed once
+  Quat cone_frame;           ///< Q: the body rate is vect(Q̃ ∘ v ∘ Q) of the rate v given here
   double G_prev = 0.0, sin_G = 0.0, cos_G = 1.0;
   int samples = 0;
 };
@@ -103,6 +110,7 @@ template <>
 struct RateOf<ExtremalLaw> {
   static constexpr double kHalfInterval = 0.5 / (ExtremalLaw::kKnots - 1);
   explicit RateOf(const ExtremalLaw& l) : law(l) {}
+  [[nodiscard]] static Quat frame() noexcept { return Quat::Identity(); }
   Vec3 operator()(double t) noexcept {
     t = std::clamp(t, 0.0, 1.0);
     const auto k = static_cast<int>(std::lround(t * (ExtremalLaw::kKnots - 1)));
@@ -139,6 +147,7 @@ struct RateOf<ExtremalLaw> {
 template <>
 struct RateOf<TorqueLaw> {
   explicit RateOf(const TorqueLaw& l) : law(l) {}
+  [[nodiscard]] static Quat frame() noexcept { return Quat::Identity(); }
   Vec3 operator()(double t) const noexcept { return law.state(t).w; }
   const TorqueLaw& law;
 };
@@ -152,27 +161,31 @@ double BoundaryCheck::max() const noexcept {
 BoundaryCheck check_boundary(const Profile& profile, const BoundaryConditions& bc) noexcept {
   BoundaryCheck r;
   const double peak_w_nd = profile.peak_w_rad_s() * profile.T_s();
-  const double wanted = std::ceil(kStepsPerRadian * std::max(1.0, peak_w_nd));
+  const double peak_eps_nd = profile.peak_eps_rad_s2() * profile.T_s() * profile.T_s();
+  const double wanted = std::ceil(kStepsPerRadian * std::max({1.0, peak_w_nd, std::sqrt(peak_eps_nd)}));
   const int n = static_cast<int>(std::clamp(wanted, static_cast<double>(kMinSteps), static_cast<double>(kMaxSteps)));
   const double h = 1.0 / n;
 
   const KinematicState start = profile.at_nd(0.0);
   const KinematicState end = profile.at_nd(1.0);
-  Q4 q{bc.q0.w(), bc.q0.x(), bc.q0.y(), bc.q0.z()};
+  Quat q_end;
   visit_law(profile.law(), [&](const auto& law) {
     RateOf<std::decay_t<decltype(law)>> rate(law);
+    const Quat frame = rate.frame();
+    const Quat p0 = bc.q0 * frame.conjugate();
+    Q4 p{p0.w(), p0.x(), p0.y(), p0.z()};
     Vec3 w_prev = rate(0.0);
     for (int i = 0; i < n; ++i) {
       const double t = i * h;
       const Vec3 wm = rate(t + 0.5 * h);
       const Vec3 w_next = rate(t + h);
-      q = advance(q, w_prev, wm, w_next, h);
+      p = advance(p, w_prev, wm, w_next, h);
       w_prev = w_next;
     }
+    q_end = (Quat{p[0], p[1], p[2], p[3]} * frame).normalized();
   });
 
   r.steps = n;
-  const Quat q_end = Quat{q[0], q[1], q[2], q[3]}.normalized();
   r.attitude = attitude_residual(q_end, bc.qT);
   r.w0 = (start.w - bc.w0).norm();
   r.wT = (end.w - bc.wT).norm();

@@ -300,6 +300,61 @@ TEST(Verification, DetectsAWrongLaw) {
   EXPECT_GT(bad.attitude, 4e-7);  // sin(1e-6/2)
 }
 
+// The check's own integration error, on the solver's answers: against RK4 on 2,000 steps per radian of the same
+// scale, the check's attitude residual must agree to 1e-10, ten times below the 1e-9 tolerance. The set (seed 13,
+// the bench's distribution, methods in turn) holds the answer whose check erred by 9.5e-10 when the step count
+// followed the peak rate alone (slow rate, large acceleration: verify.cpp).
+TEST(Verification, OwnErrorIsTenTimesBelowTheTolerance) {
+  using Q4 = std::array<double, 4>;
+  const auto fine_end = [](const Profile& p, const Quat& q0) {
+    const double scale = std::max({1.0, p.peak_w_rad_s() * p.T_s(), std::sqrt(p.peak_eps_rad_s2()) * p.T_s()});
+    const int n = static_cast<int>(std::ceil(2000.0 * scale));
+    const double h = 1.0 / n;
+    const auto f = [](const Q4& q, const Vec3& w) {  // ½ q ∘ (0, w)
+      return Q4{0.5 * (-q[1] * w.x() - q[2] * w.y() - q[3] * w.z()), 0.5 * (q[0] * w.x() + q[2] * w.z() - q[3] * w.y()),
+                0.5 * (q[0] * w.y() + q[3] * w.x() - q[1] * w.z()), 0.5 * (q[0] * w.z() + q[1] * w.y() - q[2] * w.x())};
+    };
+    const auto plus = [](const Q4& q, const Q4& k, double s) {
+      return Q4{q[0] + s * k[0], q[1] + s * k[1], q[2] + s * k[2], q[3] + s * k[3]};
+    };
+    Q4 q{q0.w(), q0.x(), q0.y(), q0.z()};
+    for (int i = 0; i < n; ++i) {
+      const double t = i * h;
+      const Vec3 w1 = p.at_nd(t).w, wm = p.at_nd(t + 0.5 * h).w, w2 = p.at_nd(t + h).w;
+      const Q4 k1 = f(q, w1), k2 = f(plus(q, k1, 0.5 * h), wm), k3 = f(plus(q, k2, 0.5 * h), wm),
+               k4 = f(plus(q, k3, h), w2);
+      for (std::size_t j = 0; j < 4; ++j) q[j] += h / 6.0 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
+    }
+    return Quat{q[0], q[1], q[2], q[3]}.normalized();
+  };
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> n;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto quat = [&] { return Quat{n(rng), n(rng), n(rng), n(rng)}.normalized(); };
+  const auto rate = [&]() -> Vec3 { return Vec3{n(rng), n(rng), n(rng)}.normalized() * (1.5 * u(rng)); };
+  double worst = 0.0;
+  int checked = 0;
+  for (int c = 0; c < 1000; ++c) {
+    ManeuverSpec spec;
+    spec.q0 = quat();
+    spec.qT = quat();
+    spec.w0_rad_s = rate() / 60.0;
+    spec.wT_rad_s = rate() / 60.0;
+    spec.T_s = 60.0;
+    if (c % 2 == 1 || c < 800) continue;  // quasi_optimal answers; the last 200 cases hold the one cited above
+    SolveOptions options;
+    options.method = Method::quasi_optimal;
+    const auto r = solve(spec, options);
+    if (!r.ok()) continue;
+    ++checked;
+    const BoundaryConditions bc{spec.q0, spec.w0_rad_s * spec.T_s, spec.qT, spec.wT_rad_s * spec.T_s};
+    const double fine = attitude_residual(fine_end(r.value(), spec.q0), spec.qT);
+    worst = std::max(worst, std::abs(check_boundary(r.value(), bc).attitude - fine));
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_LT(worst, 1e-10) << "over " << checked << " answers";
+}
+
 TEST(Verification, AnUnverifiedProfileIsNeverReturned) {
   // With a tolerance below what any integration can reach, solve() must answer verification_failed, not ok.
   const auto bc = eigenaxis_case(test::paper_q0(), Vec3::UnitX(), 1.0, 0.1, 0.1);
