@@ -107,17 +107,33 @@ steady_load() {  # requester_vendor domain id_prefix out (out.json, out.err)
     --prefix "$3" --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
     >"$4.json" 2>"$4.err" || echo "steady load $4: exit $? ($(tail -1 "$4.err"))" >&2
 }
-burst() {  # requester_vendor domain id out: N_BURST requests at once from a new requester; writes out.json and
-  # out_rate: requests/s after the probe, answered / everything per s, lost, the probe's wait (ms). The burst proper
-  # is the requests after the probe, from its answer to the last answer; the probe's wait is discovery and, for a
-  # reader that joins a busy planner, its transient-local history, printed beside.
-  POINSOT_TRANSPORT=$1 timeout 300 "$BIN/poinsot" request --domain "$2" --timeout 120 --no-profile \
-    --repeat "$N_BURST" --json "{\"id\":\"$3\",$REQ_BASE}" --summary "$4.json" >"$4.out" 2>&1 || true
-  local ok sent el bs
-  ok=$(jq .ok "$4.json"); sent=$(jq .sent "$4.json"); el=$(jq .elapsed_s "$4.json"); bs=$(jq .burst_s "$4.json")
+cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat" 2>/dev/null || echo 0; }  # user + system, clock ticks
+TICK_US=$((1000000 / $(getconf CLK_TCK)))
+burst() {  # requester_vendor domain id out [pid ...]: N_BURST requests at once from a new requester; writes
+  # out.json; out_rate: requests/s after the probe, answered / everything per s, lost, the probe's wait (ms); and
+  # out_cpu: the CPU time per answer (µs) of each pid given (over the requester's whole run), then of the requester
+  # process itself (start-up and discovery included). The burst proper is the requests after the probe, from its
+  # answer to the last answer; the probe's wait is discovery and, for a reader that joins a busy planner, its
+  # transient-local history, printed beside.
+  local rb=$1 dom=$2 id=$3 out=$4
+  shift 4
+  local before=() p
+  for p in "$@"; do before+=("$(cpu_ticks "$p")"); done
+  local TIMEFORMAT='%U %S'
+  { time POINSOT_TRANSPORT=$rb timeout 300 "$BIN/poinsot" request --domain "$dom" --timeout 120 --no-profile \
+    --repeat "$N_BURST" --json "{\"id\":\"$id\",$REQ_BASE}" --summary "$out.json" >"$out.out" 2>&1 || true; } \
+    2>"$out.time"
+  local ok sent el bs i cpu=""
+  ok=$(jq .ok "$out.json"); sent=$(jq .sent "$out.json"); el=$(jq .elapsed_s "$out.json"); bs=$(jq .burst_s "$out.json")
   echo "$(awk -v n="$ok" -v t="$bs" 'BEGIN {printf "%.0f", (n - 1) / t}')" \
     "$(awk -v n="$ok" -v t="$el" 'BEGIN {printf "%.0f", n / t}')" "$((sent - ok))" \
-    "$(jq '.probe_s*1000|round' "$4.json")" >"$4_rate"
+    "$(jq '.probe_s*1000|round' "$out.json")" >"${out}_rate"
+  i=0
+  for p in "$@"; do
+    cpu+="$(( ($(cpu_ticks "$p") - before[i]) * TICK_US / (ok > 0 ? ok : 1) )) "
+    i=$((i + 1))
+  done
+  echo "$cpu$(awk -v n="$ok" '{printf "%.0f", ($1 + $2) * 1e6 / (n > 0 ? n : 1)}' "$out.time")" >"${out}_cpu"
 }
 run_pair() {  # name planner_backend requester_backend domain
   local name=$1 pb=$2 rb=$3 dom=$4 dir=$WORK/$1
@@ -132,7 +148,7 @@ run_pair() {  # name planner_backend requester_backend domain
   # And the burst, planner alone: what the planner's path takes when it has the two cores to itself. It also
   # leaves the planner holding its full retention of statuses, as one that has run a while does, for the runs
   # below (on Fast DDS each status write costs time linear in that history, docs/planner.md "Limits").
-  burst "$rb" "$dom" burst-alone "$dir/burst-alone"
+  burst "$rb" "$dom" burst-alone "$dir/burst-alone" "$pl"
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-sim" --domain "$dom" --log-level warn >"$dir/sim.out" 2>"$dir/sim.err" &
   local sim=$!; PIDS+=("$sim")
   POINSOT_TRANSPORT=$pb "$BIN/poinsot-monitor" --domain "$dom" --output-dir "" --log-level warn \
@@ -154,7 +170,7 @@ run_pair() {  # name planner_backend requester_backend domain
   read -r o50 _ omax < <(stats <"$dir/seq1.lat")
   echo "$o50" >"$dir/once_median_ms"  # for the raw comparison below
   stats <"$dir/seq.solve" | cut -d' ' -f1 >"$dir/solve_median_us"
-  burst "$rb" "$dom" burst "$dir/burst"
+  burst "$rb" "$dom" burst "$dir/burst" "$pl" "$sim" "$mon"
   local b; b=$dir/burst.json
   local sent ok resends tmo dup probe_ms b50 b99 bmax rps rps_all loss
   sent=$(jq .sent "$b"); ok=$(jq .ok "$b"); resends=$(jq .resends "$b"); tmo=$(jq .timeout "$b")
@@ -412,6 +428,7 @@ TARGETS=$WORK/targets.md
 python3 - "$WORK" "$FLEET_VENDORS" "$STEADY_RATE_HZ" >"$TARGETS" <<'PY'
 import json, os, sys
 work, fleet_vendors, steady_rate_hz = sys.argv[1], sys.argv[2].split(), sys.argv[3]
+ncpu = os.cpu_count() or 1
 def load(path):
     try:
         with open(path) as f:
@@ -430,8 +447,9 @@ print("| pairing (planner / requester) | raw round trip median, back to back / p
       "| steady / back-to-back raw | steady p99 (µs), target ≤ 1000 | p99 target "
       "| planner alone: steady median / p99 (µs), targets "
       "| burst requests/s (lost), target ≥ 10,000, 0 lost | burst target "
-      "| planner alone: burst requests/s (lost), target |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| planner alone: burst requests/s (lost), target "
+      "| burst CPU per answer (µs): planner + sim + monitor + requester = total: the cores' ceiling |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 pairs = [("cyclonedds", "cyclonedds / cyclonedds", 2), ("fastdds", "fastdds / fastdds", 3),
          ("mixed-C-planner", "cyclonedds / fastdds", 3), ("mixed-F-planner", "fastdds / cyclonedds", 3)]
 for name, label, k in pairs:
@@ -460,6 +478,16 @@ for name, label, k in pairs:
             return None, None, None
     burst, burst_lost, _ = burst_of("burst_rate")
     alone_burst, alone_burst_lost, _ = burst_of("burst-alone_rate")
+    try:
+        cpu = [float(x) for x in open(f"{work}/{name}/burst_cpu").read().split()]
+    except (OSError, ValueError):
+        cpu = []
+    if len(cpu) == 4 and sum(cpu) > 0:
+        ceiling = ncpu * 1e6 / sum(cpu)
+        cpu_cell = (f"{cpu[0]:.0f} + {cpu[1]:.0f} + {cpu[2]:.0f} + {cpu[3]:.0f} = {sum(cpu):.0f}: "
+                    f"{ncpu} cores ÷ {sum(cpu):.0f} µs = {ceiling:.0f}/s")
+    else:
+        cpu_cell = "–"
     alone_burst_ok = (None if alone_burst is None or alone_burst_lost is None
                       else (alone_burst >= 10000 and alone_burst_lost == 0))
     fmt = lambda x, d=0: "–" if x is None else f"{x:.{d}f}"
@@ -472,7 +500,7 @@ for name, label, k in pairs:
           f"| {ratio} | {fmt(p99)} "
           f"| {verdict(p99_ok)} | {alone_cell} | {fmt(burst)} ({'–' if burst_lost is None else burst_lost}) "
           f"| {verdict(burst_ok)} | {fmt(alone_burst)} ({'–' if alone_burst_lost is None else alone_burst_lost}): "
-          f"{verdict(alone_burst_ok)} |")
+          f"{verdict(alone_burst_ok)} | {cpu_cell} |")
 print()
 raw = load(f"{work}/raw-cyclonedds/ping.json")
 perf = number(f"{work}/ddsperf/ping.out.median_us")
@@ -542,7 +570,10 @@ SECTION=$WORK/section.md
   echo "monitor start; every later run finds the planner holding its full retention of statuses, as one that has run"
   echo "a while does (on Fast DDS each status write costs time linear in that history, docs/planner.md \"Limits\")."
   echo "k = 2 on Cyclone DDS, 3 on Fast DDS and mixed. Burst: the burst column below, with the sim and the monitor,"
-  echo "which read every request, status and profile too, on the same two cores. The machine is the shared 2-core"
+  echo "which read every request, status and profile too, on the same two cores. *Burst CPU per answer*: each"
+  echo "process's CPU time over that burst (user + system from /proc/<pid>/stat; the requester's whole run from the"
+  echo "shell, its start-up and discovery included) divided by the answers; the cores divided by the sum are the most"
+  echo "answers per second this machine has the CPU for, with all five processes on it. The machine is the shared 2-core"
   echo "one: a p99 \"not met\" under load says as much about the load average printed below as about the path."
   echo
   cat "$TARGETS"
