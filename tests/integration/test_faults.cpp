@@ -490,7 +490,10 @@ void pool_keeps_each_spacecrafts_order(const std::string& dir, const std::string
   const auto answered_all = [&](const client::Requester::View& v) {
     return std::all_of(all.begin(), all.end(), [&](auto h) { return v.requests[h].status.has_value(); });
   };
-  const bool done = req.collect({1s, false}, Clock::now() + 90s, nullptr, answered_all) == client::Outcome::done;
+  // Re-sent after 5 s unanswered: the order check wants requests written once, and under ASan the queue of 360
+  // (half of them auto: quasi_optimal and optimal) takes close to a second to drain, so with 1 s the last ones
+  // were re-sent (280 of 360 written once in one CI run).
+  const bool done = req.collect({5s, false}, Clock::now() + 90s, nullptr, answered_all) == client::Outcome::done;
   int answered = 0, once = 0, out_of_order = 0;
   req.inspect([&](const client::Requester::View& v) {
     std::map<std::string, std::pair<int, Clock::time_point>> last;  // spacecraft -> (round, status time) sent once
