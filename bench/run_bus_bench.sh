@@ -107,8 +107,10 @@ steady_load() {  # requester_vendor domain id_prefix out (out.json, out.err)
     --prefix "$3" --rate-hz "$STEADY_RATE_HZ" --duration "$STEADY_DURATION_S" --method "$METHOD" \
     >"$4.json" 2>"$4.err" || echo "steady load $4: exit $? ($(tail -1 "$4.err"))" >&2
 }
-cpu_ticks() { awk '{print $14 + $15}' "/proc/$1/stat" 2>/dev/null || echo 0; }  # user + system, clock ticks
-TICK_US=$((1000000 / $(getconf CLK_TCK)))
+# /proc/<pid>/stat: utime + stime in clock ticks (fields 14, 15; counted after the ")" that ends the name).
+cpu_ticks() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | awk '{print $12 + $13}' || echo 0; }
+CLK_TCK=$(getconf CLK_TCK)
+TICK_US=$((1000000 / CLK_TCK))
 burst() {  # requester_vendor domain id out [pid ...]: N_BURST requests at once from a new requester; writes
   # out.json; out_rate: requests/s after the probe, answered / everything per s, lost, the probe's wait (ms); and
   # out_cpu: the CPU time per answer (µs) of each pid given (over the requester's whole run), then of the requester
@@ -294,9 +296,6 @@ if len(mx) >= 2:
 PY
 fi
 
-# /proc/<pid>/stat: utime + stime in clock ticks (fields 14, 15; counted after the ")" that ends the name).
-cpu_ticks() { sed 's/^.*) //' "/proc/$1/stat" 2>/dev/null | awk '{print $12 + $13}' || echo 0; }
-CLK_TCK=$(getconf CLK_TCK)
 start_planner() {  # vendor domain dir tag [planner flags...] -> pid in $PLANNER
   local v=$1 dom=$2 d=$3 tag=$4; shift 4
   POINSOT_TRANSPORT=$v "$BIN/poinsot-planner" --domain "$dom" --log-level warn "$@" >"$d/planner-$tag.out" \
